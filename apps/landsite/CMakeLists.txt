@@ -1,0 +1,7 @@
+# The command line: parse arguments, call the library, print. Each subcommand in its own file.
+add_executable(landsite main.cpp)
+target_include_directories(landsite PRIVATE ${PROJECT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(landsite PRIVATE landsite_io landsite_render landsite_solve CLI11::CLI11 fmt::fmt)
+target_compile_definitions(landsite PRIVATE
+  LANDSITE_DEFAULT_SCENARIO="${PROJECT_SOURCE_DIR}/examples/paper_map.json")
+landsite_configure_target(landsite)

@@ -1,0 +1,12 @@
+# landsite_configure_target(<target>): warnings, assertions and sanitizers for our own targets only.
+function(landsite_configure_target target)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow)
+  if(LANDSITE_SANITIZE)
+    target_compile_options(${target} PRIVATE -fsanitize=${LANDSITE_SANITIZE} -fno-omit-frame-pointer)
+    target_link_options(${target} PRIVATE -fsanitize=${LANDSITE_SANITIZE})
+    target_compile_definitions(${target} PRIVATE LANDSITE_ENABLE_ASSERTS=1)
+  endif()
+  if(CMAKE_BUILD_TYPE STREQUAL "Debug")
+    target_compile_definitions(${target} PRIVATE LANDSITE_ENABLE_ASSERTS=1)
+  endif()
+endfunction()

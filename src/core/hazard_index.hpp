@@ -1,0 +1,36 @@
+#pragma once
+// Spatial index of the hazards (Boost.Geometry R-tree over their bounding boxes), built once per
+// scenario so that a solve looks only at the hazards near the target (DESIGN.md "Performance
+// model").
+
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <vector>
+
+#include "landsite/geometry.hpp"
+
+namespace landsite {
+
+class HazardIndex {
+ public:
+  /// Indexes the bounding boxes of `hazards`; the span must outlive the index.
+  explicit HazardIndex(std::span<const ConvexPolygon> hazards);
+  ~HazardIndex();
+  HazardIndex(HazardIndex&&) noexcept;
+  HazardIndex& operator=(HazardIndex&&) noexcept;
+
+  /// Replaces `out` with the indices (ascending) of the hazards whose bounding box meets `box`.
+  /// With use_index == false it scans every hazard instead (the reference for tests); both give
+  /// the same set. Allocates only when `out` must grow.
+  void query(const Box2& box, std::vector<std::uint32_t>& out, bool use_index = true) const;
+
+  [[nodiscard]] std::size_t size() const noexcept { return hazards_.size(); }
+
+ private:
+  struct Tree;
+  std::span<const ConvexPolygon> hazards_;
+  std::unique_ptr<Tree> tree_;
+};
+
+}  // namespace landsite

@@ -1,0 +1,46 @@
+// Scenario invariants and the quantities derived from them (D_sr, enclosing radius).
+
+#include "landsite/scenario.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace landsite {
+
+double Scenario::d_sr() const noexcept {
+  const Vec2 size = region.size();
+  return std::max(size.x, size.y);
+}
+
+double Scenario::lander_radius() const noexcept {
+  double r = 0.0;
+  for (const ConvexPolygon& piece : lander) r = std::max(r, piece.radius_about({0.0, 0.0}));
+  return r;
+}
+
+double weighted_offset(Vec2 weights, Vec2 f, Vec2 l) noexcept {
+  const Vec2 d = f - l;
+  return std::sqrt(weights.x * d.x * d.x + weights.y * d.y * d.y);
+}
+
+std::optional<Error> validate(const Scenario& s) {
+  const auto finite = [](Vec2 v) { return std::isfinite(v.x) && std::isfinite(v.y); };
+  if (!finite(s.region.min) || !finite(s.region.max)) {
+    return Error{ErrorCode::kInvalid, "region", "bounds must be finite numbers"};
+  }
+  if (!(s.region.min.x < s.region.max.x) || !(s.region.min.y < s.region.max.y)) {
+    return Error{ErrorCode::kInvalid, "region", "min must be smaller than max in both axes"};
+  }
+  if (s.lander.empty()) {
+    return Error{ErrorCode::kInvalid, "lander", "needs at least one polygon"};
+  }
+  if (!finite(s.weights) || !(s.weights.x > 0.0) || !(s.weights.y > 0.0)) {
+    return Error{ErrorCode::kInvalid, "weights", "both weights must be finite and > 0"};
+  }
+  if (s.target && !finite(*s.target)) {
+    return Error{ErrorCode::kInvalid, "target", "must be two finite numbers"};
+  }
+  return std::nullopt;
+}
+
+}  // namespace landsite

@@ -1,0 +1,42 @@
+// The independent exact safety check (DESIGN.md "verify"). It places the true, rotated lander
+// pieces and tests them against every hazard with SAT; it deliberately uses no spatial index
+// and no configuration-space obstacle, so that it shares no failure mode with the solvers.
+
+#include "landsite/verify.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace landsite {
+
+VerifyReport verify(const Scenario& scenario, const Pose2& pose, double tol) {
+  if (tol < 0.0) tol = scenario.tolerance();
+  VerifyReport report;
+  report.in_region = scenario.region.contains(pose.t, tol);
+  for (std::size_t h = 0; h < scenario.lander.size(); ++h) {
+    const ConvexPolygon placed = scenario.lander[h].transformed(pose);
+    for (std::size_t k = 0; k < scenario.hazards.size(); ++k) {
+      const ConvexPolygon& hazard = scenario.hazards[k];
+      // A hazard whose box is farther than the clearance so far cannot lower it and cannot
+      // overlap (the box gap is a lower bound on the distance).
+      const Box2& a = placed.bbox();
+      const Box2& b = hazard.bbox();
+      const double gap_x = std::max({0.0, b.min.x - a.max.x, a.min.x - b.max.x});
+      const double gap_y = std::max({0.0, b.min.y - a.max.y, a.min.y - b.max.y});
+      if (std::hypot(gap_x, gap_y) > std::max(report.clearance, 0.0)) continue;
+      const double d = signed_distance(placed, hazard);
+      if (d < -tol) report.overlaps.push_back({h, k, -d});
+      if (d < report.clearance) {
+        report.clearance = d;
+        report.nearest_piece = h;
+        report.nearest_hazard = k;
+      }
+    }
+  }
+  report.safe = report.overlaps.empty();
+  // Touching within the tolerance is contact, not overlap: report it as zero clearance.
+  if (report.safe && report.clearance < 0.0) report.clearance = 0.0;
+  return report;
+}
+
+}  // namespace landsite

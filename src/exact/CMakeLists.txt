@@ -1,0 +1,6 @@
+# The exact solver: configuration-space obstacles and the nearest free point, per heading.
+add_library(landsite_exact STATIC free_point.cpp heading_solver.cpp sweep_solver.cpp)
+target_include_directories(landsite_exact PUBLIC ${PROJECT_SOURCE_DIR}/include
+                                          PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(landsite_exact PUBLIC landsite_core)
+landsite_configure_target(landsite_exact)

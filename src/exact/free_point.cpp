@@ -1,0 +1,115 @@
+#include "exact/free_point.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "landsite/scenario.hpp"
+
+namespace landsite {
+namespace {
+
+constexpr std::uint32_t kRegionEdge = std::numeric_limits<std::uint32_t>::max();
+
+Box2 segment_box(Vec2 a, Vec2 b) {
+  Box2 box;
+  box.expand(a);
+  box.expand(b);
+  return box;
+}
+
+Vec2 clamp_to(const Box2& box, Vec2 p) {
+  return {std::clamp(p.x, box.min.x, box.max.x), std::clamp(p.y, box.min.y, box.max.y)};
+}
+
+// Adds the W-projection of the target onto [a, b] and the vertex a as candidates, and keeps the
+// edge for the crossing step, when any of it lies within the limit.
+void add_edge(const FreePointQuery& q, Vec2 a, Vec2 b, std::uint32_t owner,
+              FreePointWorkspace& ws) {
+  const Box2 box = segment_box(a, b);
+  if (weighted_distance_to_box(q.weights, q.target, box) >= q.limit) return;
+  const Vec2 proj = weighted_projection(q.weights, a, b, q.target);
+  const double d = weighted_offset(q.weights, proj, q.target);
+  if (d >= q.limit) return;
+  ws.candidates.push_back({d, proj});
+  const double da = weighted_offset(q.weights, a, q.target);
+  if (da < q.limit) ws.candidates.push_back({da, a});
+  ws.edges.push_back({a, b, box, owner});
+}
+
+void add_crossings(const FreePointQuery& q, FreePointWorkspace& ws) {
+  const std::size_t n = ws.edges.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto& e = ws.edges[i];
+    for (std::size_t j = i + 1; j < n; ++j) {
+      const auto& f = ws.edges[j];
+      // Edges of one obstacle meet only at its vertices (already candidates); the region's
+      // own edges likewise at its corners.
+      if (e.obstacle == f.obstacle || !e.box.intersects(f.box)) continue;
+      if (const auto x = segment_intersection(e.a, e.b, f.a, f.b)) {
+        const double d = weighted_offset(q.weights, *x, q.target);
+        if (d < q.limit) ws.candidates.push_back({d, *x});
+      }
+    }
+  }
+}
+
+}  // namespace
+
+double weighted_distance_to_box(Vec2 weights, Vec2 target, const Box2& box) noexcept {
+  const double dx = std::max({0.0, box.min.x - target.x, target.x - box.max.x});
+  const double dy = std::max({0.0, box.min.y - target.y, target.y - box.max.y});
+  return std::sqrt(weights.x * dx * dx + weights.y * dy * dy);
+}
+
+Vec2 weighted_projection(Vec2 weights, Vec2 a, Vec2 b, Vec2 target) noexcept {
+  // Minimise (a + t e - L)^T W (a + t e - L) over t in [0, 1]: t = e^T W (L - a) / e^T W e.
+  const Vec2 e = b - a;
+  const Vec2 we{weights.x * e.x, weights.y * e.y};
+  const double len2 = dot(we, e);
+  if (len2 <= 0.0) return a;
+  const double t = std::clamp(dot(we, target - a) / len2, 0.0, 1.0);
+  return a + e * t;
+}
+
+bool is_free(const ObstacleSet& obstacles, const FreePointQuery& q, Vec2 p) noexcept {
+  if (!q.region.contains(p, q.inside_tol)) return false;
+  for (std::size_t i = 0; i < obstacles.size(); ++i) {
+    // Deeper than inside_tol inside the obstacle implies as deep inside its box.
+    if (!obstacles.box(i).inflated(-q.inside_tol).contains(p)) continue;
+    if (max_edge_distance(obstacles.vertices(i), obstacles.normals(i), p) < -q.inside_tol) {
+      return false;
+    }
+  }
+  return true;
+}
+
+std::optional<FreePoint> nearest_free_point(const ObstacleSet& obstacles, const FreePointQuery& q,
+                                            FreePointWorkspace& ws) {
+  if (q.limit > 0.0 && is_free(obstacles, q, q.target)) return FreePoint{q.target, 0.0};
+  ws.candidates.clear();
+  ws.edges.clear();
+  for (std::size_t i = 0; i < obstacles.size(); ++i) {
+    if (weighted_distance_to_box(q.weights, q.target, obstacles.box(i)) >= q.limit) continue;
+    const auto v = obstacles.vertices(i);
+    for (std::size_t j = 0; j < v.size(); ++j) {
+      add_edge(q, v[j], v[(j + 1) % v.size()], static_cast<std::uint32_t>(i), ws);
+    }
+  }
+  const Box2& r = q.region;
+  const Vec2 corners[4] = {r.min, {r.max.x, r.min.y}, r.max, {r.min.x, r.max.y}};
+  for (int j = 0; j < 4; ++j) add_edge(q, corners[j], corners[(j + 1) % 4], kRegionEdge, ws);
+  add_crossings(q, ws);
+
+  std::sort(ws.candidates.begin(), ws.candidates.end(),
+            [](const auto& a, const auto& b) { return a.distance < b.distance; });
+  for (const auto& c : ws.candidates) {
+    if (!is_free(obstacles, q, c.p)) continue;
+    // Clamping moves the point by at most inside_tol (it passed the region test with it).
+    const Vec2 p = clamp_to(q.region, c.p);
+    return FreePoint{p, weighted_offset(q.weights, p, q.target)};
+  }
+  return std::nullopt;
+}
+
+}  // namespace landsite

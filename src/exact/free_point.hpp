@@ -1,0 +1,70 @@
+#pragma once
+// The nearest free point: given convex obstacles (open interiors forbidden) and a box, the point
+// of the box outside every obstacle interior that is closest to a target in the weighted norm
+// |d|_W = sqrt(qx dx^2 + qy dy^2). This is the kernel of the exact solver at one heading
+// (DESIGN.md "Exact solver").
+//
+// Why the candidates suffice: let p* be the answer. If p* = L we test L first. Otherwise p*
+// lies on the boundary of the free set, which is made of pieces of obstacle edges and box
+// edges. On such a piece (a segment) the W-distance to L is convex, so its minimum is either the
+// W-projection of L onto the piece's supporting segment or an end of the piece; an end is an
+// obstacle vertex, a box corner, or a crossing of two edges. We generate all of those within
+// the limit, sort them by distance and return the first that is free: no free point is closer,
+// because the closest one is among the candidates.
+
+#include <optional>
+#include <vector>
+
+#include "exact/obstacle_set.hpp"
+#include "landsite/geometry.hpp"
+
+namespace landsite {
+
+struct FreePointQuery {
+  Vec2 target;             ///< L
+  Vec2 weights{1.0, 1.0};  ///< qx, qy of the W-norm
+  Box2 region;             ///< the point must lie in this box
+  double limit = kInf;     ///< only points with W-distance < limit are of interest
+  /// A point counts as inside an obstacle only when deeper than this (a length): touching is
+  /// free.
+  double inside_tol = 0.0;
+};
+
+struct FreePoint {
+  Vec2 p;
+  double distance = 0.0;  ///< W-distance to the target
+};
+
+/// Reusable buffers for nearest_free_point: sized on first use, then reused (no allocation in
+/// a warm solve of the same size).
+class FreePointWorkspace {
+ public:
+  struct Candidate {
+    double distance;
+    Vec2 p;
+  };
+  struct Edge {
+    Vec2 a, b;
+    Box2 box;
+    std::uint32_t obstacle;
+  };
+  std::vector<Candidate> candidates;
+  std::vector<Edge> edges;
+};
+
+/// W-distance from `target` to a box (0 inside).
+double weighted_distance_to_box(Vec2 weights, Vec2 target, const Box2& box) noexcept;
+
+/// The W-closest point of segment [a, b] to `target`.
+Vec2 weighted_projection(Vec2 weights, Vec2 a, Vec2 b, Vec2 target) noexcept;
+
+/// True when p is in the region (within inside_tol) and no obstacle contains p deeper than
+/// inside_tol.
+bool is_free(const ObstacleSet& obstacles, const FreePointQuery& q, Vec2 p) noexcept;
+
+/// The nearest free point with W-distance < q.limit, or nullopt when there is none. Obstacles
+/// entirely farther than the limit may be present; they cost little.
+std::optional<FreePoint> nearest_free_point(const ObstacleSet& obstacles, const FreePointQuery& q,
+                                            FreePointWorkspace& ws);
+
+}  // namespace landsite

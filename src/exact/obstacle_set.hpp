@@ -1,0 +1,62 @@
+#pragma once
+// Flat storage of convex configuration-space obstacles (no per-obstacle allocation): the
+// vertices and outward normals of obstacle i are the slices [begin[i], begin[i+1]).
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "landsite/geometry.hpp"
+
+namespace landsite {
+
+class ObstacleSet {
+ public:
+  void clear() noexcept {
+    verts_.clear();
+    normals_.clear();
+    begin_.assign(1, 0);
+    boxes_.clear();
+    tags_.clear();
+  }
+  /// Makes room for `count` more vertices and returns where to write them; `commit` then
+  /// closes the obstacle with the number actually written.
+  std::span<Vec2> reserve_vertices(std::size_t count) {
+    const std::size_t start = verts_.size();
+    verts_.resize(start + count);
+    return {verts_.data() + start, count};
+  }
+  /// Closes the obstacle whose `count` CCW vertices were written at reserve_vertices().
+  void commit(std::size_t count, std::uint32_t tag) {
+    const std::size_t start = begin_.back();
+    verts_.resize(start + count);
+    normals_.resize(start + count);
+    const std::span<const Vec2> v{verts_.data() + start, count};
+    edge_normals(v, {normals_.data() + start, count});
+    Box2 box;
+    for (Vec2 p : v) box.expand(p);
+    boxes_.push_back(box);
+    begin_.push_back(static_cast<std::uint32_t>(start + count));
+    tags_.push_back(tag);
+  }
+
+  [[nodiscard]] std::size_t size() const noexcept { return boxes_.size(); }
+  [[nodiscard]] std::span<const Vec2> vertices(std::size_t i) const noexcept {
+    return {verts_.data() + begin_[i], begin_[i + 1] - begin_[i]};
+  }
+  [[nodiscard]] std::span<const Vec2> normals(std::size_t i) const noexcept {
+    return {normals_.data() + begin_[i], begin_[i + 1] - begin_[i]};
+  }
+  [[nodiscard]] const Box2& box(std::size_t i) const noexcept { return boxes_[i]; }
+  /// What the caller stored with the obstacle (piece * hazard_count + hazard, say).
+  [[nodiscard]] std::uint32_t tag(std::size_t i) const noexcept { return tags_[i]; }
+
+ private:
+  std::vector<Vec2> verts_;
+  std::vector<Vec2> normals_;
+  std::vector<std::uint32_t> begin_{0};
+  std::vector<Box2> boxes_;
+  std::vector<std::uint32_t> tags_;
+};
+
+}  // namespace landsite

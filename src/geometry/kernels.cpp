@@ -1,0 +1,176 @@
+// Allocation-free geometry kernels on CCW convex vertex spans: the separating-axis theorem,
+// signed distance, Minkowski sums and segment helpers.
+
+#include <algorithm>
+#include <cmath>
+
+#include "geometry/assert.hpp"
+#include "landsite/geometry.hpp"
+
+namespace landsite {
+
+double support(std::span<const Vec2> verts, Vec2 dir) noexcept {
+  double best = -kInf;
+  for (Vec2 v : verts) best = std::max(best, dot(dir, v));
+  return best;
+}
+
+double signed_area2(std::span<const Vec2> verts) noexcept {
+  double a = 0.0;
+  const std::size_t n = verts.size();
+  for (std::size_t i = 0; i < n; ++i) a += cross(verts[i], verts[(i + 1) % n]);
+  return a;
+}
+
+void edge_normals(std::span<const Vec2> verts, std::span<Vec2> out) noexcept {
+  const std::size_t n = verts.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec2 e = verts[(i + 1) % n] - verts[i];
+    out[i] = Vec2{e.y, -e.x} / norm(e);  // outward for CCW: the edge turned clockwise
+  }
+}
+
+double max_separation_along(std::span<const Vec2> a_verts, std::span<const Vec2> a_normals,
+                            std::span<const Vec2> b_verts) noexcept {
+  // Along a's normal n_i, a's extent ends at its own edge i (convexity), so the gap is
+  // min_b n.b - n.a_i.
+  double best = -kInf;
+  for (std::size_t i = 0; i < a_normals.size(); ++i) {
+    const Vec2 n = a_normals[i];
+    double lo = kInf;
+    for (Vec2 b : b_verts) lo = std::min(lo, dot(n, b));
+    best = std::max(best, lo - dot(n, a_verts[i]));
+  }
+  return best;
+}
+
+namespace {
+double sat_separation(const ConvexPolygon& a, const ConvexPolygon& b) noexcept {
+  return std::max(max_separation_along(a.vertices(), a.normals(), b.vertices()),
+                  max_separation_along(b.vertices(), b.normals(), a.vertices()));
+}
+
+double vertex_edge_distance(std::span<const Vec2> from, std::span<const Vec2> to) noexcept {
+  double best = kInf;
+  const std::size_t n = to.size();
+  for (Vec2 p : from) {
+    for (std::size_t i = 0; i < n; ++i) {
+      best = std::min(best, distance_to_segment(to[i], to[(i + 1) % n], p));
+    }
+  }
+  return best;
+}
+}  // namespace
+
+bool overlaps(const ConvexPolygon& a, const ConvexPolygon& b, double tol) noexcept {
+  // SAT in 2D: convex polygons are disjoint iff one of the two polygons' edge normals separates
+  // them. An overlap shallower than tol along some axis counts as touching.
+  if (!a.bbox().inflated(-tol).intersects(b.bbox())) return false;
+  return sat_separation(a, b) < -tol;
+}
+
+double signed_distance(const ConvexPolygon& a, const ConvexPolygon& b) noexcept {
+  const double sep = sat_separation(a, b);
+  // Overlapping: the minimum translation distance is attained along one of the edge normals
+  // (they are the normals of the Minkowski difference), so -sep is the penetration depth.
+  if (sep <= 0.0) return sep;
+  // Apart: the closest pair of disjoint convex polygons always involves a vertex of one.
+  return std::min(vertex_edge_distance(a.vertices(), b.vertices()),
+                  vertex_edge_distance(b.vertices(), a.vertices()));
+}
+
+std::size_t minkowski_sum(std::span<const Vec2> a, std::span<const Vec2> b,
+                          std::span<Vec2> out) noexcept {
+  LANDSITE_ASSERT(out.size() >= a.size() + b.size());
+  const auto lowest = [](std::span<const Vec2> p) {
+    std::size_t k = 0;
+    for (std::size_t i = 1; i < p.size(); ++i) {
+      if (p[i].y < p[k].y || (p[i].y == p[k].y && p[i].x < p[k].x)) k = i;
+    }
+    return k;
+  };
+  const std::size_t n = a.size();
+  const std::size_t m = b.size();
+  const std::size_t ia0 = lowest(a);
+  const std::size_t ib0 = lowest(b);
+  std::size_t i = 0;
+  std::size_t j = 0;
+  std::size_t count = 0;
+  // Both edge sequences start at the lowest vertex, so their angles increase from 0 to 2 pi:
+  // merging them by angle walks the sum's boundary (de Berg et al., Ch. 13).
+  while (i < n || j < m) {
+    const Vec2 pa = a[(ia0 + i) % n];
+    const Vec2 pb = b[(ib0 + j) % m];
+    out[count++] = pa + pb;
+    const Vec2 ea = a[(ia0 + i + 1) % n] - pa;
+    const Vec2 eb = b[(ib0 + j + 1) % m] - pb;
+    const double c = (i < n && j < m) ? cross(ea, eb) : (i < n ? 1.0 : -1.0);
+    if (c > 0.0) {
+      ++i;
+    } else if (c < 0.0) {
+      ++j;
+    } else {
+      ++i;  // parallel edges merge into one: no collinear vertex in the output
+      ++j;
+    }
+  }
+  return count;
+}
+
+double max_edge_distance(std::span<const Vec2> verts, std::span<const Vec2> normals,
+                         Vec2 p) noexcept {
+  double best = -kInf;
+  for (std::size_t i = 0; i < normals.size(); ++i) {
+    best = std::max(best, dot(normals[i], p - verts[i]));
+  }
+  return best;
+}
+
+bool contains(const ConvexPolygon& poly, Vec2 p, double tol) noexcept {
+  return max_edge_distance(poly.vertices(), poly.normals(), p) <= tol;
+}
+
+Vec2 closest_point_on_segment(Vec2 a, Vec2 b, Vec2 p) noexcept {
+  const Vec2 e = b - a;
+  const double len2 = norm2(e);
+  if (len2 == 0.0) return a;
+  const double t = std::clamp(dot(p - a, e) / len2, 0.0, 1.0);
+  return a + e * t;
+}
+
+double distance_to_segment(Vec2 a, Vec2 b, Vec2 p) noexcept {
+  return norm(p - closest_point_on_segment(a, b, p));
+}
+
+std::optional<Vec2> segment_intersection(Vec2 a, Vec2 b, Vec2 c, Vec2 d) noexcept {
+  const Vec2 r = b - a;
+  const Vec2 s = d - c;
+  const double denom = cross(r, s);
+  if (denom == 0.0) return std::nullopt;
+  const double t = cross(c - a, s) / denom;
+  const double u = cross(c - a, r) / denom;
+  if (t < 0.0 || t > 1.0 || u < 0.0 || u > 1.0) return std::nullopt;
+  return a + r * t;
+}
+
+std::vector<Vec2> convex_hull(std::vector<Vec2> pts) {
+  std::sort(pts.begin(), pts.end(),
+            [](Vec2 p, Vec2 q) { return p.x < q.x || (p.x == q.x && p.y < q.y); });
+  pts.erase(std::unique(pts.begin(), pts.end()), pts.end());
+  if (pts.size() < 3) return pts;
+  std::vector<Vec2> hull(2 * pts.size());
+  std::size_t k = 0;
+  // Andrew's monotone chain; `<= 0` drops collinear points.
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    while (k >= 2 && cross(hull[k - 1] - hull[k - 2], pts[i] - hull[k - 2]) <= 0.0) --k;
+    hull[k++] = pts[i];
+  }
+  for (std::size_t i = pts.size() - 1, lower = k + 1; i-- > 0;) {
+    while (k >= lower && cross(hull[k - 1] - hull[k - 2], pts[i] - hull[k - 2]) <= 0.0) --k;
+    hull[k++] = pts[i];
+  }
+  hull.resize(k - 1);
+  return hull;
+}
+
+}  // namespace landsite

@@ -1,0 +1,172 @@
+// ConvexPolygon: validation and normalisation of user vertex lists, and the derived data
+// (normals, bounding box) that every kernel relies on.
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "geometry/assert.hpp"
+#include "landsite/geometry.hpp"
+
+namespace landsite {
+namespace {
+
+Unexpected invalid(std::string detail) {
+  return make_error(ErrorCode::kInvalid, "", std::move(detail));
+}
+
+// Length scale of a point set: the larger bounding-box side. Comparisons inside from_points are
+// relative to it (1e-12 of the polygon's size is ~10^4 ulps: rounding of the user's decimal
+// coordinates stays below it, a real feature of the polygon does not).
+double scale_of(std::span<const Vec2> pts) {
+  Box2 box;
+  for (Vec2 p : pts) box.expand(p);
+  return std::max(box.max.x - box.min.x, box.max.y - box.min.y);
+}
+
+bool proper_crossing(Vec2 a, Vec2 b, Vec2 c, Vec2 d, double eps_area) {
+  const double d1 = cross(b - a, c - a);
+  const double d2 = cross(b - a, d - a);
+  const double d3 = cross(d - c, a - c);
+  const double d4 = cross(d - c, b - c);
+  const auto opposite = [eps_area](double u, double v) {
+    return (u > eps_area && v < -eps_area) || (u < -eps_area && v > eps_area);
+  };
+  return opposite(d1, d2) && opposite(d3, d4);
+}
+
+}  // namespace
+
+void Box2::expand(Vec2 p) noexcept {
+  min.x = std::min(min.x, p.x);
+  min.y = std::min(min.y, p.y);
+  max.x = std::max(max.x, p.x);
+  max.y = std::max(max.y, p.y);
+}
+
+bool Box2::contains(Vec2 p, double tol) const noexcept {
+  return p.x >= min.x - tol && p.x <= max.x + tol && p.y >= min.y - tol && p.y <= max.y + tol;
+}
+
+bool Box2::intersects(const Box2& o) const noexcept {
+  return min.x <= o.max.x && o.min.x <= max.x && min.y <= o.max.y && o.min.y <= max.y;
+}
+
+Expected<ConvexPolygon> ConvexPolygon::from_points(std::span<const Vec2> pts) {
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    if (!std::isfinite(pts[i].x) || !std::isfinite(pts[i].y)) {
+      return invalid("vertex " + std::to_string(i) + " is not finite");
+    }
+  }
+  if (pts.size() < 3) {
+    return invalid("has " + std::to_string(pts.size()) + " vertices, needs at least 3");
+  }
+  const double scale = scale_of(pts);
+  const double eps_len = 1e-12 * scale;
+  const double eps_area = 1e-12 * scale * scale;
+
+  // Drop consecutive duplicates (and so a repeated closing vertex), keeping input indices for
+  // messages.
+  std::vector<Vec2> v;
+  std::vector<std::size_t> index;
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    if (!v.empty() && norm(pts[i] - v.back()) <= eps_len) continue;
+    v.push_back(pts[i]);
+    index.push_back(i);
+  }
+  while (v.size() > 1 && norm(v.front() - v.back()) <= eps_len) {
+    v.pop_back();
+    index.pop_back();
+  }
+  if (v.size() < 3) {
+    return invalid("has " + std::to_string(v.size()) + " distinct vertices, needs at least 3");
+  }
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    for (std::size_t j = i + 1; j < v.size(); ++j) {
+      if (norm(v[i] - v[j]) <= eps_len) {
+        return invalid("vertices " + std::to_string(index[i]) + " and " + std::to_string(index[j]) +
+                       " are the same point");
+      }
+    }
+  }
+  const std::size_t n = v.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t j = i + 2; j < n; ++j) {
+      if (i == 0 && j == n - 1) continue;  // adjacent through the closing edge
+      if (proper_crossing(v[i], v[(i + 1) % n], v[j], v[(j + 1) % n], eps_area)) {
+        return invalid("is self-intersecting (its edges from vertex " + std::to_string(index[i]) +
+                       " and from vertex " + std::to_string(index[j]) + " cross)");
+      }
+    }
+  }
+  const double area2 = signed_area2(v);
+  if (std::abs(area2) <= eps_area) return invalid("has zero area (its vertices are collinear)");
+  if (area2 < 0.0) {
+    std::reverse(v.begin(), v.end());
+    std::reverse(index.begin(), index.end());
+  }
+  // Drop vertices on the straight line through their neighbours; reject reflex vertices.
+  std::vector<Vec2> kept;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec2 prev = v[(i + n - 1) % n];
+    const Vec2 next = v[(i + 1) % n];
+    const double turn = cross(v[i] - prev, next - v[i]);
+    if (turn < -eps_area || (std::abs(turn) <= eps_area && dot(v[i] - prev, next - v[i]) < 0.0)) {
+      return invalid("is not convex (reflex vertex " + std::to_string(index[i]) + ")");
+    }
+    if (std::abs(turn) > eps_area) kept.push_back(v[i]);
+  }
+  // A simple polygon whose every turn is left is convex unless it winds more than once, which
+  // the crossing test above has already excluded.
+  if (kept.size() < 3) return invalid("has zero area (its vertices are collinear)");
+  ConvexPolygon poly;
+  poly.vertices_ = std::move(kept);
+  poly.finish();
+  return poly;
+}
+
+ConvexPolygon ConvexPolygon::from_ccw_unchecked(std::span<const Vec2> ccw) {
+  LANDSITE_ASSERT(ccw.size() >= 3);
+  LANDSITE_ASSERT(signed_area2(ccw) > 0.0);
+  ConvexPolygon poly;
+  poly.vertices_.assign(ccw.begin(), ccw.end());
+  poly.finish();
+  return poly;
+}
+
+void ConvexPolygon::finish() {
+  normals_.resize(vertices_.size());
+  edge_normals(vertices_, normals_);
+  bbox_ = Box2{};
+  for (Vec2 p : vertices_) bbox_.expand(p);
+}
+
+double ConvexPolygon::area() const noexcept { return 0.5 * signed_area2(vertices_); }
+
+Vec2 ConvexPolygon::vertex_centroid() const noexcept {
+  Vec2 c;
+  for (Vec2 p : vertices_) c += p;
+  return c / static_cast<double>(vertices_.size());
+}
+
+double ConvexPolygon::radius_about(Vec2 center) const noexcept {
+  double r = 0.0;
+  for (Vec2 p : vertices_) r = std::max(r, norm(p - center));
+  return r;
+}
+
+double ConvexPolygon::support(Vec2 dir) const noexcept { return landsite::support(vertices_, dir); }
+
+ConvexPolygon ConvexPolygon::transformed(const Pose2& pose) const {
+  ConvexPolygon out;
+  const double c = std::cos(pose.theta);
+  const double s = std::sin(pose.theta);
+  out.vertices_.reserve(vertices_.size());
+  for (Vec2 p : vertices_) out.vertices_.push_back(rotate(p, c, s) + pose.t);
+  out.normals_.reserve(normals_.size());
+  for (Vec2 nrm : normals_) out.normals_.push_back(rotate(nrm, c, s));
+  for (Vec2 p : out.vertices_) out.bbox_.expand(p);
+  return out;
+}
+
+}  // namespace landsite
