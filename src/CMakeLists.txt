@@ -1,12 +1,8 @@
 # Library layers depend one way: geometry <- core <- solvers <- solve <- io <- apps/bindings.
-# Private headers are included as "layer/file.hpp" from src/.
-add_subdirectory(geometry)
-add_subdirectory(core)
-add_subdirectory(exact)
-foreach(layer miqp circle generate)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt)
-    add_subdirectory(${layer})
-  endif()
+# Each folder is one layer with its own CMakeLists.txt; private headers are included as
+# "layer/file.hpp" from src/.
+file(GLOB layer_lists RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} CONFIGURE_DEPENDS */CMakeLists.txt)
+foreach(list ${layer_lists})
+  get_filename_component(layer ${list} DIRECTORY)
+  add_subdirectory(${layer})
 endforeach()
-add_subdirectory(solve)
-add_subdirectory(io)
