@@ -1,7 +1,20 @@
 # The command line: parse arguments, call the library, print. Each subcommand in its own file.
-add_executable(landsite main.cpp)
+add_executable(landsite
+  main.cpp
+  cli_common.cpp
+  cmd_solve.cpp
+  cmd_verify.cpp
+  cmd_render.cpp
+)
 target_include_directories(landsite PRIVATE ${PROJECT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(landsite PRIVATE landsite_io landsite_render landsite_solve CLI11::CLI11 fmt::fmt)
+target_link_libraries(landsite PRIVATE
+  landsite_io
+  landsite_render
+  landsite_solve
+  CLI11::CLI11
+  fmt::fmt
+  nlohmann_json::nlohmann_json
+)
 target_compile_definitions(landsite PRIVATE
   LANDSITE_DEFAULT_SCENARIO="${PROJECT_SOURCE_DIR}/examples/paper_map.json")
 landsite_configure_target(landsite)

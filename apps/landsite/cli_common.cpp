@@ -1,0 +1,72 @@
+#include "cli_common.hpp"
+
+#include <fmt/core.h>
+
+#include <charconv>
+#include <cmath>
+#include <vector>
+
+namespace landsite::cli {
+namespace {
+
+// Splits on commas and parses each field as a finite double (surrounding spaces allowed).
+std::optional<std::vector<double>> parse_numbers(std::string_view text) {
+  std::vector<double> values;
+  std::size_t start = 0;
+  while (start <= text.size()) {
+    const std::size_t comma = std::min(text.find(',', start), text.size());
+    std::string_view field = text.substr(start, comma - start);
+    while (!field.empty() && field.front() == ' ') field.remove_prefix(1);
+    while (!field.empty() && field.back() == ' ') field.remove_suffix(1);
+    if (!field.empty() && field.front() == '+') field.remove_prefix(1);
+    double v = 0.0;
+    const auto [end, ec] = std::from_chars(field.data(), field.data() + field.size(), v);
+    if (field.empty() || ec != std::errc() || end != field.data() + field.size() ||
+        !std::isfinite(v)) {
+      return std::nullopt;
+    }
+    values.push_back(v);
+    start = comma + 1;
+  }
+  return values;
+}
+
+}  // namespace
+
+void report_error(std::string_view file, const Error& error) {
+  if (file.empty()) {
+    fmt::print(stderr, "landsite: error: {}\n", error.message());
+  } else {
+    fmt::print(stderr, "landsite: error: {}: {}\n", file, error.message());
+  }
+}
+
+void report_usage(std::string_view message) {
+  fmt::print(stderr, "landsite: error: {}\n", message);
+}
+
+std::optional<Scenario> load_scenario_or_report(const std::string& path) {
+  auto loaded = load_scenario(path);
+  if (!loaded) {
+    report_error(path, loaded.error());
+    return std::nullopt;
+  }
+  for (const std::string& w : loaded->warnings) {
+    fmt::print(stderr, "landsite: warning: {}: {}\n", path, w);
+  }
+  return std::move(loaded->scenario);
+}
+
+std::optional<Vec2> parse_point(std::string_view text) {
+  const auto v = parse_numbers(text);
+  if (!v || v->size() != 2) return std::nullopt;
+  return Vec2{(*v)[0], (*v)[1]};
+}
+
+std::optional<Pose2> parse_pose(std::string_view text) {
+  const auto v = parse_numbers(text);
+  if (!v || v->size() != 3) return std::nullopt;
+  return Pose2{{(*v)[0], (*v)[1]}, (*v)[2]};
+}
+
+}  // namespace landsite::cli

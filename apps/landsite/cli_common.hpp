@@ -1,0 +1,33 @@
+#pragma once
+// What every subcommand shares: loading a scenario with a message naming the file, the item and
+// the reason; parsing points and poses; the exit codes of FORMATS.md.
+
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include "landsite/expected.hpp"
+#include "landsite/geometry.hpp"
+#include "landsite/io.hpp"
+
+namespace landsite::cli {
+
+inline constexpr int kExitOk = 0;        ///< every target got a safe pose / the pose is safe
+inline constexpr int kExitNoPose = 1;    ///< some target got none / the pose overlaps
+inline constexpr int kExitBadInput = 2;  ///< bad input or usage
+
+/// "landsite: error: <file>: <item>: <reason>" on stderr.
+void report_error(std::string_view file, const Error& error);
+/// "landsite: error: <message>" on stderr.
+void report_usage(std::string_view message);
+
+/// Loads and validates a scenario, printing its warnings; on failure prints the error and
+/// returns nullopt (the caller exits with kExitBadInput).
+std::optional<Scenario> load_scenario_or_report(const std::string& path);
+
+/// "X,Y" -> point; nullopt unless exactly two finite numbers.
+std::optional<Vec2> parse_point(std::string_view text);
+/// "X,Y,THETA" (theta in radians) -> pose; nullopt unless exactly three finite numbers.
+std::optional<Pose2> parse_pose(std::string_view text);
+
+}  // namespace landsite::cli

@@ -1,0 +1,13 @@
+#pragma once
+// The subcommands of `landsite`. Each registers itself on the root app; its callback does the
+// work and stores the process exit code (FORMATS.md "Exit codes") in `exit_code`.
+
+#include <CLI/CLI.hpp>
+
+namespace landsite::cli {
+
+void register_solve(CLI::App& root, int& exit_code);
+void register_verify(CLI::App& root, int& exit_code);
+void register_render(CLI::App& root, int& exit_code);
+
+}  // namespace landsite::cli
