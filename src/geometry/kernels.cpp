@@ -16,9 +16,15 @@ double support(std::span<const Vec2> verts, Vec2 dir) noexcept {
 }
 
 double signed_area2(std::span<const Vec2> verts) noexcept {
-  double a = 0.0;
+  // A fan from the first vertex: the same sum as the shoelace formula, but the products are of
+  // the polygon's own size instead of its coordinates'. Far from the origin the shoelace terms
+  // are huge (~1e16 for a unit square at 1e8) and their rounding alone exceeds the area, which
+  // flipped the orientation of small polygons given in far-away map coordinates.
   const std::size_t n = verts.size();
-  for (std::size_t i = 0; i < n; ++i) a += cross(verts[i], verts[(i + 1) % n]);
+  if (n < 3) return 0.0;
+  const Vec2 o = verts[0];
+  double a = 0.0;
+  for (std::size_t i = 1; i + 1 < n; ++i) a += cross(verts[i] - o, verts[i + 1] - o);
   return a;
 }
 

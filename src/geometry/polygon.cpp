@@ -24,6 +24,15 @@ double scale_of(std::span<const Vec2> pts) {
   return std::max(box.max.x - box.min.x, box.max.y - box.min.y);
 }
 
+// Largest coordinate magnitude of a point set. A coordinate carries a rounding error relative to
+// its own magnitude (1.1e-16 of it), not to the polygon's size: a small polygon far from the
+// origin has much coarser vertices than the same polygon near it.
+double magnitude_of(std::span<const Vec2> pts) {
+  double m = 0.0;
+  for (Vec2 p : pts) m = std::max({m, std::abs(p.x), std::abs(p.y)});
+  return m;
+}
+
 bool proper_crossing(Vec2 a, Vec2 b, Vec2 c, Vec2 d, double eps_area) {
   const double d1 = cross(b - a, c - a);
   const double d2 = cross(b - a, d - a);
@@ -63,7 +72,11 @@ Expected<ConvexPolygon> ConvexPolygon::from_points(std::span<const Vec2> pts) {
   }
   const double scale = scale_of(pts);
   const double eps_len = 1e-12 * scale;
-  const double eps_area = 1e-12 * scale * scale;
+  // Cross products of two edges (turns, crossings, area) are compared with eps_area. Rounded
+  // inputs move a turn by at most ~4 ulp(magnitude) x scale, so besides the relative term of the
+  // polygon's size a term of 1e-14 magnitude x scale (~100 ulps) is needed far from the origin:
+  // with the size term alone a collinear vertex given at 1e8 + 0.3 came out reflex.
+  const double eps_area = scale * std::max(1e-12 * scale, 1e-14 * magnitude_of(pts));
 
   // Drop consecutive duplicates (and so a repeated closing vertex), keeping input indices for
   // messages.
@@ -107,6 +120,7 @@ Expected<ConvexPolygon> ConvexPolygon::from_points(std::span<const Vec2> pts) {
   }
   // Drop vertices on the straight line through their neighbours; reject reflex vertices.
   std::vector<Vec2> kept;
+  double total_turn = 0.0;  // sum of the exterior angles, radians
   for (std::size_t i = 0; i < n; ++i) {
     const Vec2 prev = v[(i + n - 1) % n];
     const Vec2 next = v[(i + 1) % n];
@@ -114,10 +128,19 @@ Expected<ConvexPolygon> ConvexPolygon::from_points(std::span<const Vec2> pts) {
     if (turn < -eps_area || (std::abs(turn) <= eps_area && dot(v[i] - prev, next - v[i]) < 0.0)) {
       return invalid("is not convex (reflex vertex " + std::to_string(index[i]) + ")");
     }
-    if (std::abs(turn) > eps_area) kept.push_back(v[i]);
+    if (std::abs(turn) > eps_area) {
+      kept.push_back(v[i]);
+      total_turn += std::atan2(turn, dot(v[i] - prev, next - v[i]));
+    }
   }
-  // A simple polygon whose every turn is left is convex unless it winds more than once, which
-  // the crossing test above has already excluded.
+  // With every turn to the left the exterior angles add up to 2 pi k, where k is how many times
+  // the boundary winds around. k > 1 is a self-intersecting polygon whose edges only touch
+  // (every crossing at a vertex, e.g. (0,2) (3,3) (3,0) (1,2) (3,1) (2,1)), which the
+  // proper-crossing test above cannot see. Only k = 1 is convex; 3 pi separates the cases
+  // whatever the rounding of the angles.
+  if (total_turn > 3.0 * kPi) {
+    return invalid("is self-intersecting (its boundary winds around more than once)");
+  }
   if (kept.size() < 3) return invalid("has zero area (its vertices are collinear)");
   ConvexPolygon poly;
   poly.vertices_ = std::move(kept);

@@ -1,0 +1,298 @@
+// ConvexPolygon::from_points on the degenerate inputs of STYLE.md (touching, collinear and
+// duplicate vertices, a repeated closing vertex, clockwise input, zero area, far from the
+// origin, non-convex, self-intersecting), and a fuzz test on a small integer grid (exact
+// arithmetic) against an independent characterisation of "a convex polygon".
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "geometry/brute_force.hpp"
+#include "landsite/geometry.hpp"
+
+namespace landsite {
+namespace {
+
+using testing::Rng;
+using testing::uniform;
+
+Expected<ConvexPolygon> make(std::vector<Vec2> pts) { return ConvexPolygon::from_points(pts); }
+
+// The stored polygon is CCW, strictly convex, with unit outward normals on its edges.
+void expect_invariants(const ConvexPolygon& p) {
+  const auto v = p.vertices();
+  const auto nrm = p.normals();
+  ASSERT_GE(v.size(), 3U);
+  ASSERT_EQ(nrm.size(), v.size());
+  double scale = std::max(p.bbox().size().x, p.bbox().size().y);
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    const Vec2 a = v[i];
+    const Vec2 b = v[(i + 1) % v.size()];
+    const Vec2 c = v[(i + 2) % v.size()];
+    EXPECT_GT(cross(b - a, c - b), 0.0) << "vertex " << i + 1 << " is not a strict left turn";
+    EXPECT_NEAR(norm(nrm[i]), 1.0, 1e-12);
+    EXPECT_NEAR(dot(nrm[i], b - a), 0.0, 1e-12 * scale);
+    EXPECT_LT(cross(b - a, nrm[i]), 0.0) << "normal " << i << " points inward";  // right of edge
+    EXPECT_TRUE(p.bbox().contains(a));
+  }
+  EXPECT_GT(p.area(), 0.0);
+}
+
+// The stored vertices, as a cyclic sequence starting at `first`.
+std::vector<Vec2> from_vertex(const ConvexPolygon& p, Vec2 first) {
+  const auto v = p.vertices();
+  const auto it = std::find(v.begin(), v.end(), first);
+  EXPECT_NE(it, v.end());
+  std::vector<Vec2> out(it, v.end());
+  out.insert(out.end(), v.begin(), it);
+  return out;
+}
+
+void expect_error(const Expected<ConvexPolygon>& p, const std::string& words) {
+  ASSERT_FALSE(p.has_value()) << "accepted, expected: " << words;
+  EXPECT_EQ(p.error().code, ErrorCode::kInvalid);
+  EXPECT_NE(p.error().detail.find(words), std::string::npos) << p.error().detail;
+}
+
+const std::vector<Vec2> kSquare{{0, 0}, {2, 0}, {2, 2}, {0, 2}};
+
+TEST(FromPoints, CcwSquareIsStoredAsGiven) {
+  const auto p = make(kSquare);
+  ASSERT_TRUE(p.has_value());
+  expect_invariants(*p);
+  EXPECT_EQ(testing::to_vector(p->vertices()), kSquare);
+  EXPECT_DOUBLE_EQ(p->area(), 4.0);
+  EXPECT_EQ(p->normals()[0], (Vec2{0, -1}));
+  EXPECT_EQ(p->normals()[1], (Vec2{1, 0}));
+}
+
+TEST(FromPoints, ClockwiseInputIsStoredCounterClockwise) {
+  std::vector<Vec2> cw(kSquare.rbegin(), kSquare.rend());
+  const auto p = make(cw);
+  ASSERT_TRUE(p.has_value());
+  expect_invariants(*p);
+  EXPECT_EQ(from_vertex(*p, {0, 0}), kSquare);
+}
+
+TEST(FromPoints, RepeatedClosingVertexIsDropped) {
+  auto closed = kSquare;
+  closed.push_back(kSquare.front());
+  const auto p = make(closed);
+  ASSERT_TRUE(p.has_value());
+  EXPECT_EQ(testing::to_vector(p->vertices()), kSquare);
+  closed.push_back(kSquare.front());  // twice
+  ASSERT_TRUE(make(closed).has_value());
+  EXPECT_EQ(make(closed)->size(), 4U);
+}
+
+TEST(FromPoints, ConsecutiveDuplicatesAreDropped) {
+  const auto p = make({{0, 0}, {0, 0}, {2, 0}, {2, 0}, {2, 0}, {2, 2}, {0, 2}, {0, 2}});
+  ASSERT_TRUE(p.has_value());
+  EXPECT_EQ(testing::to_vector(p->vertices()), kSquare);
+}
+
+TEST(FromPoints, CollinearVerticesAreDropped) {
+  const auto p = make({{0, 0}, {1, 0}, {2, 0}, {2, 1}, {2, 2}, {1, 2}, {0, 2}, {0, 1}});
+  ASSERT_TRUE(p.has_value());
+  expect_invariants(*p);
+  EXPECT_EQ(from_vertex(*p, {0, 0}), kSquare);
+  // Several in a row, and a collinear vertex at the start of the list.
+  const auto q = make({{1, 0}, {1.5, 0}, {2, 0}, {2, 2}, {0, 2}, {0, 0}, {0.5, 0}});
+  ASSERT_TRUE(q.has_value());
+  EXPECT_EQ(from_vertex(*q, {0, 0}), kSquare);
+}
+
+TEST(FromPoints, TooFewDistinctVertices) {
+  expect_error(make({}), "needs at least 3");
+  expect_error(make({{0, 0}, {1, 0}}), "needs at least 3");
+  expect_error(make({{0, 0}, {1, 0}, {0, 0}}), "distinct vertices");
+  expect_error(make({{1, 1}, {1, 1}, {1, 1}, {1, 1}}), "distinct vertices");
+}
+
+TEST(FromPoints, NonFiniteCoordinates) {
+  expect_error(make({{0, 0}, {kInf, 0}, {0, 1}}), "vertex 1 is not finite");
+  expect_error(make({{0, 0}, {1, 0}, {0, std::nan("")}}), "vertex 2 is not finite");
+}
+
+TEST(FromPoints, ZeroArea) {
+  expect_error(make({{0, 0}, {1, 1}, {2, 2}}), "zero area");
+  expect_error(make({{0, 0}, {1, 1}, {3, 3}, {2, 2}}), "");  // collinear, out of order
+  expect_error(make({{0, 0}, {2, 0}, {1, 0}}), "");          // a spike along a line
+  // Below the relative threshold (1e-12 of the size): a sliver thinner than rounding.
+  expect_error(make({{0, 0}, {1, 1e-14}, {2, 0}}), "zero area");
+  // A thin but real triangle is accepted.
+  ASSERT_TRUE(make({{0, 0}, {2, 0}, {1, 1e-6}}).has_value());
+}
+
+TEST(FromPoints, RepeatedVertexThatIsNotConsecutive) {
+  // A figure that passes through (1, 1) twice.
+  expect_error(make({{0, 0}, {1, 1}, {2, 0}, {2, 2}, {1, 1}, {0, 2}}), "same point");
+}
+
+TEST(FromPoints, NonConvex) {
+  expect_error(make({{0, 0}, {2, 0}, {1, 0.5}, {2, 2}, {0, 2}}), "not convex");
+  // An arrow with a reflex vertex given clockwise.
+  expect_error(make({{0, 0}, {0, 2}, {2, 2}, {1, 1.2}, {2, 0}}), "not convex");
+  // A vertex that touches another edge (a polygon touching itself).
+  expect_error(make({{0, 0}, {2, 0}, {2, 2}, {1, 0}}), "");
+  // Backtracking along an edge (a collinear spike).
+  expect_error(make({{0, 0}, {2, 0}, {3, 0}, {2.5, 0}, {2, 2}}), "not convex");
+}
+
+TEST(FromPoints, SelfIntersectingBowTie) {
+  expect_error(make({{0, 0}, {2, 2}, {2, 0}, {0, 2}}), "self-intersecting");
+  // A pentagram: every turn has the same sign, but the edges cross.
+  std::vector<Vec2> star;
+  for (int k = 0; k < 5; ++k) {
+    const double a = 2.0 * kPi * (2 * k % 5) / 5.0;
+    star.push_back({std::cos(a), std::sin(a)});
+  }
+  expect_error(make(star), "self-intersecting");
+  // Winding twice with every turn to the left and every self-contact at a vertex lying on
+  // another edge (no proper crossing at all); found by the fuzz test below.
+  expect_error(make({{0, 2}, {3, 3}, {3, 0}, {1, 2}, {3, 1}, {2, 1}}), "winds around");
+}
+
+TEST(FromPoints, TouchingPolygonsAreEachValid) {
+  // Two squares sharing an edge and one sharing only a corner: each polygon is valid on its own.
+  ASSERT_TRUE(make({{2, 0}, {4, 0}, {4, 2}, {2, 2}}).has_value());
+  ASSERT_TRUE(make({{2, 2}, {4, 2}, {4, 4}, {2, 4}}).has_value());
+}
+
+TEST(FromPoints, FarFromOrigin) {
+  // 1e7 offsets with coordinates that are not representable exactly: orientation, area,
+  // collinear vertices and repeated closing vertex must all survive the rounding.
+  for (double off : {1e7, -3e7, 1e8}) {
+    std::vector<Vec2> pts;
+    for (Vec2 p : std::vector<Vec2>{{0.1, 0.1}, {0.3, 0.1}, {0.5, 0.1}, {0.5, 0.7}, {0.1, 0.7}}) {
+      pts.push_back({off + p.x, off + p.y});
+    }
+    const auto p = make(pts);
+    ASSERT_TRUE(p.has_value()) << off << ": " << p.error().detail;
+    expect_invariants(*p);
+    EXPECT_EQ(p->size(), 4U) << off;  // (0.3, 0.1) is collinear
+    EXPECT_NEAR(p->area(), 0.24, 1e-6) << off;
+    std::vector<Vec2> cw(pts.rbegin(), pts.rend());
+    cw.push_back(cw.front());
+    const auto q = make(cw);
+    ASSERT_TRUE(q.has_value()) << off << ": " << q.error().detail;
+    EXPECT_EQ(q->size(), 4U);
+    EXPECT_NEAR(q->area(), 0.24, 1e-6);
+    // A bow-tie far away is still rejected.
+    expect_error(make({{off, off}, {off + 1, off + 1}, {off + 1, off}, {off, off + 1}}),
+                 "self-intersecting");
+  }
+}
+
+TEST(FromPoints, SmallPolygonsFarFromOrigin) {
+  // Random small convex polygons (size down to 1e-3) at offsets up to 1e8: the orientation is
+  // decided by the polygon's own shape, not by the rounding of its absolute coordinates.
+  Rng rng(20240611);
+  for (double off : {1e6, 1e7, 1e8}) {
+    for (double size : {1.0, 1e-2, 1e-3}) {
+      for (int t = 0; t < 200; ++t) {
+        const auto local = testing::random_convex_points(rng, {0.3, 0.7}, size, 5);
+        std::vector<Vec2> pts;
+        for (Vec2 p : local) pts.push_back({off + p.x, -off + p.y});
+        if (t % 2 == 1) std::reverse(pts.begin(), pts.end());
+        const auto p = make(pts);
+        ASSERT_TRUE(p.has_value()) << off << " " << size << ": " << p.error().detail;
+        const double expected = std::abs(0.5 * signed_area2(local));
+        EXPECT_NEAR(p->area(), expected, 1e-3 * expected) << off << " " << size;
+      }
+    }
+  }
+}
+
+// ---- fuzz on a 4 x 4 integer grid --------------------------------------------------------
+
+// Independent characterisation: after dropping consecutive duplicates (and so a repeated closing
+// vertex), the list is a convex polygon exactly when no point repeats, the convex hull of the
+// points has positive area, every point lies on the hull's boundary, and walking the list moves
+// monotonically once around that boundary.
+bool is_convex_polygon_reference(std::vector<Vec2> pts) {
+  std::vector<Vec2> v;
+  for (Vec2 p : pts) {
+    if (v.empty() || !(p == v.back())) v.push_back(p);
+  }
+  while (v.size() > 1 && v.front() == v.back()) v.pop_back();
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    for (std::size_t j = i + 1; j < v.size(); ++j) {
+      if (v[i] == v[j]) return false;
+    }
+  }
+  if (v.size() < 3) return false;
+  const std::vector<Vec2> hull = convex_hull(v);  // CCW, collinear points dropped
+  if (hull.size() < 3) return false;
+  // Position of each point along the hull boundary: edge index + fraction.
+  std::vector<double> pos;
+  for (Vec2 p : v) {
+    double where = -1.0;
+    for (std::size_t e = 0; e < hull.size() && where < 0.0; ++e) {
+      const Vec2 a = hull[e];
+      const Vec2 b = hull[(e + 1) % hull.size()];
+      if (testing::orient(a, b, p) != 0.0) continue;  // exact: small integers
+      const double t = dot(p - a, b - a) / norm2(b - a);
+      if (t >= 0.0 && t < 1.0) where = static_cast<double>(e) + t;
+    }
+    if (where < 0.0) return false;  // strictly inside the hull: a reflex vertex
+    pos.push_back(where);
+  }
+  // Monotone once around in either direction: exactly one descent going forwards (CCW input)
+  // or exactly one ascent (CW input).
+  int up = 0;
+  int down = 0;
+  for (std::size_t i = 0; i < pos.size(); ++i) {
+    (pos[(i + 1) % pos.size()] > pos[i] ? up : down) += 1;
+  }
+  return down == 1 || up == 1;
+}
+
+TEST(FromPoints, FuzzOnIntegerGridAgreesWithReference) {
+  Rng rng(7);
+  std::uniform_int_distribution<int> coord(0, 3);
+  std::uniform_int_distribution<int> count(3, 7);
+  int accepted = 0;
+  for (int t = 0; t < 30000; ++t) {
+    std::vector<Vec2> pts(static_cast<std::size_t>(count(rng)));
+    for (Vec2& p : pts) p = {static_cast<double>(coord(rng)), static_cast<double>(coord(rng))};
+    const bool expect = is_convex_polygon_reference(pts);
+    const auto p = ConvexPolygon::from_points(pts);
+    ASSERT_EQ(p.has_value(), expect) << "case " << t << " " << ::testing::PrintToString(pts) << ": "
+                                     << (p.has_value() ? "accepted" : p.error().detail);
+    if (!p) continue;
+    ++accepted;
+    expect_invariants(*p);
+    // Same figure: the stored vertices are the hull of the input.
+    EXPECT_EQ(from_vertex(*p, convex_hull(pts).front()), convex_hull(pts));
+  }
+  EXPECT_GT(accepted, 1000);  // the fuzz exercises both answers
+}
+
+TEST(ConvexPolygonAccessors, SupportCentroidRadiusTransformed) {
+  const auto p = make({{0, 0}, {4, 0}, {4, 2}, {0, 2}});
+  ASSERT_TRUE(p.has_value());
+  EXPECT_DOUBLE_EQ(p->support({1, 0}), 4.0);
+  EXPECT_DOUBLE_EQ(p->support({-1, 0}), 0.0);
+  EXPECT_DOUBLE_EQ(p->support({1, 1}), 6.0);
+  EXPECT_EQ(p->vertex_centroid(), (Vec2{2, 1}));
+  EXPECT_DOUBLE_EQ(p->radius_about({2, 1}), std::sqrt(5.0));
+  const Pose2 pose{{10, -5}, kPi / 2};
+  const ConvexPolygon q = p->transformed(pose);
+  expect_invariants(q);
+  for (std::size_t i = 0; i < p->size(); ++i) {
+    const Vec2 expect = pose.apply(p->vertices()[i]);
+    EXPECT_NEAR(q.vertices()[i].x, expect.x, 1e-12);
+    EXPECT_NEAR(q.vertices()[i].y, expect.y, 1e-12);
+  }
+  EXPECT_NEAR(q.area(), 8.0, 1e-12);
+  EXPECT_NEAR(q.bbox().min.x, 8.0, 1e-12);
+  EXPECT_NEAR(q.bbox().max.y, -1.0, 1e-12);
+}
+
+}  // namespace
+}  // namespace landsite
