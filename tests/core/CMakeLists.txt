@@ -1,0 +1,3 @@
+# The independent safety check (verify) against hand-made contacts and brute force.
+landsite_add_test(core_test verify_test.cpp)
+target_link_libraries(core_test PRIVATE landsite_core)
