@@ -3,6 +3,7 @@
 
 #include <chrono>
 
+#include "circle/circle_solver.hpp"
 #include "core/hazard_index.hpp"
 #include "exact/sweep_solver.hpp"
 #include "landsite/solve.hpp"
@@ -11,11 +12,15 @@ namespace landsite {
 
 struct Planner::Impl {
   explicit Impl(Scenario s)
-      : scenario(std::move(s)), index(scenario.hazards), sweep(scenario, index) {}
+      : scenario(std::move(s)),
+        index(scenario.hazards),
+        sweep(scenario, index),
+        circle(scenario, index) {}
 
   Scenario scenario;
   HazardIndex index;
   SweepSolver sweep;
+  CircleSolver circle;
 };
 
 Planner::Planner(Scenario scenario) : impl_(std::make_unique<Impl>(std::move(scenario))) {}
@@ -29,6 +34,8 @@ SolveResult Planner::solve(Vec2 target, const SolveSettings& settings) {
   switch (settings.method) {
     case Method::kSweep:
       return impl_->sweep.solve(target, settings);
+    case Method::kCircle:
+      return impl_->circle.solve(target, settings);
     default:
       break;
   }

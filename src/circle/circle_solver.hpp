@@ -1,0 +1,68 @@
+#pragma once
+// Method "circle": the non-conforming baseline of the paper (Sec. IV-A, Figs. 7 and 8). The
+// lander is replaced by its enclosing circle about F, radius r = the largest distance from F
+// to a lander vertex (Scenario::lander_radius), or SolveSettings::footprint_radius when > 0:
+//
+//   minimise |F - L|_W  over F in the region,  subject to  dist(F, H_k) >= r  for every hazard k.
+//
+// The answer is exact (free_centre.hpp: offset segments and arcs handled exactly, the arc
+// minimisation bounded in rounded_geometry.hpp), so a found centre is `optimal` for the circle
+// problem; having no heading, the pose is (F, theta = 0). With the enclosing radius every lander
+// point lies inside the circle, so a circle-safe centre is safe for the real footprint at any
+// heading; the pose still goes through verify like every other. `infeasible` means that no
+// centre in the region is free for the circle (the conforming footprint may still land). The
+// record adds `footprint_radius` (r) and `circle_clearance` (distance from F to the nearest
+// hazard minus r, >= 0 up to the tolerance). No `bound` is reported: the circle's optimum is
+// not a lower bound on the conforming footprint's.
+
+#include <chrono>
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include "circle/free_centre.hpp"
+#include "core/hazard_index.hpp"
+#include "landsite/scenario.hpp"
+#include "landsite/solve.hpp"
+
+namespace landsite {
+
+class CircleSolver {
+ public:
+  /// Both must outlive the solver.
+  CircleSolver(const Scenario& scenario, const HazardIndex& index);
+
+  /// The circle method's result for `target` (see the file comment).
+  SolveResult solve(Vec2 target, const SolveSettings& settings);
+
+  /// The W-nearest free centre for a circle of radius r > 0, searching outward in doubling radii
+  /// until one is found or the whole region is covered (then nullopt proves that no centre in
+  /// the region is free). Stops early, with nullopt and timed_out set, once `deadline` passes
+  /// between two rounds.
+  std::optional<circle::FreeCentre> nearest_centre(
+      Vec2 target, double r, bool use_index,
+      std::chrono::steady_clock::time_point deadline =
+          std::chrono::steady_clock::time_point::max());
+
+  /// Euclidean distance from p to the nearest hazard (signed: negative inside one; +inf without
+  /// hazards), through the spatial index.
+  double hazard_distance(Vec2 p, bool use_index);
+
+  /// Statistics of the last nearest_centre call.
+  struct Stats {
+    int rounds = 0;              ///< local solves (search radii tried)
+    std::size_t hazards = 0;     ///< hazards within reach in the last round
+    std::size_t candidates = 0;  ///< candidate centres generated in the last round
+    bool timed_out = false;
+  };
+  [[nodiscard]] const Stats& stats() const noexcept { return stats_; }
+
+ private:
+  const Scenario& scenario_;
+  const HazardIndex& index_;
+  std::vector<std::uint32_t> near_;
+  circle::CentreWorkspace ws_;
+  Stats stats_;
+};
+
+}  // namespace landsite
