@@ -37,3 +37,7 @@ if(LANDSITE_BUILD_BENCH)
   find_package(benchmark REQUIRED)
   add_subdirectory(bench)
 endif()
+# The Python module (pybind11); after enable_testing() so that its test is registered.
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/python/CMakeLists.txt)
+  add_subdirectory(python)
+endif()
