@@ -58,9 +58,21 @@ struct Box2 {
   Vec2 min{kInf, kInf};
   Vec2 max{-kInf, -kInf};
 
-  void expand(Vec2 p) noexcept;
-  [[nodiscard]] bool contains(Vec2 p, double tol = 0.0) const noexcept;
-  [[nodiscard]] bool intersects(const Box2& o) const noexcept;
+  // Defined here, not out of line: the solvers call these per vertex and per obstacle in their
+  // hot loops, where a call costs more than the comparison.
+  /// Grows the box to hold p.
+  void expand(Vec2 p) noexcept {
+    min = {p.x < min.x ? p.x : min.x, p.y < min.y ? p.y : min.y};
+    max = {p.x > max.x ? p.x : max.x, p.y > max.y ? p.y : max.y};
+  }
+  /// p within tol of the box (closed).
+  [[nodiscard]] bool contains(Vec2 p, double tol = 0.0) const noexcept {
+    return p.x >= min.x - tol && p.x <= max.x + tol && p.y >= min.y - tol && p.y <= max.y + tol;
+  }
+  /// The closed boxes share a point.
+  [[nodiscard]] bool intersects(const Box2& o) const noexcept {
+    return min.x <= o.max.x && o.min.x <= max.x && min.y <= o.max.y && o.min.y <= max.y;
+  }
   [[nodiscard]] Vec2 size() const noexcept { return max - min; }
   [[nodiscard]] Box2 inflated(double r) const noexcept {
     return {{min.x - r, min.y - r}, {max.x + r, max.y + r}};

@@ -56,12 +56,14 @@ double sat_separation(const ConvexPolygon& a, const ConvexPolygon& b) noexcept {
                   max_separation_along(b.vertices(), b.normals(), a.vertices()));
 }
 
-double vertex_edge_distance(std::span<const Vec2> from, std::span<const Vec2> to) noexcept {
+// Smallest squared distance from a vertex of `from` to an edge of `to`; squared so that the
+// square root is taken once per pair of polygons, not once per vertex and edge.
+double vertex_edge_distance2(std::span<const Vec2> from, std::span<const Vec2> to) noexcept {
   double best = kInf;
   const std::size_t n = to.size();
   for (Vec2 p : from) {
     for (std::size_t i = 0; i < n; ++i) {
-      best = std::min(best, distance_to_segment(to[i], to[(i + 1) % n], p));
+      best = std::min(best, norm2(p - closest_point_on_segment(to[i], to[(i + 1) % n], p)));
     }
   }
   return best;
@@ -81,8 +83,8 @@ double signed_distance(const ConvexPolygon& a, const ConvexPolygon& b) noexcept 
   // (they are the normals of the Minkowski difference), so -sep is the penetration depth.
   if (sep <= 0.0) return sep;
   // Apart: the closest pair of disjoint convex polygons always involves a vertex of one.
-  return std::min(vertex_edge_distance(a.vertices(), b.vertices()),
-                  vertex_edge_distance(b.vertices(), a.vertices()));
+  return std::sqrt(std::min(vertex_edge_distance2(a.vertices(), b.vertices()),
+                            vertex_edge_distance2(b.vertices(), a.vertices())));
 }
 
 std::size_t minkowski_sum(std::span<const Vec2> a, std::span<const Vec2> b,

@@ -46,21 +46,6 @@ bool proper_crossing(Vec2 a, Vec2 b, Vec2 c, Vec2 d, double eps_area) {
 
 }  // namespace
 
-void Box2::expand(Vec2 p) noexcept {
-  min.x = std::min(min.x, p.x);
-  min.y = std::min(min.y, p.y);
-  max.x = std::max(max.x, p.x);
-  max.y = std::max(max.y, p.y);
-}
-
-bool Box2::contains(Vec2 p, double tol) const noexcept {
-  return p.x >= min.x - tol && p.x <= max.x + tol && p.y >= min.y - tol && p.y <= max.y + tol;
-}
-
-bool Box2::intersects(const Box2& o) const noexcept {
-  return min.x <= o.max.x && o.min.x <= max.x && min.y <= o.max.y && o.min.y <= max.y;
-}
-
 Expected<ConvexPolygon> ConvexPolygon::from_points(std::span<const Vec2> pts) {
   for (std::size_t i = 0; i < pts.size(); ++i) {
     if (!std::isfinite(pts[i].x) || !std::isfinite(pts[i].y)) {
