@@ -43,8 +43,8 @@ Expected<Format> format_of(const std::filesystem::path& path) {
   if (ext == ".pdf") return Format::kPdf;
   const std::string what =
       ext.empty() ? std::string("has no extension") : "has the unsupported extension '" + ext + "'";
-  return make_error(ErrorCode::kUsage, path.string(),
-                    "picture file " + what + " (use .svg, .png or .pdf)");
+  return make_error(ErrorCode::kUsage, "",
+                    "the picture file " + what + " (use .svg, .png or .pdf)");
 }
 
 bool finite(Vec2 v) { return std::isfinite(v.x) && std::isfinite(v.y); }
@@ -212,8 +212,9 @@ void draw(cairo_t* cr, const Scenario& scenario, const RenderOptions& options,
 
 // ---- atomic output -------------------------------------------------------------------------
 
-Unexpected io_error(const std::filesystem::path& path, const std::string& what, int err) {
-  return make_error(ErrorCode::kIo, path.string(), what + ": " + std::strerror(err));
+// File errors carry no item: the caller names the file (io.hpp convention).
+Unexpected io_error(const std::string& what, int err) {
+  return make_error(ErrorCode::kIo, "", what + ": " + std::strerror(err));
 }
 
 // A new file beside `path`, open for writing; removed by the destructor unless released.
@@ -234,7 +235,7 @@ class TempFile {
       err = errno;
       if (err != EEXIST) break;
     }
-    return io_error(path, "cannot create a file in folder '" + dir.string() + "'", err);
+    return io_error("cannot create a file in folder '" + dir.string() + "'", err);
   }
 
   TempFile(const TempFile&) = delete;
@@ -262,18 +263,18 @@ class TempFile {
 
   // Flushes and closes the file, then renames it over `dest`.
   std::optional<Error> commit(const std::filesystem::path& dest) {
-    if (write_errno_ != 0) return io_error(dest, "cannot write", write_errno_).error;
+    if (write_errno_ != 0) return io_error("cannot write", write_errno_).error;
     const int fd = fd_;
     fd_ = -1;
     const int sync_errno = ::fsync(fd) == 0 ? 0 : errno;
     const int close_errno = ::close(fd) == 0 ? 0 : errno;
     if (sync_errno != 0 || close_errno != 0) {
-      return io_error(dest, "cannot write", sync_errno != 0 ? sync_errno : close_errno).error;
+      return io_error("cannot write", sync_errno != 0 ? sync_errno : close_errno).error;
     }
     std::error_code ec;
     std::filesystem::rename(path_, dest, ec);
     if (ec) {
-      return Error{ErrorCode::kIo, dest.string(), "cannot write the picture: " + ec.message()};
+      return Error{ErrorCode::kIo, "", "cannot replace it with the picture: " + ec.message()};
     }
     released_ = true;
     return std::nullopt;
@@ -375,8 +376,8 @@ std::optional<Error> render_to_file(const Scenario& scenario, const RenderOption
       break;
   }
   const auto cairo_failure = [&](cairo_status_t status) {
-    if (file.write_errno() != 0) return io_error(path, "cannot write", file.write_errno()).error;
-    return Error{ErrorCode::kIo, path.string(),
+    if (file.write_errno() != 0) return io_error("cannot write", file.write_errno()).error;
+    return Error{ErrorCode::kIo, "",
                  std::string("cannot draw the picture: ") + cairo_status_to_string(status)};
   };
   if (cairo_surface_status(surface.get()) != CAIRO_STATUS_SUCCESS) {

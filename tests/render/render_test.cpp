@@ -240,15 +240,16 @@ TEST_F(RenderTest, OverwritesAnExistingFileWhole) {
 
 TEST_F(RenderTest, BadExtensionIsAUsageErrorAndWritesNothing) {
   const Scenario s = make_scenario();
-  for (const char* name : {"landing.bmp", "landing", "landing.svg.txt"}) {
+  const std::pair<const char*, const char*> cases[] = {
+      {"landing.bmp", "'.bmp'"}, {"landing", "no extension"}, {"landing.svg.txt", "'.txt'"}};
+  for (const auto& [name, words] : cases) {
     const auto err = render_to_file(s, options_with_pose(s), dir_ / name);
     ASSERT_TRUE(err.has_value()) << name;
     EXPECT_EQ(err->code, ErrorCode::kUsage);
-    EXPECT_NE(err->message().find(name), std::string::npos) << err->message();
+    // The caller names the file; the error says what is wrong with it.
+    EXPECT_TRUE(err->item.empty()) << err->item;
+    EXPECT_NE(err->detail.find(words), std::string::npos) << err->detail;
   }
-  const auto err = render_to_file(s, {}, dir_ / "landing.bmp");
-  ASSERT_TRUE(err.has_value());
-  EXPECT_NE(err->detail.find("'.bmp'"), std::string::npos) << err->detail;
   EXPECT_TRUE(entries().empty());
 }
 
@@ -277,7 +278,7 @@ TEST_F(RenderTest, UnwritableFolderIsAnIoError) {
   const auto missing = render_to_file(s, o, dir_ / "no" / "such" / "landing.png");
   ASSERT_TRUE(missing.has_value());
   EXPECT_EQ(missing->code, ErrorCode::kIo);
-  EXPECT_NE(missing->message().find("landing.png"), std::string::npos) << missing->message();
+  EXPECT_NE(missing->detail.find("such"), std::string::npos) << missing->detail;
   { std::ofstream(dir_ / "plain") << "x"; }
   const auto not_dir = render_to_file(s, o, dir_ / "plain" / "landing.svg");
   ASSERT_TRUE(not_dir.has_value());
