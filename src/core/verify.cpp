@@ -23,7 +23,8 @@ VerifyReport verify(const Scenario& scenario, const Pose2& pose, double tol) {
       const Box2& b = hazard.bbox();
       const double gap_x = std::max({0.0, b.min.x - a.max.x, a.min.x - b.max.x});
       const double gap_y = std::max({0.0, b.min.y - a.max.y, a.min.y - b.max.y});
-      if (std::hypot(gap_x, gap_y) > std::max(report.clearance, 0.0)) continue;
+      const double reach = std::max(report.clearance, 0.0);
+      if (gap_x > reach || gap_y > reach || std::hypot(gap_x, gap_y) > reach) continue;
       const double d = signed_distance(placed, hazard);
       if (d < -tol) report.overlaps.push_back({h, k, -d});
       if (d < report.clearance) {

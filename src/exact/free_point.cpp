@@ -37,18 +37,47 @@ void add_edge(const FreePointQuery& q, Vec2 a, Vec2 b, std::uint32_t owner,
   ws.edges.push_back({a, b, box, owner});
 }
 
+// Edges of one obstacle meet only at its vertices (already candidates), the region's own edges
+// likewise at its corners: crossings come from pairs of groups. Only groups whose boxes meet can
+// cross, and of those only the edges that meet the other group's box, which keeps the work near
+// linear in the number of edges for the scattered obstacles of a map.
 void add_crossings(const FreePointQuery& q, FreePointWorkspace& ws) {
-  const std::size_t n = ws.edges.size();
-  for (std::size_t i = 0; i < n; ++i) {
-    const auto& e = ws.edges[i];
-    for (std::size_t j = i + 1; j < n; ++j) {
-      const auto& f = ws.edges[j];
-      // Edges of one obstacle meet only at its vertices (already candidates); the region's
-      // own edges likewise at its corners.
-      if (e.obstacle == f.obstacle || !e.box.intersects(f.box)) continue;
-      if (const auto x = segment_intersection(e.a, e.b, f.a, f.b)) {
-        const double d = weighted_offset(q.weights, *x, q.target);
-        if (d < q.limit) ws.candidates.push_back({d, *x});
+  ws.groups.clear();
+  const std::uint32_t n = static_cast<std::uint32_t>(ws.edges.size());
+  for (std::uint32_t i = 0; i < n; ++i) {
+    if (i == 0 || ws.edges[i].obstacle != ws.edges[i - 1].obstacle) {
+      ws.groups.push_back({i, i, Box2{}});
+    }
+    auto& g = ws.groups.back();
+    g.end = i + 1;
+    g.box.expand(ws.edges[i].box.min);
+    g.box.expand(ws.edges[i].box.max);
+  }
+  const std::size_t groups = ws.groups.size();
+  for (std::size_t gi = 0; gi < groups; ++gi) {
+    const auto& g = ws.groups[gi];
+    for (std::size_t hi = gi + 1; hi < groups; ++hi) {
+      const auto& h = ws.groups[hi];
+      if (!g.box.intersects(h.box)) continue;
+      ws.near_a.clear();
+      ws.near_b.clear();
+      for (std::uint32_t i = g.begin; i < g.end; ++i) {
+        if (ws.edges[i].box.intersects(h.box)) ws.near_a.push_back(i);
+      }
+      if (ws.near_a.empty()) continue;
+      for (std::uint32_t j = h.begin; j < h.end; ++j) {
+        if (ws.edges[j].box.intersects(g.box)) ws.near_b.push_back(j);
+      }
+      for (std::uint32_t i : ws.near_a) {
+        const auto& e = ws.edges[i];
+        for (std::uint32_t j : ws.near_b) {
+          const auto& f = ws.edges[j];
+          if (!e.box.intersects(f.box)) continue;
+          if (const auto x = segment_intersection(e.a, e.b, f.a, f.b)) {
+            const double d = weighted_offset(q.weights, *x, q.target);
+            if (d < q.limit) ws.candidates.push_back({d, *x});
+          }
+        }
       }
     }
   }
@@ -72,16 +101,35 @@ Vec2 weighted_projection(Vec2 weights, Vec2 a, Vec2 b, Vec2 target) noexcept {
   return a + e * t;
 }
 
-bool is_free(const ObstacleSet& obstacles, const FreePointQuery& q, Vec2 p) noexcept {
+namespace {
+
+bool inside(const ObstacleSet& obstacles, std::size_t i, const FreePointQuery& q, Vec2 p) noexcept {
+  // Deeper than inside_tol inside the obstacle implies as deep inside its box.
+  if (!obstacles.box(i).inflated(-q.inside_tol).contains(p)) return false;
+  return max_edge_distance(obstacles.vertices(i), obstacles.normals(i), p) < -q.inside_tol;
+}
+
+// is_free, testing first the obstacle that blocked the previous candidate: candidates come in
+// order of distance and the nearest ones mostly lie inside the same few obstacles around the
+// target, so a blocked candidate usually costs one test instead of one per obstacle.
+bool is_free_hinted(const ObstacleSet& obstacles, const FreePointQuery& q, Vec2 p,
+                    std::size_t& hint) noexcept {
   if (!q.region.contains(p, q.inside_tol)) return false;
+  if (hint < obstacles.size() && inside(obstacles, hint, q, p)) return false;
   for (std::size_t i = 0; i < obstacles.size(); ++i) {
-    // Deeper than inside_tol inside the obstacle implies as deep inside its box.
-    if (!obstacles.box(i).inflated(-q.inside_tol).contains(p)) continue;
-    if (max_edge_distance(obstacles.vertices(i), obstacles.normals(i), p) < -q.inside_tol) {
+    if (i != hint && inside(obstacles, i, q, p)) {
+      hint = i;
       return false;
     }
   }
   return true;
+}
+
+}  // namespace
+
+bool is_free(const ObstacleSet& obstacles, const FreePointQuery& q, Vec2 p) noexcept {
+  std::size_t hint = obstacles.size();
+  return is_free_hinted(obstacles, q, p, hint);
 }
 
 std::optional<FreePoint> nearest_free_point(const ObstacleSet& obstacles, const FreePointQuery& q,
@@ -101,12 +149,19 @@ std::optional<FreePoint> nearest_free_point(const ObstacleSet& obstacles, const 
   for (int j = 0; j < 4; ++j) add_edge(q, corners[j], corners[(j + 1) % 4], kRegionEdge, ws);
   add_crossings(q, ws);
 
-  std::sort(ws.candidates.begin(), ws.candidates.end(),
-            [](const auto& a, const auto& b) { return a.distance < b.distance; });
-  for (const auto& c : ws.candidates) {
-    if (!is_free(obstacles, q, c.p)) continue;
+  // Nearest first; a heap orders only the candidates actually tested (the first free one is
+  // usually among the nearest few), where a full sort would order them all.
+  const auto farther = [](const auto& a, const auto& b) { return a.distance > b.distance; };
+  auto begin = ws.candidates.begin();
+  auto end = ws.candidates.end();
+  std::make_heap(begin, end, farther);
+  std::size_t hint = obstacles.size();
+  while (begin != end) {
+    std::pop_heap(begin, end, farther);
+    --end;
+    if (!is_free_hinted(obstacles, q, end->p, hint)) continue;
     // Clamping moves the point by at most inside_tol (it passed the region test with it).
-    const Vec2 p = clamp_to(q.region, c.p);
+    const Vec2 p = clamp_to(q.region, end->p);
     return FreePoint{p, weighted_offset(q.weights, p, q.target)};
   }
   return std::nullopt;

@@ -48,8 +48,15 @@ class FreePointWorkspace {
     Box2 box;
     std::uint32_t obstacle;
   };
+  /// The edges of one obstacle (or of the region), contiguous in `edges`, and their box.
+  struct Group {
+    std::uint32_t begin, end;
+    Box2 box;
+  };
   std::vector<Candidate> candidates;
   std::vector<Edge> edges;
+  std::vector<Group> groups;
+  std::vector<std::uint32_t> near_a, near_b;  // edges of two groups that meet the other's box
 };
 
 /// W-distance from `target` to a box (0 inside).

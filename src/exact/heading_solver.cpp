@@ -3,16 +3,25 @@
 #include <algorithm>
 #include <cmath>
 
+#include "exact/polygon_offset.hpp"
+
 namespace landsite {
 
 HeadingSolver::HeadingSolver(const Scenario& scenario, const HazardIndex& index)
     : scenario_(scenario), index_(index), lander_radius_(scenario.lander_radius()) {
   rotated_.resize(scenario.lander.size());
+  piece_radius_.resize(scenario.lander.size());
+  std::size_t piece_max = 0;
   for (std::size_t h = 0; h < scenario.lander.size(); ++h) {
     rotated_[h].resize(scenario.lander[h].size());
+    piece_radius_[h] = scenario.lander[h].radius_about({0.0, 0.0});
+    piece_max = std::max(piece_max, scenario.lander[h].size());
   }
+  std::size_t hazard_max = 0;
+  for (const ConvexPolygon& k : scenario.hazards) hazard_max = std::max(hazard_max, k.size());
   piece_box_.resize(scenario.lander.size());
   near_.reserve(scenario.hazards.size());
+  clip_.resize(2 * (piece_max + hazard_max));
 }
 
 Box2 HeadingSolver::reach_box(Vec2 target, double limit) const noexcept {
@@ -26,21 +35,22 @@ void HeadingSolver::build_obstacles(double theta_rad, const Box2& query_box, Vec
                                     double limit, bool use_index, ObstacleSet& out) {
   out.clear();
   index_.query(query_box, near_, use_index);
-  if (near_.empty()) return;
-  const double c = std::cos(theta_rad);
-  const double s = std::sin(theta_rad);
-  // -R(theta) is a rotation by theta + pi, so the reflected pieces stay CCW.
-  for (std::size_t h = 0; h < scenario_.lander.size(); ++h) {
-    const auto v = scenario_.lander[h].vertices();
-    Box2 box;
-    for (std::size_t i = 0; i < v.size(); ++i) {
-      rotated_[h][i] = -rotate(v[i], c, s);
-      box.expand(rotated_[h][i]);
+  if (!near_.empty()) {
+    const double c = std::cos(theta_rad);
+    const double s = std::sin(theta_rad);
+    // -R(theta) is a rotation by theta + pi, so the reflected pieces stay CCW.
+    for (std::size_t h = 0; h < scenario_.lander.size(); ++h) {
+      const auto v = scenario_.lander[h].vertices();
+      Box2 box;
+      for (std::size_t i = 0; i < v.size(); ++i) {
+        rotated_[h][i] = -rotate(v[i], c, s);
+        box.expand(rotated_[h][i]);
+      }
+      piece_box_[h] = box;
     }
-    piece_box_[h] = box;
   }
   const std::uint32_t hazard_count = static_cast<std::uint32_t>(scenario_.hazards.size());
-  for (std::size_t h = 0; h < rotated_.size(); ++h) {
+  for (std::size_t h = 0; h < rotated_.size() && !near_.empty(); ++h) {
     for (std::uint32_t k : near_) {
       const ConvexPolygon& hazard = scenario_.hazards[k];
       const Box2& hb = hazard.bbox();
@@ -51,27 +61,133 @@ void HeadingSolver::build_obstacles(double theta_rad, const Box2& query_box, Vec
       out.commit(n, static_cast<std::uint32_t>(h) * hazard_count + k);
     }
   }
+  for (std::size_t i = 0; i < keep_outs_.size(); ++i) {
+    const ConvexPolygon& ko = keep_outs_[i];
+    if (weighted_distance_to_box(scenario_.weights, target, ko.bbox()) >= limit) continue;
+    const auto slot = out.reserve_vertices(ko.size());
+    std::copy(ko.vertices().begin(), ko.vertices().end(), slot.begin());
+    out.commit(ko.size(), kKeepOutTag + static_cast<std::uint32_t>(i));
+  }
 }
 
-std::optional<FreePoint> HeadingSolver::solve_within(double theta_rad, Vec2 target, double limit,
-                                                     bool use_index) {
-  build_obstacles(theta_rad, reach_box(target, limit), target, limit, use_index, obstacles_);
+void HeadingSolver::erode_obstacles(const ObstacleSet& from, double half_width, double extra,
+                                    ObstacleSet& to) {
+  to.clear();
+  // Dropping near-duplicate vertices of an eroded obstacle only shrinks it (see erode_convex);
+  // 1e-12 D_sr is far below any length that matters and far above rounding.
+  const double merge_tol = 1e-3 * scenario_.tolerance();
+  const std::uint32_t hazard_count = static_cast<std::uint32_t>(scenario_.hazards.size());
+  for (std::size_t i = 0; i < from.size(); ++i) {
+    const std::uint32_t tag = from.tag(i);
+    const auto v = from.vertices(i);
+    if (tag < kKeepOutTag) {
+      relax_obstacle(v, from.normals(i), tag / hazard_count, tag % hazard_count, tag, half_width,
+                     extra, to);
+      continue;
+    }
+    if (clip_.size() < 2 * v.size()) clip_.resize(2 * v.size());  // keep-outs: 64 vertices
+    const std::span<Vec2> slot = to.reserve_vertices(2 * v.size());
+    const std::size_t m =
+        erode_convex(v, from.normals(i), extra, merge_tol, slot, {clip_.data(), 2 * v.size()});
+    if (m == 0) {
+      to.cancel();
+    } else {
+      to.commit(m, tag);
+    }
+  }
+}
+
+// The relaxation of C(theta) = H (+) A(theta), A(theta) = -R(theta) lander_h, over the interval
+// |theta - theta_m| <= w, as the convex hull of two kinds of subsets of every C(theta)
+// (C(theta) is convex, so the hull of subsets is a subset too; docs/certificate.md):
+//  1. C(theta_m) eroded by r_h 2 sin(w / 2): every point of A moves by at most that chord, so
+//     the support of C(theta) in any direction drops by at most as much.
+//  2. per vertex a of A(theta_m): H (-) K_a + a, K_a = { a - R(delta) a : |delta| <= w }, the
+//     Minkowski difference shifting each edge u of H inward by the support of K_a along u,
+//     (u . a)(1 - cos w) + |u x a| sin w (or u . a + |a| once the arc can turn a to face u):
+//     then H (-) K_a + a lies in H + R(delta) a, inside C(theta_m + delta), for every delta.
+// Kind 2 is second order in w where the hazard edge faces the lander vertex that touches it
+// (u parallel to a), the common case at a smooth optimum, where kind 1 loses r_h w; kind 1
+// keeps small hazards that kind 2 erodes away. Both carry `extra` more erosion.
+void HeadingSolver::relax_obstacle(std::span<const Vec2> exact, std::span<const Vec2> exact_normals,
+                                   std::size_t h, std::size_t k, std::uint32_t tag,
+                                   double half_width, double extra, ObstacleSet& to) {
+  const double merge_tol = 1e-3 * scenario_.tolerance();
+  const double w = std::min(std::abs(half_width), kPi);
+  const double chord = 2.0 * std::sin(0.5 * w);
+  const double sin_w = std::sin(w);
+  const double cos_w = std::cos(w);
+  const double one_minus_cos = 0.5 * chord * chord;  // 1 - cos w = 2 sin^2(w / 2)
+  const ConvexPolygon& hazard = scenario_.hazards[k];
+  const auto hv = hazard.vertices();
+  const auto hn = hazard.normals();
+  const std::span<const Vec2> a_verts = rotated_[h];
+  const std::size_t need = exact.size() + a_verts.size() * hv.size();
+  if (points_.size() < need + 1) points_.resize(need + 1);
+  if (clip_.size() < 4 * std::max(exact.size(), hv.size())) {
+    clip_.resize(4 * std::max(exact.size(), hv.size()));
+  }
+  if (shifts_.size() < hv.size()) shifts_.resize(hv.size());
+  const std::span<Vec2> out{clip_.data(), 2 * std::max(exact.size(), hv.size())};
+  const std::span<Vec2> scratch{clip_.data() + out.size(), out.size()};
+  std::size_t count = 0;
+  // Kind 1.
+  const std::size_t m1 =
+      erode_convex(exact, exact_normals, piece_radius_[h] * chord + extra, merge_tol, out, scratch);
+  for (std::size_t j = 0; j < m1; ++j) points_[count++] = out[j];
+  // Kind 2.
+  for (const Vec2 a : a_verts) {
+    const double ra = std::sqrt(dot(a, a));
+    for (std::size_t e = 0; e < hv.size(); ++e) {
+      const double ua = dot(hn[e], a);
+      const double support =
+          ua < -ra * cos_w ? ua + ra : ua * one_minus_cos + std::abs(cross(hn[e], a)) * sin_w;
+      shifts_[e] = std::max(support, 0.0) + extra;
+    }
+    const std::size_t m2 =
+        erode_convex_by(hv, hn, {shifts_.data(), hv.size()}, merge_tol, out, scratch);
+    for (std::size_t j = 0; j < m2; ++j) points_[count++] = out[j] + a;
+  }
+  if (count < 3) return;
+  const std::span<Vec2> slot = to.reserve_vertices(count + 1);
+  const std::size_t n = convex_hull_into({points_.data(), count}, slot);
+  if (n < 3 || signed_area2(slot.first(n)) <= merge_tol * merge_tol) {
+    to.cancel();
+  } else {
+    to.commit(n, tag);
+  }
+}
+
+std::optional<FreePoint> HeadingSolver::free_point(const ObstacleSet& obstacles, bool bound,
+                                                   Vec2 target, double limit) {
+  const double tol = scenario_.tolerance();
   FreePointQuery q;
   q.target = target;
   q.weights = scenario_.weights;
-  q.region = scenario_.region;
+  // verify accepts F up to tol outside the region: the bound must cover those poses too.
+  q.region = bound ? scenario_.region.inflated(tol) : scenario_.region;
   q.limit = limit;
   // A tenth of verify's tolerance: a point accepted here is deeper than verify allows by no
   // more than rounding (~1e-15 D_sr) plus the region clamp (also <= this), so verify passes it.
-  q.inside_tol = 0.1 * scenario_.tolerance();
-  return nearest_free_point(obstacles_, q, free_ws_);
+  // For the bound, counting shallow points as free only enlarges the free set: still a bound.
+  q.inside_tol = 0.1 * tol;
+  return nearest_free_point(obstacles, q, free_ws_);
 }
 
-std::optional<FreePoint> HeadingSolver::solve(double theta_rad, Vec2 target, double limit,
-                                              bool use_index) {
-  if (std::isfinite(limit)) return solve_within(theta_rad, target, limit, use_index);
+std::optional<FreePoint> HeadingSolver::solve_within(double theta_rad, double half_width,
+                                                     Vec2 target, double limit, bool use_index) {
+  build_obstacles(theta_rad, reach_box(target, limit), target, limit, use_index, obstacles_);
+  if (half_width < 0.0) return free_point(obstacles_, false, target, limit);
+  // verify accepts overlaps up to tol deep: eroding by tol more covers those poses too.
+  erode_obstacles(obstacles_, half_width, scenario_.tolerance() + bound_slack_, eroded_);
+  return free_point(eroded_, true, target, limit);
+}
+
+std::optional<FreePoint> HeadingSolver::search(double theta_rad, double half_width, Vec2 target,
+                                               double limit, bool use_index) {
+  if (std::isfinite(limit)) return solve_within(theta_rad, half_width, target, limit, use_index);
   // No incumbent: grow the search radius so that the cost follows the hazards near the target.
-  const Box2& r = scenario_.region;
+  const Box2 r = scenario_.region.inflated(scenario_.tolerance());
   double cover = 0.0;  // W-distance from the target to the farthest region corner
   for (Vec2 corner : {r.min, r.max, Vec2{r.min.x, r.max.y}, Vec2{r.max.x, r.min.y}}) {
     cover = std::max(cover, weighted_offset(scenario_.weights, corner, target));
@@ -81,10 +197,34 @@ std::optional<FreePoint> HeadingSolver::solve(double theta_rad, Vec2 target, dou
   for (;;) {
     const bool covers_region = radius > cover;
     const double lim = covers_region ? cover * (1.0 + 1e-9) + scenario_.tolerance() : radius;
-    if (auto found = solve_within(theta_rad, target, lim, use_index)) return found;
+    if (auto found = solve_within(theta_rad, half_width, target, lim, use_index)) return found;
     if (covers_region) return std::nullopt;
     radius *= 2.0;
   }
+}
+
+std::optional<FreePoint> HeadingSolver::solve(double theta_rad, Vec2 target, double limit,
+                                              bool use_index) {
+  return search(theta_rad, -1.0, target, limit, use_index);
+}
+
+std::optional<FreePoint> HeadingSolver::interval_bound(double theta_m, double half_width,
+                                                       Vec2 target, double limit, bool use_index) {
+  return search(theta_m, std::abs(half_width), target, limit, use_index);
+}
+
+void HeadingSolver::prepare(double theta_rad, Vec2 target, double limit, bool use_index) {
+  prepared_target_ = target;
+  build_obstacles(theta_rad, reach_box(target, limit), target, limit, use_index, obstacles_);
+}
+
+std::optional<FreePoint> HeadingSolver::prepared_bound(double half_width, double limit) {
+  erode_obstacles(obstacles_, std::abs(half_width), scenario_.tolerance() + bound_slack_, eroded_);
+  return free_point(eroded_, true, prepared_target_, limit);
+}
+
+std::optional<FreePoint> HeadingSolver::prepared_solve(double limit) {
+  return free_point(obstacles_, false, prepared_target_, limit);
 }
 
 }  // namespace landsite

@@ -3,9 +3,17 @@
 // exactly when F lies in the interior of the configuration-space obstacle
 // C_hk(theta) = hazard_k (+) (-R(theta) lander_h), a convex polygon; the nearest safe F is the
 // nearest free point of the region outside every C_hk.
+//
+// The same machinery gives the lower bound of the branch and bound over headings
+// (docs/certificate.md): for the interval |theta - theta_m| <= w it builds, per C_hk, a convex
+// set contained in C_hk(theta) for every theta of the interval (relax_obstacle in the .cpp:
+// C_hk(theta_m) eroded by r_h * 2 sin(w / 2), r_h = the largest vertex radius of piece h about
+// F, joined with tighter per-vertex erosions of the hazard); the nearest point outside those
+// sets is no farther than the nearest safe F at any heading of the interval.
 
 #include <cstdint>
 #include <optional>
+#include <span>
 #include <vector>
 
 #include "core/hazard_index.hpp"
@@ -27,12 +35,41 @@ class HeadingSolver {
   std::optional<FreePoint> solve(double theta_rad, Vec2 target, double limit = kInf,
                                  bool use_index = true);
 
+  /// A lower bound for the heading interval [theta_m - half_width, theta_m + half_width]: the
+  /// point nearest to `target` that lies in the region (grown by tol) and outside every
+  /// relaxed obstacle (a convex subset of C_hk(theta) for every theta of the interval, eroded
+  /// by tol = scenario.tolerance() more: verify accepts overlaps up to that depth, so the bound
+  /// covers every pose verify would accept). No pose whose F is W-closer to the target than the
+  /// returned distance is safe at any heading of the interval. nullopt: no such point with
+  /// W-distance < limit (with limit = kInf: none in the region, a proof that the interval holds
+  /// no safe pose). Keep-outs are honoured (eroded by tol only).
+  std::optional<FreePoint> interval_bound(double theta_m, double half_width, Vec2 target,
+                                          double limit = kInf, bool use_index = true);
+
+  /// Both bounds of one heading interval share the obstacles at its middle heading: prepare()
+  /// builds C_hk(theta_rad) for points W-closer than `limit` (finite) to the target, then
+  /// prepared_bound() and prepared_solve() answer as interval_bound() and solve() would with
+  /// any limit up to the prepared one.
+  void prepare(double theta_rad, Vec2 target, double limit, bool use_index = true);
+  std::optional<FreePoint> prepared_bound(double half_width, double limit);
+  std::optional<FreePoint> prepared_solve(double limit);
+
+  /// Extra erosion of the interval bound's obstacles (a length >= 0; default 0), for callers
+  /// whose relaxation needs it (the symmetry mismatch of the lander).
+  void set_bound_slack(double slack) noexcept { bound_slack_ = slack; }
+
+  /// Extra convex regions that F must stay out of (the keep-out polygons of ranked
+  /// alternatives), in the surface frame; the span must outlive its use. Empty by default.
+  void set_keep_outs(std::span<const ConvexPolygon> keep_outs) noexcept { keep_outs_ = keep_outs; }
+
   /// The obstacles of the last local solve (for pictures and tests).
   [[nodiscard]] const ObstacleSet& obstacles() const noexcept { return obstacles_; }
+  /// The relaxed obstacles of the last interval bound (for tests).
+  [[nodiscard]] const ObstacleSet& bound_obstacles() const noexcept { return eroded_; }
 
   /// Builds C_hk(theta) for the hazards whose boxes meet `query_box` into `out`; the tag of
   /// C_hk is h * hazard_count + k. Obstacles whose box is at W-distance >= limit from target
-  /// are skipped.
+  /// are skipped. Keep-outs follow, tagged kKeepOutTag + their index.
   void build_obstacles(double theta_rad, const Box2& query_box, Vec2 target, double limit,
                        bool use_index, ObstacleSet& out);
 
@@ -40,17 +77,45 @@ class HeadingSolver {
   /// `limit`: target +/- (limit / sqrt(q) + lander radius).
   [[nodiscard]] Box2 reach_box(Vec2 target, double limit) const noexcept;
 
+  /// Largest vertex radius of lander piece h about F (the r_h of the interval bound).
+  [[nodiscard]] double piece_radius(std::size_t h) const noexcept { return piece_radius_[h]; }
+
+  /// Tags of keep-out obstacles start here (hazard tags are below piece_count * hazard_count).
+  static constexpr std::uint32_t kKeepOutTag = 0xF0000000u;
+
  private:
-  std::optional<FreePoint> solve_within(double theta_rad, Vec2 target, double limit,
-                                        bool use_index);
+  // Writes the obstacles `from` (built at the heading of rotated_) relaxed for the interval
+  // bound of half-width w into `to`; keep-outs are eroded by `extra`, C_hk as in
+  // relax_obstacle.
+  void erode_obstacles(const ObstacleSet& from, double half_width, double extra, ObstacleSet& to);
+  // Appends to `to` a convex subset of every C_hk(theta), |theta - theta_m| <= w (see the
+  // comment in the .cpp file); `exact` is C_hk(theta_m), A = rotated_[h].
+  void relax_obstacle(std::span<const Vec2> exact, std::span<const Vec2> exact_normals,
+                      std::size_t h, std::size_t k, std::uint32_t tag, double half_width,
+                      double extra, ObstacleSet& to);
+  // half_width < 0: the exact per-heading solve; >= 0: the interval bound.
+  std::optional<FreePoint> solve_within(double theta_rad, double half_width, Vec2 target,
+                                        double limit, bool use_index);
+  std::optional<FreePoint> search(double theta_rad, double half_width, Vec2 target, double limit,
+                                  bool use_index);
+  std::optional<FreePoint> free_point(const ObstacleSet& obstacles, bool bound, Vec2 target,
+                                      double limit);
 
   const Scenario& scenario_;
   const HazardIndex& index_;
   double lander_radius_;
+  std::vector<double> piece_radius_;
   std::vector<std::vector<Vec2>> rotated_;  // -R(theta) lander_h, per piece
   std::vector<Box2> piece_box_;             // bounding box of rotated_[h]
   std::vector<std::uint32_t> near_;
-  ObstacleSet obstacles_;
+  std::vector<Vec2> clip_;      // erosion scratch
+  std::vector<double> shifts_;  // per hazard edge
+  std::vector<Vec2> points_;    // of the relaxed obstacle, before the hull
+  std::span<const ConvexPolygon> keep_outs_;
+  ObstacleSet obstacles_;  // exact, at the last heading built
+  ObstacleSet eroded_;     // the interval bound's
+  Vec2 prepared_target_;
+  double bound_slack_ = 0.0;
   FreePointWorkspace free_ws_;
 };
 

@@ -2,6 +2,7 @@
 // Flat storage of convex configuration-space obstacles (no per-obstacle allocation): the
 // vertices and outward normals of obstacle i are the slices [begin[i], begin[i+1]).
 
+#include <cmath>
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -9,6 +10,17 @@
 #include "landsite/geometry.hpp"
 
 namespace landsite {
+
+/// Outward unit normals of a CCW vertex list, out[i] for edge i -> i+1; as edge_normals, but with
+/// a plain square root: edges of obstacles are never long or short enough for hypot's
+/// overflow protection to matter, and this runs for every obstacle of every solve.
+inline void unit_normals(std::span<const Vec2> verts, std::span<Vec2> out) noexcept {
+  const std::size_t n = verts.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec2 e = verts[i + 1 == n ? 0 : i + 1] - verts[i];
+    out[i] = Vec2{e.y, -e.x} / std::sqrt(e.x * e.x + e.y * e.y);
+  }
+}
 
 class ObstacleSet {
  public:
@@ -26,13 +38,15 @@ class ObstacleSet {
     verts_.resize(start + count);
     return {verts_.data() + start, count};
   }
+  /// Drops the vertices reserved since the last commit (the obstacle turned out empty).
+  void cancel() { verts_.resize(begin_.back()); }
   /// Closes the obstacle whose `count` CCW vertices were written at reserve_vertices().
   void commit(std::size_t count, std::uint32_t tag) {
     const std::size_t start = begin_.back();
     verts_.resize(start + count);
     normals_.resize(start + count);
     const std::span<const Vec2> v{verts_.data() + start, count};
-    edge_normals(v, {normals_.data() + start, count});
+    unit_normals(v, {normals_.data() + start, count});
     Box2 box;
     for (Vec2 p : v) box.expand(p);
     boxes_.push_back(box);

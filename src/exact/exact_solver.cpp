@@ -1,0 +1,262 @@
+#include "exact/exact_solver.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/result.hpp"
+#include "exact/polygon_offset.hpp"
+
+namespace landsite {
+namespace {
+
+// Below this half-width (radians) an interval is not split further: its erosion
+// r_h 2 sin(w / 2) is then ~1e-10 r_h, under the 1e-9 D_sr that the bound already gives away
+// to verify's tolerance, so splitting cannot tighten the bound any more.
+constexpr double kMinHalfWidth = 1e-10;
+
+// Min-heap on the lower bound; ties open the wider interval first.
+template <class N>
+bool heap_after(const N& a, const N& b) {
+  if (a.lower != b.lower) return a.lower > b.lower;
+  return a.half_width < b.half_width;
+}
+
+}  // namespace
+
+ExactSolver::ExactSolver(const Scenario& scenario, const HazardIndex& index)
+    : scenario_(scenario),
+      index_(index),
+      heading_(scenario, index),
+      // Vertices that match within 1e-12 D_sr are the same up to the rounding of their
+      // coordinates; anything looser is not a symmetry worth trusting.
+      symmetry_(rotational_symmetry(scenario.lander, 1e-3 * scenario.tolerance())) {
+  heading_.set_bound_slack(symmetry_.order * symmetry_.mismatch);
+  // About the lander's size: most targets on a hazardous map have a safe pose that close, and
+  // the obstacles that can reach it are few. (The W-norm stretches lengths by up to sqrt(q).)
+  const double w_max = std::sqrt(std::max(scenario.weights.x, scenario.weights.y));
+  first_reach_ = std::max(scenario.lander_radius(), 1e-3 * scenario.d_sr()) * w_max;
+  heap_.reserve(256);
+  near_.reserve(64);
+  placed_.resize(scenario.lander.size());
+  placed_normals_.resize(scenario.lander.size());
+  for (std::size_t h = 0; h < scenario.lander.size(); ++h) {
+    placed_[h].resize(scenario.lander[h].size());
+    placed_normals_[h].resize(scenario.lander[h].size());
+  }
+}
+
+bool ExactSolver::locally_safe(const Pose2& pose) {
+  const double tol = scenario_.tolerance();
+  if (!scenario_.region.contains(pose.t, tol)) return false;
+  const double r = scenario_.lander_radius();
+  const Box2 reach{{pose.t.x - r, pose.t.y - r}, {pose.t.x + r, pose.t.y + r}};
+  index_.query(reach, near_, use_index_);
+  const double c = std::cos(pose.theta);
+  const double s = std::sin(pose.theta);
+  for (std::size_t h = 0; h < scenario_.lander.size(); ++h) {
+    const ConvexPolygon& piece = scenario_.lander[h];
+    Box2 box;
+    for (std::size_t i = 0; i < piece.size(); ++i) {
+      placed_[h][i] = rotate(piece.vertices()[i], c, s) + pose.t;
+      placed_normals_[h][i] = rotate(piece.normals()[i], c, s);
+      box.expand(placed_[h][i]);
+    }
+    for (std::uint32_t k : near_) {
+      const ConvexPolygon& hazard = scenario_.hazards[k];
+      if (!box.intersects(hazard.bbox())) continue;
+      // SAT with both polygons' normals, as verify: an overlap deeper than tol on every axis.
+      const double sep =
+          std::max(max_separation_along(placed_[h], placed_normals_[h], hazard.vertices()),
+                   max_separation_along(hazard.vertices(), hazard.normals(), placed_[h]));
+      if (sep < -tol) return false;
+    }
+  }
+  return true;
+}
+
+void ExactSolver::improve(const std::optional<FreePoint>& found, double theta_m, Outcome& out) {
+  if (!found || !(found->distance < out.best.offset)) return;
+  const Pose2 pose{found->p, theta_m};
+  if (full_verify_) {
+    if (!accept_if_verified(out.best, scenario_, pose)) ++out.rejected;
+    return;
+  }
+  if (!locally_safe(pose)) {
+    ++out.rejected;  // the per-heading solver and the safety check disagree: never expected
+    return;
+  }
+  out.best.pose = Pose2{pose.t, wrap_angle(pose.theta)};
+  out.best.offset = found->distance;
+}
+
+void ExactSolver::evaluate(const Node& node, double parent_lower, Vec2 target, Outcome& out) {
+  out.depth = std::max(out.depth, node.depth);
+  // An interval whose bound reaches `cut` cannot hold a pose better than the incumbent by more
+  // than the tolerance: it is discarded, and its bound kept for the certificate.
+  const auto cut = [&] { return out.best.offset - tol_abs_; };
+  const auto discard = [&](double lower) { pruned_min_ = std::min(pruned_min_, lower); };
+  if (parent_lower >= cut()) return discard(parent_lower);
+  ++out.nodes;
+  // Search within twice the bound known so far (at least the first reach); once that covers
+  // the region, "nothing found" proves the interval empty.
+  const double reach = std::max(2.0 * parent_lower, first_reach_);
+  const bool covers = reach >= cover_;
+  const double limit = covers ? cover_ : reach;
+  // Both bounds from the same obstacles, built once for points closer than the limit.
+  heading_.prepare(node.theta_m, target, std::min(out.best.offset, limit), use_index_);
+  const double bound_limit = std::max(0.0, std::min(cut(), limit));
+  const auto b = heading_.prepared_bound(node.half_width, bound_limit);
+  double lower = kInf;
+  bool truncated = false;
+  if (b) {
+    lower = b->distance;
+  } else if (!(covers && bound_limit == limit)) {
+    // No point of the relaxation below the limit: the limit itself is a bound.
+    lower = bound_limit;
+    truncated = bound_limit < cut();
+  }
+  // The parent's bound holds for the child as well.
+  lower = std::max(lower, parent_lower);
+  if (lower >= cut()) return discard(lower);
+  improve(heading_.prepared_solve(std::min(out.best.offset, limit)), node.theta_m, out);
+  if (lower >= cut()) return discard(lower);
+  heap_.push_back(Node{lower, node.theta_m, node.half_width, node.depth, truncated});
+  std::push_heap(heap_.begin(), heap_.end(), heap_after<Node>);
+}
+
+void ExactSolver::branch_and_bound(Vec2 target, const SolveSettings& settings,
+                                   Clock::time_point deadline, Outcome& out) {
+  out.best.target = target;
+  out.best.offset = kInf;
+  heap_.clear();
+  pruned_min_ = kInf;
+  use_index_ = settings.use_index;
+  // The W-distance from the target to the farthest corner of the region that the bound admits
+  // (verify's tolerance around the region), with room for rounding.
+  const Box2 r = scenario_.region.inflated(scenario_.tolerance());
+  double far = 0.0;
+  for (Vec2 corner : {r.min, r.max, Vec2{r.min.x, r.max.y}, Vec2{r.max.x, r.min.y}}) {
+    far = std::max(far, weighted_offset(scenario_.weights, corner, target));
+  }
+  cover_ = far * (1.0 + 1e-9) + scenario_.tolerance();
+  double unresolved_min = kInf;
+  // Root: one period of headings in equal intervals.
+  const int m = symmetry_.order;
+  const int roots = std::max(2, (kRootIntervals + m - 1) / m);
+  const double w0 = kPi / (m * roots);
+  for (int i = 0; i < roots && !out.timed_out; ++i) {
+    evaluate(Node{0.0, -kPi / m + (2 * i + 1) * w0, w0, 0, false}, 0.0, target, out);
+    out.timed_out = Clock::now() > deadline;
+  }
+  while (!heap_.empty() && !out.timed_out) {
+    std::pop_heap(heap_.begin(), heap_.end(), heap_after<Node>);
+    const Node n = heap_.back();
+    heap_.pop_back();
+    if (n.lower >= out.best.offset - tol_abs_) {
+      // The lowest open bound is within the tolerance of the incumbent: certified.
+      pruned_min_ = std::min(pruned_min_, n.lower);
+      for (const Node& rest : heap_) pruned_min_ = std::min(pruned_min_, rest.lower);
+      heap_.clear();
+      break;
+    }
+    if (n.truncated) {
+      // The bound stopped at the search reach: the same interval again, twice as far.
+      evaluate(Node{0.0, n.theta_m, n.half_width, n.depth, false}, n.lower, target, out);
+    } else if (n.half_width <= kMinHalfWidth) {
+      unresolved_min = std::min(unresolved_min, n.lower);
+      out.unresolved = true;
+    } else {
+      const double w = 0.5 * n.half_width;
+      for (const double theta : {n.theta_m - w, n.theta_m + w}) {
+        evaluate(Node{0.0, theta, w, n.depth + 1, false}, n.lower, target, out);
+      }
+    }
+    out.timed_out = Clock::now() > deadline;
+  }
+  double bound = std::min({out.best.offset, pruned_min_, unresolved_min});
+  for (const Node& open : heap_) bound = std::min(bound, open.lower);
+  out.bound = bound;
+}
+
+void ExactSolver::search(Vec2 target, const SolveSettings& settings, Clock::time_point deadline,
+                         Outcome& out) {
+  full_verify_ = false;
+  branch_and_bound(target, settings, deadline, out);
+  if (!out.best.pose) return;
+  SolveResult checked;
+  checked.target = target;
+  if (accept_if_verified(checked, scenario_, *out.best.pose)) {
+    out.best = std::move(checked);
+    return;
+  }
+  const std::int64_t rejected = out.rejected + 1;
+  const std::int64_t nodes = out.nodes;
+  out = Outcome{};
+  full_verify_ = true;
+  branch_and_bound(target, settings, deadline, out);
+  full_verify_ = false;
+  out.rejected += rejected;
+  out.nodes += nodes;
+}
+
+SolveResult ExactSolver::solve(Vec2 target, const SolveSettings& settings) {
+  const auto start = Clock::now();
+  const auto deadline =
+      std::isfinite(settings.time_limit_s) && settings.time_limit_s >= 0.0
+          ? start + std::chrono::duration_cast<Clock::duration>(
+                        std::chrono::duration<double>(std::min(settings.time_limit_s, 1e9)))
+          : Clock::time_point::max();
+  tol_abs_ = std::max(settings.tolerance, 0.0) * scenario_.d_sr();
+  heading_.set_keep_outs({});
+
+  Outcome primary;
+  search(target, settings, deadline, primary);
+  SolveResult result = std::move(primary.best);
+  result.method = Method::kExact;
+  result.target = target;
+  result.bound = primary.bound;
+  // A complete search discarded every interval with a bound within the tolerance of the
+  // incumbent (or infinite): that is the certificate.
+  const bool complete = !primary.timed_out && !primary.unresolved;
+  if (result.pose) {
+    result.status = complete ? Status::kOptimal : Status::kFeasible;
+  } else {
+    // Every interval closed with an infinite bound: no safe pose at any heading.
+    result.status = complete && primary.bound == kInf ? Status::kInfeasible : Status::kNoSolution;
+  }
+  result.set_counter("nodes", static_cast<double>(primary.nodes));
+  result.set_counter("depth", primary.depth);
+  if (primary.rejected > 0) result.set_counter("rejected", static_cast<double>(primary.rejected));
+
+  // Ranked alternatives: each one the optimum outside keep-outs about every earlier pose.
+  if (result.pose && settings.alternatives > 0) {
+    const double separation =
+        settings.separation > 0.0 ? settings.separation : 2.0 * scenario_.lander_radius();
+    keep_outs_.clear();
+    keep_outs_.push_back(circumscribed_polygon(result.pose->t, separation, kKeepOutSides));
+    std::int64_t alt_nodes = 0;
+    for (int k = 0; k < settings.alternatives && Clock::now() <= deadline; ++k) {
+      heading_.set_keep_outs(keep_outs_);
+      Outcome alt;
+      search(target, settings, deadline, alt);
+      alt_nodes += alt.nodes;
+      if (!alt.best.pose) break;
+      const Pose2 p = *alt.best.pose;
+      // The keep-outs hold F at least `separation` away up to the free-point tolerance; check
+      // the promise directly rather than trust the construction.
+      bool separated = norm(p.t - result.pose->t) >= separation - scenario_.tolerance();
+      for (const Alternative& a : result.alternatives) {
+        separated = separated && norm(p.t - a.pose.t) >= separation - scenario_.tolerance();
+      }
+      if (!separated) break;
+      result.alternatives.push_back(Alternative{p, alt.best.offset, alt.best.clearance});
+      keep_outs_.push_back(circumscribed_polygon(p.t, separation, kKeepOutSides));
+    }
+    heading_.set_keep_outs({});
+    result.set_counter("alternative_nodes", static_cast<double>(alt_nodes));
+  }
+  result.time_ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+  return result;
+}
+
+}  // namespace landsite

@@ -1,0 +1,119 @@
+#pragma once
+// Method "exact": the certified global optimum over every heading (DESIGN.md "Exact solver").
+//
+//   minimise    |F - L|_W = sqrt(qx (Fx - Lx)^2 + qy (Fy - Ly)^2)
+//   over        F in the region, theta in (-pi, pi]
+//   subject to  no lander piece h, placed at (F, theta), overlaps a hazard k
+//
+// Branch and bound on heading intervals I = [theta_m - w, theta_m + w]:
+//   U(I) = the exact nearest safe F at theta_m (HeadingSolver::prepared_solve): an upper bound
+//          on the optimum and, when it improves, the incumbent `best`;
+//   B(I) = the nearest F outside every C_hk(theta_m) eroded by r_h 2 sin(w / 2)
+//          (HeadingSolver::prepared_bound): no pose with theta in I is closer (the proof is in
+//          docs/certificate.md).
+// Best first on B: the interval with the lowest bound is split in two halves until
+// best - min B <= tolerance x D_sr (status optimal, `bound` = min B), or every interval is
+// proven empty (infeasible), or the time limit stops the search (the incumbent as feasible,
+// with the bound reached so far).
+//
+// Both bounds of an interval are searched only within a reach around the target that starts
+// at about the lander's size and doubles when an interval's bound stops at it (such a bound,
+// the reach itself, is valid but truncated: the interval is searched again, farther, when it
+// comes first in the queue). So the work of a solve follows the hazards near the target, and
+// the whole region is searched only to prove that an interval holds no safe pose.
+//
+// A lander invariant under rotation by 2 pi / m (exact/symmetry.hpp) is searched over one period
+// of headings, [-pi / m, pi / m), its bounds eroded by m times the symmetry mismatch more.
+//
+// Ranked alternatives: the search is repeated with keep-out polygons (regular 64-gons
+// circumscribing discs of radius `separation`) about every pose found so far, so that each
+// alternative is the certified optimum among poses outside those polygons.
+
+#include <chrono>
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include "core/hazard_index.hpp"
+#include "exact/heading_solver.hpp"
+#include "exact/symmetry.hpp"
+#include "landsite/solve.hpp"
+
+namespace landsite {
+
+class ExactSolver {
+ public:
+  /// Both must outlive the solver.
+  ExactSolver(const Scenario& scenario, const HazardIndex& index);
+
+  /// The certified nearest safe pose to `target` over every heading; uses settings.tolerance,
+  /// time_limit_s, use_index, alternatives and separation (0: the lander's enclosing
+  /// diameter, so that the footprints of the ranked poses cannot overlap).
+  SolveResult solve(Vec2 target, const SolveSettings& settings);
+
+  /// The lander's rotational symmetry found at construction.
+  [[nodiscard]] const LanderSymmetry& symmetry() const noexcept { return symmetry_; }
+
+  /// Root intervals: the circle of headings is first cut into this many equal intervals (a
+  /// symmetric lander's period into this many / m, at least 2).
+  static constexpr int kRootIntervals = 16;
+  /// Sides of the keep-out polygons of ranked alternatives: they exclude at most
+  /// separation x (1 / cos(pi / 64) - 1) < 0.0013 separation beyond the disc itself.
+  static constexpr int kKeepOutSides = 64;
+
+ private:
+  using Clock = std::chrono::steady_clock;
+
+  struct Node {
+    double lower;       // B(I), a proven lower bound for the interval
+    double theta_m;     // middle heading, radians
+    double half_width;  // w, radians
+    int depth;
+    bool truncated;  // `lower` is the search reach, not B(I): search farther before splitting
+  };
+
+  // What one branch and bound found.
+  struct Outcome {
+    SolveResult best;           // pose, offset (and, once verified, clearance) of the incumbent
+    double bound = kInf;        // proven lower bound on the optimum
+    bool timed_out = false;     // stopped by the time limit
+    bool unresolved = false;    // intervals left at the resolution limit
+    std::int64_t nodes = 0;     // interval evaluations
+    std::int64_t rejected = 0;  // incumbent candidates that a safety check refused
+    int depth = 0;              // deepest interval
+  };
+
+  // One certified search, its answer passed through the full verify; when verify refuses it
+  // (never expected) the search is repeated with verify on every incumbent.
+  void search(Vec2 target, const SolveSettings& settings, Clock::time_point deadline, Outcome& out);
+  void branch_and_bound(Vec2 target, const SolveSettings& settings, Clock::time_point deadline,
+                        Outcome& out);
+  // Bounds the interval (searching within a reach grown from parent_lower) and keeps it open
+  // in the heap unless it is pruned.
+  void evaluate(const Node& node, double parent_lower, Vec2 target, Outcome& out);
+  // Makes (found, theta_m) the incumbent when it is closer and passes the safety check.
+  void improve(const std::optional<FreePoint>& found, double theta_m, Outcome& out);
+  // The safety check of an incumbent during the search: the separating-axis test of verify,
+  // against the hazards that the index finds near the placed lander (verify itself scans the
+  // whole map, too slow to run at every improvement on a large map). The final answer still
+  // goes through the full, independent verify.
+  bool locally_safe(const Pose2& pose);
+
+  const Scenario& scenario_;
+  const HazardIndex& index_;
+  HeadingSolver heading_;
+  LanderSymmetry symmetry_;
+  double first_reach_;        // W-radius of the first search around a target
+  bool use_index_ = true;     // of the running search
+  bool full_verify_ = false;  // verify every incumbent (after the final verify refused one)
+  double tol_abs_ = 0.0;      // tolerance x D_sr of the running search
+  double cover_ = kInf;       // W-reach that covers the whole region from the target
+  double pruned_min_ = kInf;  // smallest bound of a discarded interval
+  std::vector<Node> heap_;
+  std::vector<ConvexPolygon> keep_outs_;
+  std::vector<std::uint32_t> near_;        // hazards near a placed lander
+  std::vector<std::vector<Vec2>> placed_;  // lander piece h at the checked pose
+  std::vector<std::vector<Vec2>> placed_normals_;
+};
+
+}  // namespace landsite

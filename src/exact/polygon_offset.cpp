@@ -1,0 +1,193 @@
+#include "exact/polygon_offset.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+namespace landsite {
+namespace {
+
+// Clips the CCW convex polygon `in` by the half-plane n . x <= c (Sutherland-Hodgman on one
+// edge line). Writes at most in.size() + 1 vertices to `out`; returns how many.
+std::size_t clip(std::span<const Vec2> in, Vec2 n, double c, std::span<Vec2> out) noexcept {
+  const std::size_t k = in.size();
+  std::size_t count = 0;
+  for (std::size_t j = 0; j < k; ++j) {
+    const Vec2 p = in[j];
+    const Vec2 q = in[(j + 1) % k];
+    const double sp = dot(n, p) - c;
+    const double sq = dot(n, q) - c;
+    if (sp <= 0.0) out[count++] = p;
+    // A crossing strictly between p and q; an end on the line is output as a vertex itself.
+    if ((sp < 0.0 && sq > 0.0) || (sp > 0.0 && sq < 0.0)) {
+      out[count++] = p + (q - p) * (sp / (sp - sq));
+    }
+  }
+  return count;
+}
+
+// A small outward pad for grown polygons: the rounding of their computed vertices (a few ulps
+// of the largest coordinate) must not let them cut into the exact Minkowski sum.
+double rounding_pad(const ConvexPolygon& polygon, double margin) {
+  double m = margin;
+  for (Vec2 v : polygon.vertices()) m = std::max({m, std::abs(v.x), std::abs(v.y)});
+  return 1e-11 * m;
+}
+
+ConvexPolygon box_polygon(const Box2& b) {
+  const Vec2 pts[4] = {b.min, {b.max.x, b.min.y}, b.max, {b.min.x, b.max.y}};
+  return ConvexPolygon::from_ccw_unchecked(pts);
+}
+
+}  // namespace
+
+namespace {
+
+// The erosion by clipping, for when some edge vanishes: the polygon intersected with its n
+// shifted edge half-planes. Each intermediate polygon has at most n + (clips so far) vertices:
+// 2n bounds them all.
+template <class Shift>
+std::size_t erode_by_clipping(std::span<const Vec2> verts, std::span<const Vec2> normals,
+                              Shift shift, double merge_tol, std::span<Vec2> out,
+                              std::span<Vec2> scratch) noexcept {
+  const std::size_t n = verts.size();
+  std::span<Vec2> cur = scratch;
+  std::span<Vec2> next = out;
+  std::copy(verts.begin(), verts.end(), cur.begin());
+  std::size_t k = n;
+  for (std::size_t i = 0; i < n && k >= 3; ++i) {
+    k = clip(cur.first(k), normals[i], dot(normals[i], verts[i]) - shift(i), next);
+    std::swap(cur, next);
+  }
+  if (k < 3) return 0;
+  // Merge near-duplicate vertices (clipping leaves them where an edge vanishes); dropping a
+  // vertex of a convex polygon only shrinks it, so the result stays inside the erosion.
+  std::size_t m = 0;
+  for (std::size_t j = 0; j < k; ++j) {
+    if (m > 0 && norm(cur[j] - out[m - 1]) <= merge_tol) continue;
+    out[m++] = cur[j];  // cur and out may alias only when cur == out, and then m <= j
+  }
+  while (m > 1 && norm(out[m - 1] - out[0]) <= merge_tol) --m;
+  if (m < 3) return 0;
+  if (signed_area2(out.first(m)) <= merge_tol * merge_tol) return 0;
+  return m;
+}
+
+// True when every shifted edge keeps its direction and is longer than merge_tol: then the
+// crossings of consecutive shifted lines, in `out`, are exactly the erosion's vertices (the
+// shifted lines keep their order around the polygon).
+bool edges_intact(std::span<const Vec2> verts, std::span<const Vec2> out,
+                  double merge_tol) noexcept {
+  const std::size_t n = verts.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::size_t j = i + 1 == n ? 0 : i + 1;
+    const Vec2 edge = verts[j] - verts[i];
+    if (!(dot(edge, out[j] - out[i]) > merge_tol * std::sqrt(dot(edge, edge)))) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+std::size_t erode_convex(std::span<const Vec2> verts, std::span<const Vec2> normals, double d,
+                         double merge_tol, std::span<Vec2> out, std::span<Vec2> scratch) noexcept {
+  const std::size_t n = verts.size();
+  // Fast path, O(n): move every vertex to the crossing of its two edge lines shifted by d,
+  // v_i - d (n_{i-1} + n_i) / (1 + n_{i-1} . n_i) (it satisfies n_{i-1} . x = c_{i-1} - d and
+  // n_i . x = c_i - d).
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec2 a = normals[i == 0 ? n - 1 : i - 1];
+    const Vec2 b = normals[i];
+    const double c = 1.0 + dot(a, b);  // > 0: the exterior angle of a convex vertex is < pi
+    out[i] = verts[i] - (a + b) * (d / c);
+  }
+  if (edges_intact(verts, out.first(n), merge_tol)) return n;
+  return erode_by_clipping(
+      verts, normals, [d](std::size_t) { return d; }, merge_tol, out, scratch);
+}
+
+std::size_t erode_convex_by(std::span<const Vec2> verts, std::span<const Vec2> normals,
+                            std::span<const double> shifts, double merge_tol, std::span<Vec2> out,
+                            std::span<Vec2> scratch) noexcept {
+  const std::size_t n = verts.size();
+  // Fast path: vertex i moves to the crossing of shifted lines i-1 and i, the d with
+  // n_{i-1} . d = -s_{i-1} and n_i . d = -s_i (Cramer's rule). Nearly parallel neighbours
+  // (a tiny exterior angle) make that crossing ill-conditioned: clip instead.
+  bool fast = true;
+  for (std::size_t i = 0; i < n && fast; ++i) {
+    const std::size_t p = i == 0 ? n - 1 : i - 1;
+    const Vec2 a = normals[p];
+    const Vec2 b = normals[i];
+    const double det = cross(a, b);
+    fast = det > 1e-6;
+    const double sa = shifts[p];
+    const double sb = shifts[i];
+    out[i] = verts[i] + Vec2{sb * a.y - sa * b.y, sa * b.x - sb * a.x} / det;
+  }
+  if (fast && edges_intact(verts, out.first(n), merge_tol)) return n;
+  return erode_by_clipping(
+      verts, normals, [shifts](std::size_t i) { return shifts[i]; }, merge_tol, out, scratch);
+}
+
+std::size_t convex_hull_into(std::span<Vec2> pts, std::span<Vec2> out) noexcept {
+  std::sort(pts.begin(), pts.end(),
+            [](Vec2 p, Vec2 q) { return p.x < q.x || (p.x == q.x && p.y < q.y); });
+  const std::size_t n = pts.size();
+  if (n < 3) {
+    std::copy(pts.begin(), pts.end(), out.begin());
+    return n;
+  }
+  // Andrew's monotone chain; `<= 0` drops collinear points. The chain holds at most n + 1
+  // points (the first one again at the end).
+  std::size_t k = 0;
+  const auto push = [&](Vec2 p, std::size_t lower) {
+    while (k >= lower + 2 && cross(out[k - 1] - out[k - 2], p - out[k - 2]) <= 0.0) --k;
+    out[k++] = p;
+  };
+  for (std::size_t i = 0; i < n; ++i) push(pts[i], 0);
+  const std::size_t lower = k - 1;
+  for (std::size_t i = n - 1; i-- > 0;) push(pts[i], lower);
+  return k > 0 ? k - 1 : 0;  // the last point repeats the first
+}
+
+ConvexPolygon grow_polygon(const ConvexPolygon& polygon, double margin) {
+  if (!(margin > 0.0)) return polygon;
+  const auto v = polygon.vertices();
+  const auto nrm = polygon.normals();
+  const std::size_t n = v.size();
+  const double grown = margin + rounding_pad(polygon, margin);
+  std::vector<Vec2> pts;
+  pts.reserve(n + 32);
+  for (std::size_t i = 0; i < n; ++i) {
+    // The arc of the disc about vertex i between the normals of its two edges (the vertex's
+    // normal cone), covered by k tangent segments; consecutive tangent lines at normals
+    // u_j, u_{j+1} meet at v_i + grown / cos(phi / 2k) * (their bisector).
+    const Vec2 n_in = nrm[(i + n - 1) % n];
+    const Vec2 n_out = nrm[i];
+    const double phi = std::atan2(cross(n_in, n_out), dot(n_in, n_out));
+    const int k = std::max(1, static_cast<int>(std::ceil(phi / kMarginArcStep - 1e-9)));
+    const double step = phi / k;
+    const double reach = grown / std::cos(0.5 * step);
+    for (int j = 0; j < k; ++j) pts.push_back(v[i] + rotate(n_in, (j + 0.5) * step) * reach);
+  }
+  if (auto p = ConvexPolygon::from_points(convex_hull(pts))) return std::move(*p);
+  // Not reachable for valid input; the box around everything is still conservative.
+  return box_polygon(polygon.bbox().inflated(grown / std::cos(0.5 * kMarginArcStep)));
+}
+
+Scenario grow_hazards(const Scenario& scenario, double margin) {
+  Scenario out = scenario;
+  for (ConvexPolygon& h : out.hazards) h = grow_polygon(h, margin);
+  return out;
+}
+
+ConvexPolygon circumscribed_polygon(Vec2 center, double radius, int sides) {
+  const int n = std::max(3, sides);
+  const double pad = 1e-11 * std::max({radius, std::abs(center.x), std::abs(center.y)});
+  const double reach = (radius + pad) / std::cos(kPi / n);
+  std::vector<Vec2> pts(static_cast<std::size_t>(n));
+  for (int j = 0; j < n; ++j) pts[j] = center + rotate(Vec2{reach, 0.0}, 2.0 * kPi * (j + 0.5) / n);
+  return ConvexPolygon::from_ccw_unchecked(pts);
+}
+
+}  // namespace landsite

@@ -1,0 +1,59 @@
+#pragma once
+// Offsetting convex polygons inward (erosion, for the exact solver's lower bound) and outward
+// (growth by a safety margin, for every method). Both are conservative in the direction that
+// keeps the certificate true: the eroded polygon lies inside the exact erosion, the grown
+// polygon contains the exact Minkowski sum with the disc.
+
+#include <cstddef>
+#include <span>
+
+#include "landsite/geometry.hpp"
+#include "landsite/scenario.hpp"
+
+namespace landsite {
+
+/// Largest angle (radians) of the disc's boundary that one edge of a grown polygon covers:
+/// 15 degrees, so the grown polygon lies within margin / cos(7.5 deg) < 1.0087 margin of the
+/// hazard (the outward error of the polygonal disc is below 0.87 % of the margin).
+inline constexpr double kMarginArcStep = 2.0 * kPi / 24.0;
+
+/// Inward offset (erosion) of the CCW convex polygon `verts` with outward unit `normals` by
+/// d >= 0: { x : normals[i] . (x - verts[i]) <= -d for every edge i }, the set of points whose
+/// disc of radius d lies in the polygon. Computed by clipping the polygon with each shifted
+/// edge line (O(n^2), n is a few tens at most). Vertices closer than `merge_tol` to their
+/// predecessor are dropped, which only shrinks the result (the hull of fewer points).
+/// `out` and `scratch` must each hold 2 * verts.size() points. Returns the number of CCW
+/// vertices written to `out`, or 0 when the erosion is empty or has (near) zero area.
+std::size_t erode_convex(std::span<const Vec2> verts, std::span<const Vec2> normals, double d,
+                         double merge_tol, std::span<Vec2> out, std::span<Vec2> scratch) noexcept;
+
+/// Inward offset of the CCW convex polygon `verts` (outward unit `normals`) by a shift per edge:
+/// { x : normals[i] . (x - verts[i]) <= -shifts[i] for every edge i }, shifts >= 0. With the
+/// shifts h_K(normals[i]) of a convex set K containing the origin this is the exact Minkowski
+/// difference { x : x + K inside the polygon }. Same buffers, tolerance and result as
+/// erode_convex.
+std::size_t erode_convex_by(std::span<const Vec2> verts, std::span<const Vec2> normals,
+                            std::span<const double> shifts, double merge_tol, std::span<Vec2> out,
+                            std::span<Vec2> scratch) noexcept;
+
+/// Convex hull of `pts` (reordered in place), CCW with collinear points dropped, written to
+/// `out`, which must hold pts.size() + 1 points; returns its size (< 3: degenerate).
+/// Allocation-free.
+std::size_t convex_hull_into(std::span<Vec2> pts, std::span<Vec2> out) noexcept;
+
+/// A convex polygon that contains polygon (+) disc(margin) and lies within
+/// margin / cos(kMarginArcStep / 2) of the polygon: every edge moved out by the margin, every
+/// vertex's arc covered by tangent segments of at most kMarginArcStep each. margin <= 0
+/// returns the polygon unchanged.
+ConvexPolygon grow_polygon(const ConvexPolygon& polygon, double margin);
+
+/// The scenario with every hazard grown by `margin` (grow_polygon); region, lander, target and
+/// weights unchanged.
+Scenario grow_hazards(const Scenario& scenario, double margin);
+
+/// A regular polygon with `sides` sides circumscribing the circle of radius `radius` about
+/// `center` (its edges are tangent to the circle): every point outside its interior is at
+/// least `radius` from the centre.
+ConvexPolygon circumscribed_polygon(Vec2 center, double radius, int sides);
+
+}  // namespace landsite
