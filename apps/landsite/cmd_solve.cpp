@@ -21,7 +21,7 @@ struct SolveOptions {
   std::string scenario_path = LANDSITE_DEFAULT_SCENARIO;
   std::string target;
   std::string targets_path;
-  std::string method = "sweep";
+  std::string method = "exact";
   std::string svg_path;
   std::string axes = "paper";
   std::string constraint_form = "paper";

@@ -57,7 +57,8 @@ struct MiqpSettings {
 
 /// Read, never written, during a solve.
 struct SolveSettings {
-  Method method = Method::kSweep;
+  /// The certified optimum over every heading unless another method is asked for.
+  Method method = Method::kExact;
   int headings = 360;             ///< sweep: headings 0, 2 pi / N, ...
   double time_limit_s = kInf;     ///< wall-clock limit per target
   double tolerance = 1e-6;        ///< optimality tolerance, a fraction of D_sr

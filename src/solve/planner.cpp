@@ -5,6 +5,8 @@
 
 #include "circle/circle_solver.hpp"
 #include "core/hazard_index.hpp"
+#include "exact/exact_solver.hpp"
+#include "exact/polygon_offset.hpp"
 #include "exact/sweep_solver.hpp"
 #include "landsite/solve.hpp"
 
@@ -15,11 +17,17 @@ struct Planner::Impl {
       : scenario(std::move(s)),
         index(scenario.hazards),
         sweep(scenario, index),
+        exact(scenario, index),
         circle(scenario, index) {}
 
   Scenario scenario;
   HazardIndex index;
   SweepSolver sweep;
+  ExactSolver exact;
+  // The same scenario with every hazard grown by `grown_margin`, built on the first solve with
+  // that margin and kept for the next ones (--margin).
+  std::unique_ptr<Planner> grown;
+  double grown_margin = 0.0;
   CircleSolver circle;
 };
 
@@ -31,7 +39,22 @@ Planner& Planner::operator=(Planner&&) noexcept = default;
 const Scenario& Planner::scenario() const noexcept { return impl_->scenario; }
 
 SolveResult Planner::solve(Vec2 target, const SolveSettings& settings) {
+  if (settings.margin > 0.0) {
+    // Safety margin: every method solves, and verifies against, the hazards grown by it
+    // (grow_hazards: the grown polygons contain hazard (+) disc(margin)).
+    if (!impl_->grown || impl_->grown_margin != settings.margin) {
+      impl_->grown = std::make_unique<Planner>(grow_hazards(impl_->scenario, settings.margin));
+      impl_->grown_margin = settings.margin;
+    }
+    SolveSettings inner = settings;
+    inner.margin = 0.0;
+    SolveResult result = impl_->grown->solve(target, inner);
+    result.set_counter("margin", settings.margin);
+    return result;
+  }
   switch (settings.method) {
+    case Method::kExact:
+      return impl_->exact.solve(target, settings);
     case Method::kSweep:
       return impl_->sweep.solve(target, settings);
     case Method::kCircle:

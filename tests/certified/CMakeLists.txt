@@ -1,0 +1,3 @@
+# The certified optimum over every heading, safety margins and ranked alternatives.
+landsite_add_test(certified_tests certified_test.cpp margin_alternatives_test.cpp)
+target_link_libraries(certified_tests PRIVATE landsite_exact landsite_solve)

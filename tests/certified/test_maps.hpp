@@ -1,0 +1,75 @@
+#pragma once
+// Scenarios shared by the certified-solver tests: the paper's lander, random small maps (fixed
+// seeds), and a lander without any symmetry.
+
+#include <cmath>
+#include <cstdint>
+#include <random>
+#include <vector>
+
+#include "landsite/geometry.hpp"
+#include "landsite/scenario.hpp"
+
+namespace landsite::testing {
+
+inline ConvexPolygon polygon(std::vector<Vec2> pts) { return *ConvexPolygon::from_points(pts); }
+
+// The paper's four-legged lander (examples/paper_map.json): a body and four feet; symmetric
+// under quarter turns.
+inline std::vector<ConvexPolygon> paper_lander() {
+  return {
+      polygon({{-0.4, -0.4}, {0.4, -0.4}, {0.4, 0.4}, {-0.4, 0.4}}),
+      polygon({{0.3, 0.4}, {0.4, 0.3}, {0.875, 0.725}, {0.875, 0.875}, {0.725, 0.875}}),
+      polygon({{-0.725, 0.875}, {-0.875, 0.875}, {-0.875, 0.725}, {-0.4, 0.3}, {-0.3, 0.4}}),
+      polygon({{-0.3, -0.4}, {-0.4, -0.3}, {-0.875, -0.725}, {-0.875, -0.875}, {-0.725, -0.875}}),
+      polygon({{0.725, -0.875}, {0.875, -0.875}, {0.875, -0.725}, {0.4, -0.3}, {0.3, -0.4}})};
+}
+
+// A three-legged lander with unequal legs and an off-centre body: no rotational symmetry.
+inline std::vector<ConvexPolygon> lopsided_lander() {
+  return {polygon({{-0.5, -0.3}, {0.6, -0.35}, {0.45, 0.4}, {-0.35, 0.3}}),
+          polygon({{0.9, 0.1}, {1.15, 0.05}, {1.1, 0.3}}),
+          polygon({{-0.6, 0.8}, {-0.45, 0.7}, {-0.4, 0.95}}),
+          polygon({{-0.2, -0.9}, {0.05, -1.0}, {0.0, -0.75}})};
+}
+
+// A random convex hazard: the hull of points scattered in a disc about `center`.
+inline ConvexPolygon random_hazard(std::mt19937& rng, Vec2 center, double radius) {
+  std::uniform_real_distribution<double> angle(0.0, 2.0 * kPi);
+  std::uniform_real_distribution<double> unit(0.3, 1.0);
+  std::vector<Vec2> pts;
+  for (int i = 0; i < 7; ++i) {
+    pts.push_back(center + rotate(Vec2{radius * unit(rng), 0.0}, angle(rng)));
+  }
+  return polygon(convex_hull(pts));
+}
+
+// `count` random hazards of radius in [lo, hi] on a side x side region; the target is the
+// centroid of the first hazard, so that the answer is never the target itself.
+inline Scenario random_map(unsigned seed, int count, double side = 10.0, double lo = 0.3,
+                           double hi = 1.6, std::vector<ConvexPolygon> lander = paper_lander()) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> coord(0.0, side);
+  std::uniform_real_distribution<double> size(lo, hi);
+  Scenario s;
+  s.region = {{0.0, 0.0}, {side, side}};
+  s.lander = std::move(lander);
+  for (int k = 0; k < count; ++k) {
+    s.hazards.push_back(random_hazard(rng, {coord(rng), coord(rng)}, size(rng)));
+  }
+  s.target = s.hazards.front().vertex_centroid();
+  return s;
+}
+
+// Distance from p to a convex polygon (0 inside).
+inline double distance_to_polygon(const ConvexPolygon& poly, Vec2 p) {
+  if (contains(poly, p)) return 0.0;
+  double best = kInf;
+  const auto v = poly.vertices();
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    best = std::min(best, distance_to_segment(v[i], v[(i + 1) % v.size()], p));
+  }
+  return best;
+}
+
+}  // namespace landsite::testing
