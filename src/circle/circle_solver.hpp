@@ -1,7 +1,9 @@
 #pragma once
 // Method "circle": the non-conforming baseline of the paper (Sec. IV-A, Figs. 7 and 8). The
 // lander is replaced by its enclosing circle about F, radius r = the largest distance from F
-// to a lander vertex (Scenario::lander_radius), or SolveSettings::footprint_radius when > 0:
+// to a lander vertex (Scenario::lander_radius), or SolveSettings::footprint_radius when > 0.
+// Beyond the paper, which only draws that circle centred on the conforming solution: here the
+// circle gets its own optimal placement, so that the two footprints can be compared by offset.
 //
 //   minimise |F - L|_W  over F in the region,  subject to  dist(F, H_k) >= r  for every hazard k.
 //

@@ -116,8 +116,13 @@ bool centre_is_free(std::span<const ConvexPolygon> hazards, std::span<const std:
 std::optional<FreeCentre> nearest_free_centre(std::span<const ConvexPolygon> hazards,
                                               std::span<const std::uint32_t> near,
                                               const CentreQuery& q, CentreWorkspace& ws) {
-  // Only hazards whose grown box comes within the limit can block a centre of interest.
+  // Every buffer is cleared before the early return below too: the solver reports their
+  // sizes, which must describe this query, not the previous one (a record must not depend on
+  // the order of the solves).
   ws.live.clear();
+  ws.pieces.clear();
+  ws.candidates.clear();
+  // Only hazards whose grown box comes within the limit can block a centre of interest.
   for (std::uint32_t k : near) {
     const Box2 grown = hazards[k].bbox().inflated(q.radius);
     if (weighted_distance_to_box(q.weights, q.target, grown) < q.limit) ws.live.push_back(k);
@@ -125,8 +130,6 @@ std::optional<FreeCentre> nearest_free_centre(std::span<const ConvexPolygon> haz
   if (q.limit > 0.0 && centre_is_free(hazards, ws.live, q, q.target)) {
     return FreeCentre{q.target, 0.0};
   }
-  ws.pieces.clear();
-  ws.candidates.clear();
   for (std::uint32_t k : ws.live) {
     const auto v = hazards[k].vertices();
     const auto nrm = hazards[k].normals();

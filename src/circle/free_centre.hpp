@@ -53,18 +53,19 @@ class CentreWorkspace {
   /// A piece of a rounded boundary: an offset segment [a, b] or an arc (then a, b are its
   /// ends).
   struct Piece {
-    Vec2 a;
-    Vec2 b;
-    Arc arc;
-    Box2 box;
+    Vec2 a;                   ///< first end (segment start, or the arc's point at n0)
+    Vec2 b;                   ///< second end (segment end, or the arc's point at n1)
+    Arc arc;                  ///< the arc, when is_arc
+    Box2 box;                 ///< tight bounding box
     std::uint32_t owner = 0;  ///< hazard index, or kRegionOwner for the box's edges
     bool is_arc = false;
   };
   /// A point to test, with its W-distance.
   struct Candidate {
-    double distance;
-    Vec2 p;
+    double distance;  ///< W-distance to the target
+    Vec2 p;           ///< the point
   };
+  /// The owner of the region box's edges.
   static constexpr std::uint32_t kRegionOwner = 0xffffffffu;
 
   std::vector<std::uint32_t> live;  ///< hazards within reach of the limit

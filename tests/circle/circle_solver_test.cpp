@@ -453,6 +453,25 @@ TEST(CircleRandom, CircleSafeCentresAreSafeAtEveryHeading) {
   EXPECT_GE(checked, 4);
 }
 
+TEST(CircleRandom, RecordsDoNotDependOnSolveOrder) {
+  // A solve whose target is free must report the same counters after a solve with many
+  // candidates as on a fresh solver.
+  const Scenario s = single_square();
+  const Vec2 blocked{5.0, 5.5};
+  const Vec2 free_target{8.0, 8.0};
+  CircleRig warm(s);
+  (void)warm.solve(blocked, circle_settings());
+  const SolveResult a = warm.solve(free_target, circle_settings());
+  CircleRig fresh(s);
+  const SolveResult b = fresh.solve(free_target, circle_settings());
+  ASSERT_EQ(a.counter_count, b.counter_count);
+  for (std::size_t i = 0; i < a.counter_count; ++i) {
+    EXPECT_STREQ(a.counters[i].name, b.counters[i].name);
+    EXPECT_EQ(a.counters[i].value, b.counters[i].value) << a.counters[i].name;
+  }
+  EXPECT_EQ(*a.counter("candidates"), 0.0);
+}
+
 TEST(CircleRandom, WarmKernelSolveDoesNotAllocate) {
   const Scenario s = random_scenario(3, 12, {1.0, 4.0});
   HazardIndex index(s.hazards);
