@@ -99,7 +99,7 @@ void check_arc(const TestArc& a, Vec2 w, Vec2 target, std::mt19937& rng) {
   }
 }
 
-TEST(ArcMinima, MatchBruteForceOnEverySubArc) {
+TEST(CircleArcMinima, MatchBruteForceOnEverySubArc) {
   std::mt19937 rng(42);
   std::uniform_real_distribution<double> angle(-kPi, kPi);
   std::uniform_real_distribution<double> span(0.05, kPi - 0.05);
@@ -121,7 +121,7 @@ TEST(ArcMinima, MatchBruteForceOnEverySubArc) {
   }
 }
 
-TEST(ArcMinima, TargetsInsideTheEvolute) {
+TEST(CircleArcMinima, TargetsInsideTheEvolute) {
   // With unequal weights and the target near the centre, the W-distance has two local minima
   // on the circle (quadrants 2 and 4 of the header's analysis); sweep arcs all around.
   std::mt19937 rng(7);
@@ -133,7 +133,7 @@ TEST(ArcMinima, TargetsInsideTheEvolute) {
   }
 }
 
-TEST(ArcMinima, EqualWeightsGiveTheRayThroughTheTarget) {
+TEST(CircleArcMinima, EqualWeightsGiveTheRayThroughTheTarget) {
   const TestArc a = make_arc({0.0, 0.0}, 2.0, 0.0, 0.5 * kPi);
   std::array<Vec2, kMaxArcMinima> out;
   ASSERT_EQ(arc_local_minima(a.arc, 2.0, {3.0, 3.0}, {3.0, 3.0}, out), 1u);
@@ -176,7 +176,7 @@ double dist_to_segment(Vec2 a, Vec2 b, Vec2 p) {
   return norm(a + e * t - p);
 }
 
-TEST(Crossings, SegmentArcAgainstSampling) {
+TEST(CircleCrossings, SegmentArcAgainstSampling) {
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> coord(-2.0, 2.0);
   std::uniform_real_distribution<double> angle(-kPi, kPi);
@@ -211,7 +211,7 @@ TEST(Crossings, SegmentArcAgainstSampling) {
   EXPECT_GT(total, 50);  // the random cases do exercise crossings
 }
 
-TEST(Crossings, ArcArcAgainstSampling) {
+TEST(CircleCrossings, ArcArcAgainstSampling) {
   std::mt19937 rng(12);
   std::uniform_real_distribution<double> coord(-1.8, 1.8);
   std::uniform_real_distribution<double> angle(-kPi, kPi);
@@ -244,7 +244,7 @@ TEST(Crossings, ArcArcAgainstSampling) {
   EXPECT_GT(total, 60);
 }
 
-TEST(Crossings, TangentContactsAreKept) {
+TEST(CircleCrossings, TangentContactsAreKept) {
   // A segment tangent to the arc at its middle, and two arcs touching at one point.
   const TestArc a = make_arc({0.0, 0.0}, 1.0, 0.25 * kPi, 0.5 * kPi);  // around +y
   std::array<Vec2, 2> out;
@@ -260,7 +260,7 @@ TEST(Crossings, TangentContactsAreKept) {
   EXPECT_EQ(arc_arc_crossings(a.arc, c.arc, 1.0, 1e-9, out), 0u);
 }
 
-TEST(Crossings, SegmentsCrossingAtAnEndSurviveRounding) {
+TEST(CircleCrossings, SegmentsCrossingAtAnEndSurviveRounding) {
   Vec2 x;
   // Two segments meeting at an end that rounding moves apart by 5e-17 (0.1 + 0.2 != 0.3).
   ASSERT_TRUE(segment_crossing({0.0, 0.0}, {0.1 + 0.2, 0.3}, {0.3, 0.3}, {0.6, 0.0}, 1e-9, x));
@@ -270,7 +270,7 @@ TEST(Crossings, SegmentsCrossingAtAnEndSurviveRounding) {
   EXPECT_FALSE(segment_crossing({0.0, 0.0}, {1.0, 0.0}, {0.0, 1.0}, {1.0, 1.0}, 1e-9, x));
 }
 
-TEST(ArcBox, HoldsEverySampleAndTouchesTheExtremes) {
+TEST(CircleArcBox, HoldsEverySampleAndTouchesTheExtremes) {
   std::mt19937 rng(5);
   std::uniform_real_distribution<double> angle(-kPi, kPi);
   std::uniform_real_distribution<double> span(0.05, kPi - 0.05);
@@ -291,7 +291,7 @@ TEST(ArcBox, HoldsEverySampleAndTouchesTheExtremes) {
   }
 }
 
-TEST(PolygonDistance, MatchesIndependentFormula) {
+TEST(CirclePolygonDistance, MatchesIndependentFormula) {
   const auto poly = ConvexPolygon::from_points(std::vector<Vec2>{{0, 0}, {4, 0}, {5, 3}, {1, 2}});
   ASSERT_TRUE(poly.has_value());
   std::mt19937 rng(3);
