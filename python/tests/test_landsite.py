@@ -446,7 +446,7 @@ class SolveTest(unittest.TestCase):
                 self.assertEqual(got, expected[i], msg=f"{key} target {targets[i]}")
 
 
-@unittest.skipUnless(CLI and os.access(CLI, os.X_OK), "LANDSITE_CLI: the command line is needed")
+@unittest.skipUnless(CLI, "LANDSITE_CLI (set by CTest) names the command line")
 class CliRecordTest(unittest.TestCase):
     """The module and `landsite solve --json` run the same library: the same records."""
 
