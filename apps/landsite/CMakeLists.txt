@@ -5,12 +5,14 @@ add_executable(landsite
   cmd_solve.cpp
   cmd_verify.cpp
   cmd_render.cpp
+  cmd_generate.cpp
 )
 target_include_directories(landsite PRIVATE ${PROJECT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(landsite PRIVATE
   landsite_io
   landsite_render
   landsite_solve
+  landsite_generate
   CLI11::CLI11
   fmt::fmt
   nlohmann_json::nlohmann_json

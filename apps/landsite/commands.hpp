@@ -9,5 +9,6 @@ namespace landsite::cli {
 void register_solve(CLI::App& root, int& exit_code);
 void register_verify(CLI::App& root, int& exit_code);
 void register_render(CLI::App& root, int& exit_code);
+void register_generate(CLI::App& root, int& exit_code);
 
 }  // namespace landsite::cli
