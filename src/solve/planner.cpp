@@ -9,6 +9,7 @@
 #include "exact/polygon_offset.hpp"
 #include "exact/sweep_solver.hpp"
 #include "landsite/solve.hpp"
+#include "miqp/miqp_solver.hpp"
 
 namespace landsite {
 
@@ -18,7 +19,8 @@ struct Planner::Impl {
         index(scenario.hazards),
         sweep(scenario, index),
         exact(scenario, index),
-        circle(scenario, index) {}
+        circle(scenario, index),
+        miqp(scenario, index) {}
 
   Scenario scenario;
   HazardIndex index;
@@ -29,6 +31,7 @@ struct Planner::Impl {
   std::unique_ptr<Planner> grown;
   double grown_margin = 0.0;
   CircleSolver circle;
+  MiqpSolver miqp;
 };
 
 Planner::Planner(Scenario scenario) : impl_(std::make_unique<Impl>(std::move(scenario))) {}
@@ -59,6 +62,9 @@ SolveResult Planner::solve(Vec2 target, const SolveSettings& settings) {
       return impl_->sweep.solve(target, settings);
     case Method::kCircle:
       return impl_->circle.solve(target, settings);
+    case Method::kFine:
+    case Method::kCoarse:
+      return impl_->miqp.solve(target, settings);
     default:
       break;
   }

@@ -1,0 +1,209 @@
+// Methods "fine" and "coarse" (miqp_solver.hpp): the MIQP over the reference angles, then
+// verify, repair and report.
+
+#include "miqp/miqp_solver.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "core/result.hpp"
+#include "landsite/verify.hpp"
+
+namespace landsite {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+Box2 intersect(const Box2& a, const Box2& b) noexcept {
+  return {{std::max(a.min.x, b.min.x), std::max(a.min.y, b.min.y)},
+          {std::min(a.max.x, b.max.x), std::min(a.max.y, b.max.y)}};
+}
+
+bool is_empty(const Box2& b) noexcept { return b.min.x > b.max.x || b.min.y > b.max.y; }
+
+}  // namespace
+
+MiqpSolver::MiqpSolver(const Scenario& scenario, const HazardIndex& index)
+    : scenario_(scenario),
+      index_(index),
+      geometry_(preprocess(scenario)),
+      heading_(scenario, index) {
+  all_hazards_.resize(scenario.hazards.size());
+  for (std::uint32_t k = 0; k < all_hazards_.size(); ++k) all_hazards_[k] = k;
+  near_.reserve(scenario.hazards.size());
+}
+
+int MiqpSolver::reference_count(const SolveSettings& settings) noexcept {
+  if (settings.miqp.reference_angle_deg) return 1;
+  return settings.miqp.reference_angles > 0 ? settings.miqp.reference_angles : 18;
+}
+
+double MiqpSolver::reference_angle(const SolveSettings& settings, int j) noexcept {
+  if (settings.miqp.reference_angle_deg) return *settings.miqp.reference_angle_deg * kPi / 180.0;
+  const int n = reference_count(settings);
+  return 2.0 * kPi * j / n;
+}
+
+FormulationOptions MiqpSolver::formulation_options(Vec2 target, const SolveSettings& settings,
+                                                   double theta_ref_rad,
+                                                   const Box2& position_box) const {
+  const MiqpSettings& m = settings.miqp;
+  FormulationOptions o;
+  o.search_set = settings.method == Method::kCoarse ? SearchSet::kCoarse : SearchSet::kFine;
+  o.complete_axes = m.complete_axes;
+  o.vertex_form = m.vertex_form;
+  // Sec. IV: D_i = D_sr = the region's longest side, unless overridden.
+  o.big_m = m.big_m > 0.0 ? m.big_m : scenario_.d_sr();
+  o.upper_bound = m.upper_bound > 0.0 ? m.upper_bound : scenario_.d_sr();
+  o.tau = m.tau;
+  o.theta_ref_rad = theta_ref_rad;
+  // Eq. 10b, which the paper leaves open: half the reference step, so that the attitude
+  // ranges of the N reference angles cover every heading once (DESIGN.md).
+  const int n = m.reference_angles > 0 ? m.reference_angles : 18;
+  o.theta_half_range_rad = m.attitude_half_range_rad > 0.0 ? m.attitude_half_range_rad : kPi / n;
+  o.position_box = position_box;
+  o.target = target;
+  o.weights = scenario_.weights;
+  return o;
+}
+
+void MiqpSolver::build(Vec2 target, const SolveSettings& settings, double theta_ref_rad,
+                       MiqpInstance& out) const {
+  build_instance(geometry_, formulation_options(target, settings, theta_ref_rad, scenario_.region),
+                 all_hazards_, out);
+}
+
+BnbSettings MiqpSolver::bnb_settings(const SolveSettings& settings) const {
+  BnbSettings b;
+  b.iteration_factor = settings.miqp.iteration_factor;
+  b.zeta = settings.miqp.zeta;
+  // Node QP tolerances: 1e-11 D_sr is ~10^5 ulps of the map's size yet 100 times below
+  // verify's tolerance (1e-9 D_sr), so no node QP decision hides a real overlap; the second
+  // term keeps it above rounding when the map lies far from the origin.
+  const Box2& r = scenario_.region;
+  const double reach =
+      std::max({std::abs(r.min.x), std::abs(r.min.y), std::abs(r.max.x), std::abs(r.max.y)});
+  b.tol = 1e-11 * scenario_.d_sr() + 1e-14 * reach;
+  b.tol_theta = 1e-11;  // radians: a lander of size D_sr turns by 1e-11 D_sr
+  return b;
+}
+
+void MiqpSolver::solve_angles(Vec2 target, const SolveSettings& settings, const Box2& box,
+                              std::span<const std::uint32_t> hazards, const BnbSettings& bnb,
+                              Totals& totals) {
+  candidates_.clear();
+  const int n = reference_count(settings);
+  for (int j = 0; j < n; ++j) {
+    if (j > 0 && Clock::now() > bnb.deadline) break;
+    const double theta_ref = reference_angle(settings, j);
+    build_instance(geometry_, formulation_options(target, settings, theta_ref, box), hazards,
+                   instance_);
+    const BnbResult r = bnb_.run(instance_, bnb);
+    totals.nodes += r.nodes;
+    totals.qp_solves += r.qp_solves;
+    totals.qp_limits += r.qp_limits;
+    totals.depth = r.depth;
+    if (r.found) candidates_.push_back({r.cost, r.z, theta_ref, j});
+  }
+}
+
+SolveResult MiqpSolver::solve(Vec2 target, const SolveSettings& settings) {
+  const auto start = Clock::now();
+  SolveResult result;
+  result.method = settings.method;
+  result.target = target;
+  if (settings.method != Method::kFine && settings.method != Method::kCoarse) {
+    result.status = Status::kNoSolution;
+    return result;
+  }
+  candidates_.reserve(static_cast<std::size_t>(reference_count(settings)));
+  BnbSettings bnb = bnb_settings(settings);
+  if (std::isfinite(settings.time_limit_s) && settings.time_limit_s >= 0.0) {
+    bnb.deadline = start + std::chrono::duration_cast<Clock::duration>(
+                               std::chrono::duration<double>(settings.time_limit_s));
+  }
+
+  Totals totals;
+  if (!settings.miqp.prune) {
+    // The faithful mode: every (piece, hazard) pair, F anywhere in the region.
+    solve_angles(target, settings, scenario_.region, all_hazards_, bnb, totals);
+  } else {
+    // Beyond the paper (--prune): solve over the box of weighted half-width R about L with only
+    // the hazards that can touch the lander for F in that box. A pose outside the box is
+    // farther than R, so once the best offset found is <= R no pose outside could win. R starts
+    // at twice the lander's radius and doubles until that holds or the box covers the region.
+    const double lander_r = scenario_.lander_radius();
+    const Vec2 q = scenario_.weights;
+    double reach = 2.0 * lander_r * std::sqrt(std::max(q.x, q.y));
+    for (;;) {
+      const Box2 around{{target.x - reach / std::sqrt(q.x), target.y - reach / std::sqrt(q.y)},
+                        {target.x + reach / std::sqrt(q.x), target.y + reach / std::sqrt(q.y)}};
+      const Box2 box = intersect(scenario_.region, around);
+      const bool covers =
+          box.min.x <= scenario_.region.min.x && box.min.y <= scenario_.region.min.y &&
+          box.max.x >= scenario_.region.max.x && box.max.y >= scenario_.region.max.y;
+      if (!is_empty(box)) {
+        index_.query(box.inflated(lander_r), near_, settings.use_index);
+        solve_angles(target, settings, box, near_, bnb, totals);
+        double best = kInf;
+        for (const Candidate& c : candidates_) best = std::min(best, std::sqrt(2.0 * c.cost));
+        if (best <= reach) break;
+      }
+      if (covers || Clock::now() > bnb.deadline) break;
+      reach *= 2.0;
+    }
+  }
+
+  // The lowest cost wins (Sec. II.C); verify it, repair it if needed, and try the next
+  // cheapest while it could still be closer than what we hold.
+  std::sort(candidates_.begin(), candidates_.end(), [](const Candidate& a, const Candidate& b) {
+    return a.cost != b.cost ? a.cost < b.cost : a.order < b.order;
+  });
+  double best_offset = kInf;
+  const Candidate* chosen = nullptr;
+  bool repaired = false;
+  double linearised_clearance = 0.0;
+  for (const Candidate& c : candidates_) {
+    if (!(std::sqrt(2.0 * c.cost) < best_offset)) break;
+    const double heading = wrap_angle(c.theta_ref - c.z.t);  // Eq. 6 / Eq. 15 sign
+    const Pose2 pose{{c.z.x, c.z.y}, heading};
+    const VerifyReport report = verify(scenario_, pose);
+    if (report.safe && report.in_region) {
+      if (accept_if_verified(result, scenario_, pose)) {
+        best_offset = result.offset;
+        chosen = &c;
+        repaired = false;
+        linearised_clearance = report.clearance;
+        break;  // every later candidate costs at least as much
+      }
+      continue;
+    }
+    // Repair: the exact nearest safe F at this heading, if closer than what we hold.
+    const auto fixed = heading_.solve(heading, target, best_offset, settings.use_index);
+    if (fixed && accept_if_verified(result, scenario_, Pose2{fixed->p, heading})) {
+      best_offset = result.offset;
+      chosen = &c;
+      repaired = true;
+      linearised_clearance = report.clearance;
+    }
+  }
+
+  result.status = result.pose ? Status::kFeasible : Status::kNoSolution;
+  if (chosen) {
+    double deg = chosen->theta_ref * 180.0 / kPi;
+    deg = std::fmod(deg, 360.0);
+    if (deg < 0.0) deg += 360.0;
+    result.set_counter("reference_angle", deg);
+  }
+  result.set_counter("nodes", static_cast<double>(totals.nodes));
+  result.set_counter("qp_solves", static_cast<double>(totals.qp_solves));
+  result.set_counter("depth", totals.depth);
+  result.set_counter("repaired", repaired ? 1.0 : 0.0);
+  if (chosen) result.set_counter("linearised_clearance", linearised_clearance);
+  if (totals.qp_limits > 0) result.set_counter("qp_limits", static_cast<double>(totals.qp_limits));
+  result.time_ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+  return result;
+}
+
+}  // namespace landsite

@@ -1,0 +1,93 @@
+#pragma once
+// Methods "fine" and "coarse": the paper's MIQP (formulation.hpp) solved by Alg. 3
+// (branch_and_bound.hpp) at each reference angle theta_R/S = 0, 360/N, ... degrees; the lowest
+// cost wins (Sec. II.C, Sec. IV: 18 x 20 degrees).
+//
+// Never an unsafe answer: the linearised rotation of Eq. 6 can leave an overlap at the true
+// rotation, so the winning pose goes through verify; if it overlaps it is repaired, re-solved
+// with the exact geometry at the heading found (HeadingSolver: the nearest safe F at that
+// heading), and the next-cheapest reference angle is tried while it could still be closer.
+// Status `feasible` for a safe pose (a limited B&B proves nothing), `no_solution` when no
+// reference angle reached a full-depth leaf within the budget (the paper's "failure to return a
+// solution").
+//
+// Record fields (SolveResult counters): reference_angle (degrees, of the returned pose), nodes
+// (node QPs visited, all reference angles), qp_solves (those that needed the active-set solver:
+// the others were settled by the warm start), depth (levels of the tree = lander pieces x
+// hazards in the MIQP), repaired (1 when the returned pose came from the repair), and
+// linearised_clearance (clearance of the MIQP's own pose at the true rotation; negative when it
+// overlapped).
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "core/hazard_index.hpp"
+#include "exact/heading_solver.hpp"
+#include "landsite/solve.hpp"
+#include "miqp/branch_and_bound.hpp"
+#include "miqp/formulation.hpp"
+
+namespace landsite {
+
+/// Set up once per scenario (Alg. 1 and the workspaces); solve many targets. Not thread-safe.
+class MiqpSolver {
+ public:
+  /// Both must outlive the solver. Runs Alg. 1 once.
+  MiqpSolver(const Scenario& scenario, const HazardIndex& index);
+
+  /// Preconditions: settings.method is kFine or kCoarse (anything else gives no_solution).
+  SolveResult solve(Vec2 target, const SolveSettings& settings);
+
+  /// The Alg. 2 options that `solve` uses at one reference angle over `position_box`.
+  [[nodiscard]] FormulationOptions formulation_options(Vec2 target, const SolveSettings& settings,
+                                                       double theta_ref_rad,
+                                                       const Box2& position_box) const;
+
+  /// The whole-region instance (every pair, as in the faithful mode) at one reference angle:
+  /// what `landsite export-miqp` writes.
+  void build(Vec2 target, const SolveSettings& settings, double theta_ref_rad,
+             MiqpInstance& out) const;
+
+  /// Alg. 3's settings for this scenario: the budget of `settings`, and node QP tolerances
+  /// relative to the scenario's scale (no deadline).
+  [[nodiscard]] BnbSettings bnb_settings(const SolveSettings& settings) const;
+
+  /// How many reference angles `solve` tries: N = settings.miqp.reference_angles (18 if not
+  /// positive), or 1 when settings.miqp.reference_angle_deg is set.
+  static int reference_count(const SolveSettings& settings) noexcept;
+  /// The j-th reference angle theta_R/S in radians: 2 pi j / N, or the one given.
+  static double reference_angle(const SolveSettings& settings, int j) noexcept;
+
+  /// Alg. 1's output for the scenario.
+  [[nodiscard]] const MiqpGeometry& geometry() const noexcept { return geometry_; }
+
+ private:
+  struct Candidate {
+    double cost;
+    Vec3 z;
+    double theta_ref;
+    int order;
+  };
+  struct Totals {
+    long nodes = 0;
+    long qp_solves = 0;
+    long qp_limits = 0;
+    int depth = 0;
+  };
+
+  void solve_angles(Vec2 target, const SolveSettings& settings, const Box2& box,
+                    std::span<const std::uint32_t> hazards, const BnbSettings& bnb, Totals& totals);
+
+  const Scenario& scenario_;
+  const HazardIndex& index_;
+  MiqpGeometry geometry_;
+  HeadingSolver heading_;
+  MiqpInstance instance_;
+  BranchAndBound bnb_;
+  std::vector<std::uint32_t> all_hazards_;
+  std::vector<std::uint32_t> near_;
+  std::vector<Candidate> candidates_;
+};
+
+}  // namespace landsite

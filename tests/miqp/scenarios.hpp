@@ -1,0 +1,79 @@
+#pragma once
+// Scenarios for the MIQP tests: polygons from literals, small random maps, and the bundled
+// examples (examples/*.json, found through LANDSITE_SOURCE_DIR).
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "landsite/io.hpp"
+#include "landsite/scenario.hpp"
+
+namespace landsite::test {
+
+inline ConvexPolygon polygon(std::vector<Vec2> pts) {
+  auto p = ConvexPolygon::from_points(pts);
+  EXPECT_TRUE(p.has_value()) << (p.has_value() ? "" : p.error().message());
+  return std::move(p.value());
+}
+
+/// The paper's four-legged lander (examples/paper_map.json): a square body and four feet.
+inline std::vector<ConvexPolygon> paper_lander() {
+  return {
+      polygon({{-0.4, -0.4}, {0.4, -0.4}, {0.4, 0.4}, {-0.4, 0.4}}),
+      polygon({{0.3, 0.4}, {0.4, 0.3}, {0.875, 0.725}, {0.875, 0.875}, {0.725, 0.875}}),
+      polygon({{-0.725, 0.875}, {-0.875, 0.875}, {-0.875, 0.725}, {-0.4, 0.3}, {-0.3, 0.4}}),
+      polygon({{-0.3, -0.4}, {-0.4, -0.3}, {-0.875, -0.725}, {-0.875, -0.875}, {-0.725, -0.875}}),
+      polygon({{0.725, -0.875}, {0.875, -0.875}, {0.875, -0.725}, {0.4, -0.3}, {0.3, -0.4}})};
+}
+
+/// A random convex polygon: the hull of `n` points in a disc of radius r about c.
+inline ConvexPolygon random_convex(std::mt19937& rng, Vec2 c, double r, int n) {
+  std::uniform_real_distribution<> u(-1.0, 1.0);
+  for (;;) {
+    std::vector<Vec2> pts;
+    while (static_cast<int>(pts.size()) < n) {
+      const Vec2 p{u(rng), u(rng)};
+      if (norm2(p) <= 1.0) pts.push_back(c + p * r);
+    }
+    std::vector<Vec2> hull = convex_hull(pts);
+    if (hull.size() < 3) continue;
+    auto poly = ConvexPolygon::from_points(hull);
+    if (poly && poly->area() > 0.05 * r * r) return std::move(poly.value());
+  }
+}
+
+/// A small map: `pieces` lander pieces (1 or 2) and `hazards` random hazards of up to
+/// `max_vertices` vertices near the target, in a region of side `side`.
+inline Scenario small_scenario(std::mt19937& rng, int pieces, int hazards, int max_vertices,
+                               double side = 10.0) {
+  Scenario s;
+  s.name = "small random map";
+  s.region = {{0.0, 0.0}, {side, side}};
+  const Vec2 c{0.5 * side, 0.5 * side};
+  s.target = c;
+  if (pieces >= 1)
+    s.lander.push_back(polygon({{-0.5, -0.3}, {0.4, -0.4}, {0.3, 0.5}, {-0.4, 0.3}}));
+  if (pieces >= 2) s.lander.push_back(polygon({{0.5, 0.4}, {1.0, 0.6}, {0.6, 1.0}}));
+  std::uniform_real_distribution<> u(-2.0, 2.0);
+  std::uniform_int_distribution<> nv(3, std::max(3, max_vertices));
+  for (int k = 0; k < hazards; ++k) {
+    s.hazards.push_back(random_convex(rng, c + Vec2{u(rng), u(rng)}, 0.8, nv(rng)));
+  }
+  return s;
+}
+
+/// examples/<name>.json.
+inline Scenario example(const std::string& name) {
+  const char* dir = std::getenv("LANDSITE_SOURCE_DIR");
+  const std::string root = dir ? dir : ".";
+  auto loaded = load_scenario(root + "/examples/" + name + ".json");
+  EXPECT_TRUE(loaded.has_value()) << (loaded ? "" : loaded.error().message());
+  return std::move(loaded->scenario);
+}
+
+}  // namespace landsite::test
