@@ -152,7 +152,8 @@ void register_solve(CLI::App& root, int& exit_code) {
   auto o = std::make_shared<SolveOptions>();
   CLI::App* cmd = root.add_subcommand("solve", "the safe landing pose closest to each target");
   cmd->add_option("scenario", o->scenario_path, "scenario JSON (default: the bundled example)");
-  cmd->add_option("--target", o->target, "desired landing location X,Y (overrides the file's)");
+  cmd->add_option("--target", o->target, "desired landing location X,Y (overrides the file's)")
+      ->check([](const std::string& v) { return v.empty() ? "is empty, not X,Y" : std::string(); });
   cmd->add_option("--targets", o->targets_path, "CSV of targets x,y: one record per line");
   cmd->add_option("--method", o->method, "sweep, exact, fine, coarse or circle")
       ->capture_default_str();
