@@ -1,0 +1,88 @@
+#pragma once
+// Shared fixture of the command-line tests: a fresh temporary folder per test, and the checks
+// every rejected input must pass (FORMATS.md "Exit codes").
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "cli/process.hpp"
+
+namespace landsite::testing {
+
+class CliTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    std::string name = std::string(info->test_suite_name()) + "_" + info->name();
+    for (char& c : name) {
+      if (c == '/') c = '_';
+    }
+    dir_ = std::filesystem::temp_directory_path() /
+           ("landsite_cli_" + name + "_" + std::to_string(::getpid()));
+    std::filesystem::remove_all(dir_);
+    std::filesystem::create_directories(dir_);
+  }
+  void TearDown() override {
+    std::error_code ec;
+    std::filesystem::remove_all(dir_, ec);
+  }
+
+  /// Writes `text` byte for byte into the temporary folder; returns the full path.
+  std::string put(const std::string& name, const std::string& text) const {
+    const std::filesystem::path p = dir_ / name;
+    std::ofstream(p, std::ios::binary) << text;
+    return p.string();
+  }
+  [[nodiscard]] std::string path(const std::string& name) const { return (dir_ / name).string(); }
+  [[nodiscard]] std::vector<std::string> entries() const {
+    std::vector<std::string> names;
+    for (const auto& e : std::filesystem::directory_iterator(dir_)) {
+      names.push_back(e.path().filename());
+    }
+    std::sort(names.begin(), names.end());
+    return names;
+  }
+
+  std::filesystem::path dir_;
+};
+
+/// Exit code 2, nothing on stdout, exactly one line on stderr of the form
+/// `landsite: error: <file>: <item>: <reason>` containing each of `phrases`.
+inline void expect_rejected(const ProcessResult& r, const std::string& file,
+                            const std::vector<std::string>& phrases) {
+  EXPECT_FALSE(r.timed_out);
+  EXPECT_EQ(r.signal, 0) << "killed by signal " << r.signal;
+  EXPECT_EQ(r.exit_code, 2) << "stderr: " << r.err;
+  EXPECT_EQ(r.out, "");
+  const std::vector<std::string> lines = lines_of(r.err);
+  ASSERT_EQ(lines.size(), 1u) << "stderr: " << r.err;
+  EXPECT_EQ(r.err.back(), '\n');
+  const std::string prefix = "landsite: error: " + file + ": ";
+  EXPECT_EQ(lines[0].rfind(prefix, 0), 0u) << lines[0] << "\n  expected to start with " << prefix;
+  for (const std::string& phrase : phrases) {
+    EXPECT_NE(lines[0].find(phrase), std::string::npos)
+        << lines[0] << "\n  lacks '" << phrase << "'";
+  }
+  for (const char ch : lines[0]) {
+    EXPECT_TRUE(ch >= 0x20 && ch < 0x7f) << "unprintable byte in: " << lines[0];
+  }
+}
+
+/// A usage error: exit code 2, nothing on stdout, a `landsite: error: ` message on stderr.
+inline void expect_usage_error(const ProcessResult& r, const std::string& phrase = {}) {
+  EXPECT_FALSE(r.timed_out);
+  EXPECT_EQ(r.signal, 0);
+  EXPECT_EQ(r.exit_code, 2) << "stderr: " << r.err;
+  EXPECT_EQ(r.out, "");
+  EXPECT_EQ(r.err.rfind("landsite: error: ", 0), 0u) << r.err;
+  if (!phrase.empty()) {
+    EXPECT_NE(r.err.find(phrase), std::string::npos) << r.err;
+  }
+}
+
+}  // namespace landsite::testing
