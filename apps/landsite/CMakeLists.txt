@@ -6,6 +6,7 @@ add_executable(landsite
   cmd_verify.cpp
   cmd_render.cpp
   cmd_generate.cpp
+  cmd_export_miqp.cpp
 )
 target_include_directories(landsite PRIVATE ${PROJECT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(landsite PRIVATE

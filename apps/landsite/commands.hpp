@@ -10,5 +10,6 @@ void register_solve(CLI::App& root, int& exit_code);
 void register_verify(CLI::App& root, int& exit_code);
 void register_render(CLI::App& root, int& exit_code);
 void register_generate(CLI::App& root, int& exit_code);
+void register_export_miqp(CLI::App& root, int& exit_code);
 
 }  // namespace landsite::cli

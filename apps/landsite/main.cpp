@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
   landsite::cli::register_verify(app, exit_code);
   landsite::cli::register_render(app, exit_code);
   landsite::cli::register_generate(app, exit_code);
+  landsite::cli::register_export_miqp(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

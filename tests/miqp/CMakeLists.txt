@@ -6,6 +6,7 @@ landsite_add_test(miqp_test
   formulation_test.cpp
   bnb_test.cpp
   solver_test.cpp
+  lp_export_test.cpp
 )
 target_link_libraries(miqp_test PRIVATE landsite_miqp landsite_solve landsite_io)
 
@@ -13,3 +14,8 @@ target_link_libraries(miqp_test PRIVATE landsite_miqp landsite_solve landsite_io
 find_package(CGAL REQUIRED)
 landsite_add_test(miqp_cgal_test node_qp_cgal_test.cpp)
 target_link_libraries(miqp_cgal_test PRIVATE landsite_miqp CGAL::CGAL)
+
+# `landsite export-miqp` end to end, through the built command line.
+landsite_add_test(miqp_cli_test cli_export_test.cpp)
+add_dependencies(miqp_cli_test landsite)
+target_compile_definitions(miqp_cli_test PRIVATE LANDSITE_CLI="$<TARGET_FILE:landsite>")

@@ -1,0 +1,112 @@
+// `landsite export-miqp` end to end: the file it writes, its summary line, and the exit codes of
+// FORMATS.md (0 success, 2 bad input or usage, and nothing written on failure).
+
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct CliRun {
+  int code = -1;
+  std::string out;
+};
+
+// Runs the landsite binary with `args` (stderr folded into the output).
+CliRun landsite(const std::string& args) {
+  const std::string cmd = std::string(LANDSITE_CLI) + " " + args + " 2>&1";
+  CliRun r;
+  FILE* p = popen(cmd.c_str(), "r");
+  if (!p) return r;
+  char buf[4096];
+  while (std::fgets(buf, sizeof buf, p)) r.out += buf;
+  const int status = pclose(p);
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+std::string example(const std::string& name) {
+  const char* dir = std::getenv("LANDSITE_SOURCE_DIR");
+  return std::string(dir ? dir : ".") + "/examples/" + name + ".json";
+}
+
+std::string read(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+class ExportMiqp : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("landsite_export_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
+            "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  fs::path dir_;
+};
+
+TEST_F(ExportMiqp, CoarseOnThePaperMap) {
+  const fs::path lp = dir_ / "coarse.lp";
+  const CliRun r =
+      landsite("export-miqp " + example("paper_map") +
+               " --target 6,8.5 --method coarse --reference-angle 20 -o " + lp.string());
+  ASSERT_EQ(r.code, 0) << r.out;
+  // 3 + 4 H K variables, H K_q = 4 H K rows of Eq. 10c, H K of Eq. 10d (H = 5, K = 14).
+  EXPECT_NE(r.out.find("283 variables (280 binary), 280 rows of Eq. 10c, 70 of Eq. 10d"),
+            std::string::npos)
+      << r.out;
+  const std::string text = read(lp);
+  EXPECT_NE(text.find("Minimize\n obj: "), std::string::npos);
+  EXPECT_NE(text.find("\nSubject To\n"), std::string::npos);
+  EXPECT_NE(text.find("\nBounds\n"), std::string::npos);
+  EXPECT_NE(text.find("\nBinaries\n eps_h0_k0_0\n"), std::string::npos);
+  EXPECT_NE(text.find("reference angle theta_R/S = 20 deg"), std::string::npos);
+  EXPECT_NE(text.find(" sat_h0_k0_0_lo: "), std::string::npos);
+  EXPECT_NE(text.find(" pick_h4_k13_hi: "), std::string::npos);
+  EXPECT_EQ(text.substr(text.size() - 4), "End\n");
+}
+
+TEST_F(ExportMiqp, FineVertexFormAndTheScenarioTarget) {
+  const fs::path lp = dir_ / "fine.lp";
+  const CliRun r = landsite("export-miqp " + example("paper_map") +
+                            " --constraint-form vertex --axes complete -o " + lp.string());
+  ASSERT_EQ(r.code, 0) << r.out;
+  const std::string text = read(lp);
+  EXPECT_NE(text.find("fine (face normals), vertex form"), std::string::npos);
+  EXPECT_NE(text.find("target (6, 8.5)"), std::string::npos);
+  EXPECT_NE(text.find("_v4_lo: "), std::string::npos);  // the feet have 5 vertices
+}
+
+TEST_F(ExportMiqp, BadInputExitsTwoAndWritesNothing) {
+  const fs::path lp = dir_ / "never.lp";
+  const std::string map = example("paper_map");
+  for (const std::string& args :
+       {"export-miqp " + map + " --method exact -o " + lp.string(),
+        "export-miqp " + map + " --target 1,2,3 -o " + lp.string(),
+        "export-miqp " + map + " --axes some -o " + lp.string(),
+        "export-miqp " + map + " --constraint-form edge -o " + lp.string(),
+        "export-miqp " + (dir_ / "missing.json").string() + " -o " + lp.string(),
+        "export-miqp " + map}) {
+    const CliRun r = landsite(args);
+    EXPECT_EQ(r.code, 2) << args << "\n" << r.out;
+    EXPECT_NE(r.out.find("landsite: error: "), std::string::npos) << args << "\n" << r.out;
+    EXPECT_FALSE(fs::exists(lp)) << args;
+  }
+  // An output path in a directory that does not exist.
+  const CliRun r = landsite("export-miqp " + map + " -o " + (dir_ / "no" / "such.lp").string());
+  EXPECT_EQ(r.code, 2) << r.out;
+}
+
+}  // namespace
