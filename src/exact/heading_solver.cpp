@@ -21,6 +21,22 @@ HeadingSolver::HeadingSolver(const Scenario& scenario, const HazardIndex& index)
   for (const ConvexPolygon& k : scenario.hazards) hazard_max = std::max(hazard_max, k.size());
   piece_box_.resize(scenario.lander.size());
   near_.reserve(scenario.hazards.size());
+  // Per hazard vertex, its room to the edges that do not meet it (the interval bound uses it
+  // to skip most membership tests).
+  gap_begin_.reserve(scenario.hazards.size() + 1);
+  for (const ConvexPolygon& hz : scenario.hazards) {
+    gap_begin_.push_back(vertex_gap_.size());
+    const auto v = hz.vertices();
+    const auto nrm = hz.normals();
+    for (std::size_t j = 0; j < v.size(); ++j) {
+      double room = kInf;
+      for (std::size_t e = 0; e < v.size(); ++e) {
+        if (e == j || (e + 1) % v.size() == j) continue;  // the two edges at vertex j
+        room = std::min(room, dot(nrm[e], v[e] - v[j]));
+      }
+      vertex_gap_.push_back(room);
+    }
+  }
   clip_.resize(2 * (piece_max + hazard_max));
 }
 
@@ -109,6 +125,35 @@ void HeadingSolver::erode_obstacles(const ObstacleSet& from, double half_width, 
 // Kind 2 is second order in w where the hazard edge faces the lander vertex that touches it
 // (u parallel to a), the common case at a smooth optimum, where kind 1 loses r_h w; kind 1
 // keeps small hazards that kind 2 erodes away. Both carry `extra` more erosion.
+namespace {
+
+// The support of K_a = { a - R(delta) a : |delta| <= w } along the unit vector u (section 3 of
+// docs/certificate.md): u . a - |a| cos(min(|beta| + w, pi)), beta the angle from a to u.
+double arc_support(Vec2 u, Vec2 a, double ra, double sin_w, double cos_w,
+                   double one_minus_cos) noexcept {
+  const double ua = dot(u, a);
+  if (ua < -ra * cos_w) return ua + ra;  // |beta| + w > pi: the arc can turn a to face u
+  return std::max(ua * one_minus_cos + std::abs(cross(u, a)) * sin_w, 0.0);
+}
+
+// True when the CCW vertex list is strictly convex and winds once: every turn is left (and so
+// less than pi), and the edge directions pass the direction +x exactly once (from below the
+// x axis to above it), i.e. they make one revolution.
+bool strictly_convex(std::span<const Vec2> p) noexcept {
+  const std::size_t n = p.size();
+  const auto below = [](Vec2 e) { return e.y < 0.0 || (e.y == 0.0 && e.x < 0.0); };
+  int revolutions = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec2 e0 = p[(i + 1) % n] - p[i];
+    const Vec2 e1 = p[(i + 2) % n] - p[(i + 1) % n];
+    if (!(cross(e0, e1) > 0.0)) return false;
+    revolutions += below(e0) && !below(e1) ? 1 : 0;
+  }
+  return revolutions == 1;
+}
+
+}  // namespace
+
 void HeadingSolver::relax_obstacle(std::span<const Vec2> exact, std::span<const Vec2> exact_normals,
                                    std::size_t h, std::size_t k, std::uint32_t tag,
                                    double half_width, double extra, ObstacleSet& to) {
@@ -121,32 +166,91 @@ void HeadingSolver::relax_obstacle(std::span<const Vec2> exact, std::span<const 
   const ConvexPolygon& hazard = scenario_.hazards[k];
   const auto hv = hazard.vertices();
   const auto hn = hazard.normals();
-  const std::span<const Vec2> a_verts = rotated_[h];
-  const std::size_t need = exact.size() + a_verts.size() * hv.size();
+  const std::size_t nh = hv.size();
+  const double* gap = &vertex_gap_[gap_begin_[k]];
+  const std::span<const Vec2> av = rotated_[h];
+  const std::size_t na = av.size();
+  const std::size_t need = 2 * exact.size() + nh + na;
   if (points_.size() < need + 1) points_.resize(need + 1);
-  if (clip_.size() < 4 * std::max(exact.size(), hv.size())) {
-    clip_.resize(4 * std::max(exact.size(), hv.size()));
-  }
-  if (shifts_.size() < hv.size()) shifts_.resize(hv.size());
-  const std::span<Vec2> out{clip_.data(), 2 * std::max(exact.size(), hv.size())};
-  const std::span<Vec2> scratch{clip_.data() + out.size(), out.size()};
-  std::size_t count = 0;
-  // Kind 1.
-  const std::size_t m1 =
-      erode_convex(exact, exact_normals, piece_radius_[h] * chord + extra, merge_tol, out, scratch);
-  for (std::size_t j = 0; j < m1; ++j) points_[count++] = out[j];
-  // Kind 2.
-  for (const Vec2 a : a_verts) {
-    const double ra = std::sqrt(dot(a, a));
-    for (std::size_t e = 0; e < hv.size(); ++e) {
-      const double ua = dot(hn[e], a);
-      const double support =
-          ua < -ra * cos_w ? ua + ra : ua * one_minus_cos + std::abs(cross(hn[e], a)) * sin_w;
-      shifts_[e] = std::max(support, 0.0) + extra;
+  if (clip_.size() < 4 * exact.size()) clip_.resize(4 * exact.size());
+
+  // Kind 2, along the merge order of H (+) A(theta_m): only the pairs (hazard vertex hj, lander
+  // vertex v) whose h_j + a_v are vertices of C(theta_m) can be vertices of the relaxed
+  // obstacle; the other pairs lie deep inside, and leaving points out only shrinks a hull.
+  // Each point is vertex hj of H (-) K_v, the crossing of hj's two edge lines shifted by the
+  // supports of K_v (plus `extra` and a slack that the membership test may use), kept only
+  // when it satisfies every shifted edge: an edge of the erosion may vanish.
+  const double slack = merge_tol;
+  const auto lowest = [](std::span<const Vec2> p) {
+    std::size_t m = 0;
+    for (std::size_t i = 1; i < p.size(); ++i) {
+      if (p[i].y < p[m].y || (p[i].y == p[m].y && p[i].x < p[m].x)) m = i;
     }
-    const std::size_t m2 =
-        erode_convex_by(hv, hn, {shifts_.data(), hv.size()}, merge_tol, out, scratch);
-    for (std::size_t j = 0; j < m2; ++j) points_[count++] = out[j] + a;
+    return m;
+  };
+  const std::size_t ih0 = lowest(hv);
+  const std::size_t ia0 = lowest(av);
+  std::size_t count = 0;
+  std::size_t pairs = 0;
+  std::size_t i = 0;
+  std::size_t j = 0;
+  while (i < nh || j < na) {
+    ++pairs;
+    const std::size_t hj = (ih0 + i) % nh;
+    const std::size_t v = (ia0 + j) % na;
+    const std::size_t prev = hj == 0 ? nh - 1 : hj - 1;
+    const Vec2 a = av[v];
+    const Vec2 n0 = hn[prev];
+    const Vec2 n1 = hn[hj];
+    const double det = cross(n0, n1);
+    // Nearly parallel edges make the crossing ill-conditioned: leave the point out.
+    if (det > 1e-6) {
+      const double ra = std::sqrt(dot(a, a));
+      const double s0 = arc_support(n0, a, ra, sin_w, cos_w, one_minus_cos) + extra + slack;
+      const double s1 = arc_support(n1, a, ra, sin_w, cos_w, one_minus_cos) + extra + slack;
+      const Vec2 d = Vec2{s1 * n0.y - s0 * n1.y, s0 * n1.x - s1 * n0.x} / det;
+      // Every other shifted edge holds when the vertex's room to them (vertex_gap_) exceeds
+      // the move plus the largest shift, |a| chord + extra + slack (the support of K_a is at
+      // most |a| chord); otherwise test them one by one.
+      bool inside = std::sqrt(dot(d, d)) + ra * chord + extra + slack <= gap[hj];
+      if (!inside) {
+        const Vec2 p = hv[hj] + d;
+        inside = true;
+        for (std::size_t e = 0; e < nh && inside; ++e) {
+          const double se = arc_support(hn[e], a, ra, sin_w, cos_w, one_minus_cos) + extra + slack;
+          inside = dot(hn[e], p - hv[e]) <= -se + slack;
+        }
+      }
+      if (inside) points_[count++] = hv[hj] + d + a;
+    }
+    // Advance as the Minkowski merge does (minkowski_sum in the geometry kernels).
+    const Vec2 eh = hv[(hj + 1) % nh] - hv[hj];
+    const Vec2 ea = av[(v + 1) % na] - a;
+    const double c = (i < nh && j < na) ? cross(eh, ea) : (i < nh ? 1.0 : -1.0);
+    if (c > 0.0) {
+      ++i;
+    } else if (c < 0.0) {
+      ++j;
+    } else {
+      ++i;
+      ++j;
+    }
+  }
+  // Complete and convex (the usual case for a small interval): kind 2 alone is the relaxed
+  // obstacle, tighter than kind 1 nearly everywhere.
+  if (count == pairs && count >= 3 && strictly_convex({points_.data(), count})) {
+    const std::span<Vec2> slot = to.reserve_vertices(count);
+    std::copy(points_.begin(), points_.begin() + static_cast<std::ptrdiff_t>(count), slot.begin());
+    to.commit(count, tag);
+    return;
+  }
+  // Otherwise kind 1 joins in, and the hull of both is the relaxed obstacle.
+  {
+    const std::span<Vec2> out{clip_.data(), 2 * exact.size()};
+    const std::span<Vec2> scratch{clip_.data() + out.size(), out.size()};
+    const std::size_t m1 = erode_convex(exact, exact_normals, piece_radius_[h] * chord + extra,
+                                        merge_tol, out, scratch);
+    for (std::size_t m = 0; m < m1; ++m) points_[count++] = out[m];
   }
   if (count < 3) return;
   const std::span<Vec2> slot = to.reserve_vertices(count + 1);

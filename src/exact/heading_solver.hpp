@@ -108,9 +108,10 @@ class HeadingSolver {
   std::vector<std::vector<Vec2>> rotated_;  // -R(theta) lander_h, per piece
   std::vector<Box2> piece_box_;             // bounding box of rotated_[h]
   std::vector<std::uint32_t> near_;
-  std::vector<Vec2> clip_;      // erosion scratch
-  std::vector<double> shifts_;  // per hazard edge
-  std::vector<Vec2> points_;    // of the relaxed obstacle, before the hull
+  std::vector<Vec2> clip_;              // erosion scratch
+  std::vector<double> vertex_gap_;      // per hazard vertex: room to its non-adjacent edges
+  std::vector<std::size_t> gap_begin_;  // hazard k's first entry in vertex_gap_
+  std::vector<Vec2> points_;            // of the relaxed obstacle, before the hull
   std::span<const ConvexPolygon> keep_outs_;
   ObstacleSet obstacles_;  // exact, at the last heading built
   ObstacleSet eroded_;     // the interval bound's

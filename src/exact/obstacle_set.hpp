@@ -25,26 +25,26 @@ inline void unit_normals(std::span<const Vec2> verts, std::span<Vec2> out) noexc
 class ObstacleSet {
  public:
   void clear() noexcept {
-    verts_.clear();
-    normals_.clear();
     begin_.assign(1, 0);
     boxes_.clear();
     tags_.clear();
   }
   /// Makes room for `count` more vertices and returns where to write them; `commit` then
-  /// closes the obstacle with the number actually written.
+  /// closes the obstacle with the number actually written. The buffers only grow (a warm
+  /// solve reuses them without touching the heap).
   std::span<Vec2> reserve_vertices(std::size_t count) {
-    const std::size_t start = verts_.size();
-    verts_.resize(start + count);
+    const std::size_t start = begin_.back();
+    if (verts_.size() < start + count) {
+      verts_.resize(2 * (start + count));
+      normals_.resize(verts_.size());
+    }
     return {verts_.data() + start, count};
   }
   /// Drops the vertices reserved since the last commit (the obstacle turned out empty).
-  void cancel() { verts_.resize(begin_.back()); }
+  void cancel() noexcept {}
   /// Closes the obstacle whose `count` CCW vertices were written at reserve_vertices().
   void commit(std::size_t count, std::uint32_t tag) {
     const std::size_t start = begin_.back();
-    verts_.resize(start + count);
-    normals_.resize(start + count);
     const std::span<const Vec2> v{verts_.data() + start, count};
     unit_normals(v, {normals_.data() + start, count});
     Box2 box;
