@@ -57,6 +57,12 @@ std::optional<Scenario> load_scenario_or_report(const std::string& path) {
   return std::move(loaded->scenario);
 }
 
+CLI::Validator non_empty(std::string what) {
+  return CLI::Validator(
+      [what](std::string& v) { return v.empty() ? "is empty, not " + what : std::string(); }, "",
+      "non-empty");
+}
+
 std::optional<Vec2> parse_point(std::string_view text) {
   const auto v = parse_numbers(text);
   if (!v || v->size() != 2) return std::nullopt;

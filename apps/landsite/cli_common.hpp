@@ -2,6 +2,7 @@
 // What every subcommand shares: loading a scenario with a message naming the file, the item and
 // the reason; parsing points and poses; the exit codes of FORMATS.md.
 
+#include <CLI/CLI.hpp>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -24,6 +25,9 @@ void report_usage(std::string_view message);
 /// Loads and validates a scenario, printing its warnings; on failure prints the error and
 /// returns nullopt (the caller exits with kExitBadInput).
 std::optional<Scenario> load_scenario_or_report(const std::string& path);
+
+/// An option value that must not be empty: `--svg ""` is a usage error, not "not given".
+CLI::Validator non_empty(std::string what);
 
 /// "X,Y" -> point; nullopt unless exactly two finite numbers.
 std::optional<Vec2> parse_point(std::string_view text);

@@ -54,8 +54,10 @@ void register_render(CLI::App& root, int& exit_code) {
   auto o = std::make_shared<RenderCommandOptions>();
   CLI::App* cmd = root.add_subcommand("render", "draw the map, a target and a footprint");
   cmd->add_option("scenario", o->scenario_path, "scenario JSON")->required();
-  cmd->add_option("--pose", o->pose, "footprint pose X,Y,THETA (theta in radians)");
-  cmd->add_option("--target", o->target, "target X,Y (default: the scenario's)");
+  cmd->add_option("--pose", o->pose, "footprint pose X,Y,THETA (theta in radians)")
+      ->check(non_empty("X,Y,THETA"));
+  cmd->add_option("--target", o->target, "target X,Y (default: the scenario's)")
+      ->check(non_empty("X,Y"));
   cmd->add_option("-o,--output", o->output, "output file: .svg, .png or .pdf")->required();
   cmd->callback([o, &exit_code] { exit_code = run_render(*o); });
 }

@@ -153,15 +153,17 @@ void register_solve(CLI::App& root, int& exit_code) {
   CLI::App* cmd = root.add_subcommand("solve", "the safe landing pose closest to each target");
   cmd->add_option("scenario", o->scenario_path, "scenario JSON (default: the bundled example)");
   cmd->add_option("--target", o->target, "desired landing location X,Y (overrides the file's)")
-      ->check([](const std::string& v) { return v.empty() ? "is empty, not X,Y" : std::string(); });
-  cmd->add_option("--targets", o->targets_path, "CSV of targets x,y: one record per line");
+      ->check(non_empty("X,Y"));
+  cmd->add_option("--targets", o->targets_path, "CSV of targets x,y: one record per line")
+      ->check(non_empty("a file name"));
   cmd->add_option("--method", o->method, "sweep, exact, fine, coarse or circle")
       ->capture_default_str();
   cmd->add_option("--headings", o->settings.headings, "sweep: number of evenly spaced headings")
       ->check(CLI::Range(1, 1000000))
       ->capture_default_str();
   cmd->add_flag("--json", o->json, "print result records as JSON (JSON Lines with --targets)");
-  cmd->add_option("--svg", o->svg_path, "also draw the landing into this SVG/PNG/PDF file");
+  cmd->add_option("--svg", o->svg_path, "also draw the landing into this SVG/PNG/PDF file")
+      ->check(non_empty("a file name"));
   cmd->add_option("--time-limit", o->settings.time_limit_s, "seconds per target")
       ->check(CLI::PositiveNumber);
   cmd->add_option("--tolerance", o->settings.tolerance, "optimality tolerance, fraction of D_sr")

@@ -153,6 +153,17 @@ TEST_F(CliTest, EmptyTargetIsAUsageError) {
   EXPECT_EQ(entries(), std::vector<std::string>{"map.json"});
 }
 
+TEST_F(CliTest, EveryEmptyOptionValueIsAUsageError) {
+  // An option given with an empty value was given: it is checked, never taken for "absent".
+  const std::string scenario = put("map.json", valid_scenario_text());
+  const std::string svg = path("out.svg");
+  expect_usage_error(run_landsite({"solve", scenario, "--targets", ""}), "--targets");
+  expect_usage_error(run_landsite({"solve", scenario, "--svg", ""}), "--svg");
+  expect_usage_error(run_landsite({"render", scenario, "--pose", "", "-o", svg}), "--pose");
+  expect_usage_error(run_landsite({"render", scenario, "--target", "", "-o", svg}), "--target");
+  EXPECT_EQ(entries(), std::vector<std::string>{"map.json"});
+}
+
 TEST_F(CliTest, MalformedPose) {
   const std::string scenario = put("map.json", valid_scenario_text());
   for (const char* pose : {"1,1", "1,1,x", "1,1,0,0", "inf,1,0"}) {
