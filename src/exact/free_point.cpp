@@ -53,11 +53,21 @@ void add_crossings(const FreePointQuery& q, FreePointWorkspace& ws) {
     g.box.expand(ws.edges[i].box.min);
     g.box.expand(ws.edges[i].box.max);
   }
-  const std::size_t groups = ws.groups.size();
-  for (std::size_t gi = 0; gi < groups; ++gi) {
-    const auto& g = ws.groups[gi];
-    for (std::size_t hi = gi + 1; hi < groups; ++hi) {
-      const auto& h = ws.groups[hi];
+  // Pairs of groups whose boxes meet, by a sweep over the boxes sorted by their left side
+  // (ties by index, so that the order of the candidates never depends on anything else).
+  const std::uint32_t groups = static_cast<std::uint32_t>(ws.groups.size());
+  ws.order.resize(groups);
+  for (std::uint32_t i = 0; i < groups; ++i) ws.order[i] = i;
+  std::sort(ws.order.begin(), ws.order.end(), [&](std::uint32_t a, std::uint32_t b) {
+    const double xa = ws.groups[a].box.min.x;
+    const double xb = ws.groups[b].box.min.x;
+    return xa < xb || (xa == xb && a < b);
+  });
+  for (std::uint32_t gi = 0; gi < groups; ++gi) {
+    const auto& g = ws.groups[ws.order[gi]];
+    for (std::uint32_t hi = gi + 1; hi < groups; ++hi) {
+      const auto& h = ws.groups[ws.order[hi]];
+      if (h.box.min.x > g.box.max.x) break;  // and so are all later ones
       if (!g.box.intersects(h.box)) continue;
       ws.near_a.clear();
       ws.near_b.clear();

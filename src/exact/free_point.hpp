@@ -56,6 +56,7 @@ class FreePointWorkspace {
   std::vector<Candidate> candidates;
   std::vector<Edge> edges;
   std::vector<Group> groups;
+  std::vector<std::uint32_t> order;           // groups by the left side of their box
   std::vector<std::uint32_t> near_a, near_b;  // edges of two groups that meet the other's box
 };
 

@@ -1,0 +1,187 @@
+// Method "exact" (the certified optimum over every heading) on the bundled paper map: the
+// paper's target, random targets (median per target, the figure of docs/scale.md), and its two
+// kernels, the exact per-heading solve and the interval bound. Every answer is checked before
+// anything is timed: each pose passes verify, each status is `optimal` with a bound within the
+// tolerance, and the optimum is never worse than a dense sweep (720 exact headings).
+//
+// Machine of the figures in docs/: 2-core x86_64, Debian 12, GCC 12, Release.
+
+#include <benchmark/benchmark.h>
+#include <time.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "core/hazard_index.hpp"
+#include "exact/heading_solver.hpp"
+#include "landsite/scenario.hpp"
+#include "landsite/solve.hpp"
+#include "landsite/verify.hpp"
+
+namespace landsite {
+namespace {
+
+// Reads examples/<name> (FORMATS.md "Scenario file") with nlohmann::json directly.
+Scenario load_example(const std::string& name) {
+  std::ifstream in(std::string(LANDSITE_SOURCE_DIR) + "/examples/" + name);
+  const nlohmann::json j = nlohmann::json::parse(in);
+  const auto vec = [](const nlohmann::json& p) {
+    return Vec2{p[0].get<double>(), p[1].get<double>()};
+  };
+  const auto polygons = [&](const nlohmann::json& list) {
+    std::vector<ConvexPolygon> out;
+    for (const auto& poly : list) {
+      std::vector<Vec2> pts;
+      for (const auto& p : poly) pts.push_back(vec(p));
+      out.push_back(std::move(ConvexPolygon::from_points(pts)).value());
+    }
+    return out;
+  };
+  Scenario s;
+  s.region = {vec(j["region"]["min"]), vec(j["region"]["max"])};
+  s.lander = polygons(j["lander"]);
+  s.hazards = polygons(j["hazards"]);
+  if (j.contains("target")) s.target = vec(j["target"]);
+  return s;
+}
+
+// Empty when the certified result is consistent; checked against a dense sweep when asked.
+std::string check(const Scenario& s, const SolveResult& r, Planner* sweep_with) {
+  const double tol = 1e-6 * s.d_sr();
+  if (!r.pose) return r.status == Status::kInfeasible ? "" : "no pose and no proof";
+  if (r.status != Status::kOptimal) return "not certified optimal";
+  const VerifyReport v = verify(s, *r.pose);
+  if (!v.safe || !v.in_region) return "the returned pose is not safe";
+  if (!(r.bound <= r.offset) || r.offset - r.bound > tol * (1 + 1e-9)) return "bad bound";
+  if (sweep_with != nullptr) {
+    SolveSettings dense;
+    dense.method = Method::kSweep;
+    dense.headings = 720;
+    const SolveResult d = sweep_with->solve(r.target, dense);
+    if (d.pose && (d.offset < r.offset - tol || d.offset < r.bound)) {
+      return "a sweep heading beats the certified optimum";
+    }
+  }
+  return "";
+}
+
+// CPU time of this thread, ms (on a shared machine the wall time also counts other processes).
+double cpu_ms() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return 1e3 * static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_nsec);
+}
+
+double percentile(std::vector<double> v, double q) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  return v[static_cast<std::size_t>(q * static_cast<double>(v.size() - 1))];
+}
+
+void BM_ExactPaperMapTarget(benchmark::State& state) {
+  const Scenario s = load_example("paper_map.json");
+  Planner planner(s);
+  const SolveSettings settings;  // method exact by default
+  const SolveResult first = planner.solve(*s.target, settings);
+  if (const std::string e = check(s, first, &planner); !e.empty()) {
+    state.SkipWithError(e.c_str());
+    return;
+  }
+  for (auto _ : state) benchmark::DoNotOptimize(planner.solve(*s.target, settings));
+  state.counters["offset"] = first.offset;
+  state.counters["nodes"] = *first.counter("nodes");
+}
+BENCHMARK(BM_ExactPaperMapTarget)->Unit(benchmark::kMicrosecond);
+
+// Random targets over the whole region, each solved in turn; the counters give the median and
+// the tail of the CPU time per target, and the median wall time that the solver reports.
+void BM_ExactPaperMapRandomTargets(benchmark::State& state) {
+  const Scenario s = load_example("paper_map.json");
+  Planner planner(s);
+  const SolveSettings settings;
+  std::mt19937_64 rng(2024);
+  std::uniform_real_distribution<double> x(s.region.min.x, s.region.max.x);
+  std::uniform_real_distribution<double> y(s.region.min.y, s.region.max.y);
+  std::vector<Vec2> targets(400);
+  for (Vec2& t : targets) t = {x(rng), y(rng)};
+  std::vector<double> nodes;
+  int blocked = 0;
+  for (std::size_t i = 0; i < targets.size(); ++i) {
+    const SolveResult r = planner.solve(targets[i], settings);
+    // The dense sweep costs ~100 times the certified solve: check a quarter of the targets.
+    if (const std::string e = check(s, r, i % 4 == 0 ? &planner : nullptr); !e.empty()) {
+      state.SkipWithError(e.c_str());
+      return;
+    }
+    nodes.push_back(*r.counter("nodes"));
+    blocked += r.offset > 0.0 ? 1 : 0;
+  }
+  std::vector<double> ms;
+  std::vector<double> wall;
+  ms.reserve(100000);
+  wall.reserve(100000);
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const double c0 = cpu_ms();
+    const SolveResult r = planner.solve(targets[i++ % targets.size()], settings);
+    ms.push_back(cpu_ms() - c0);
+    wall.push_back(r.time_ms);
+  }
+  state.counters["wall_median_ms"] = percentile(wall, 0.5);
+  state.counters["median_ms"] = percentile(ms, 0.5);
+  state.counters["p90_ms"] = percentile(ms, 0.9);
+  state.counters["max_ms"] = percentile(ms, 1.0);
+  state.counters["median_nodes"] = percentile(nodes, 0.5);
+  state.counters["blocked_pct"] = 100.0 * blocked / static_cast<double>(targets.size());
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_ExactPaperMapRandomTargets)->Iterations(2000)->Unit(benchmark::kMicrosecond);
+
+void BM_ExactGridMapTarget(benchmark::State& state) {
+  const Scenario s = load_example("grid_map.json");
+  Planner planner(s);
+  const SolveSettings settings;
+  const SolveResult first = planner.solve(*s.target, settings);
+  if (const std::string e = check(s, first, &planner); !e.empty()) {
+    state.SkipWithError(e.c_str());
+    return;
+  }
+  for (auto _ : state) benchmark::DoNotOptimize(planner.solve(*s.target, settings));
+  state.counters["nodes"] = *first.counter("nodes");
+}
+BENCHMARK(BM_ExactGridMapTarget)->Unit(benchmark::kMicrosecond);
+
+// The two kernels of one branch-and-bound interval on the paper map near its target: building
+// the obstacles at the middle heading, then the exact solve and the interval bound from them.
+void BM_ExactIntervalKernels(benchmark::State& state) {
+  const Scenario s = load_example("paper_map.json");
+  const HazardIndex index(s.hazards);
+  HeadingSolver solver(s, index);
+  const Vec2 target = *s.target;
+  const double half_width = std::ldexp(kPi / 4.0, -static_cast<int>(state.range(0)));
+  // Checked: the bound never exceeds the exact answer at the middle heading.
+  solver.prepare(1.3, target, 1.0);
+  const auto exact = solver.prepared_solve(1.0);
+  const auto bound = solver.prepared_bound(half_width, 1.0);
+  if (!exact || !bound || bound->distance > exact->distance) {
+    state.SkipWithError("the interval bound is above the exact answer");
+    return;
+  }
+  double theta = 1.3;
+  for (auto _ : state) {
+    theta += 1e-3;  // a fresh heading each time, as in the search
+    solver.prepare(theta, target, 1.0);
+    benchmark::DoNotOptimize(solver.prepared_solve(1.0));
+    benchmark::DoNotOptimize(solver.prepared_bound(half_width, 1.0));
+  }
+  state.SetLabel("half-width pi/4 / 2^" + std::to_string(state.range(0)));
+}
+BENCHMARK(BM_ExactIntervalKernels)->Arg(0)->Arg(8)->Arg(16)->Unit(benchmark::kMicrosecond);
+
+}  // namespace
+}  // namespace landsite
