@@ -11,5 +11,7 @@ void register_verify(CLI::App& root, int& exit_code);
 void register_render(CLI::App& root, int& exit_code);
 void register_generate(CLI::App& root, int& exit_code);
 void register_export_miqp(CLI::App& root, int& exit_code);
+void register_montecarlo(CLI::App& root, int& exit_code);
+void register_experiment(CLI::App& root, int& exit_code);
 
 }  // namespace landsite::cli

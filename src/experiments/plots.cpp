@@ -1,0 +1,332 @@
+#include "experiments/plots.hpp"
+
+#include <cairo.h>
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+
+#include "experiments/summary.hpp"
+#include "landsite/io.hpp"
+
+namespace landsite::experiments {
+namespace {
+
+// 1, 2 or 5 times a power of ten, the smallest such value >= x (x > 0).
+double nice_step(double x) {
+  const double p = std::pow(10.0, std::floor(std::log10(x)));
+  const double m = x / p;
+  return (m <= 1.0 ? 1.0 : m <= 2.0 ? 2.0 : m <= 5.0 ? 5.0 : 10.0) * p;
+}
+
+// Digits after the point that show multiples of `step` exactly (tick labels).
+int decimals_for(double step) {
+  return std::max(0, static_cast<int>(-std::floor(std::log10(step) + 1e-9)));
+}
+
+struct SurfaceDeleter {
+  void operator()(cairo_surface_t* s) const noexcept { cairo_surface_destroy(s); }
+};
+struct ContextDeleter {
+  void operator()(cairo_t* cr) const noexcept { cairo_destroy(cr); }
+};
+using SurfacePtr = std::unique_ptr<cairo_surface_t, SurfaceDeleter>;
+using ContextPtr = std::unique_ptr<cairo_t, ContextDeleter>;
+
+void set_rgb(cairo_t* cr, unsigned rgb) {
+  cairo_set_source_rgb(cr, ((rgb >> 16) & 0xffU) / 255.0, ((rgb >> 8) & 0xffU) / 255.0,
+                       (rgb & 0xffU) / 255.0);
+}
+
+enum class Align { kLeft, kCentre, kRight };
+
+void text_at(cairo_t* cr, double x, double y, const std::string& text, Align align) {
+  cairo_text_extents_t ext;
+  cairo_text_extents(cr, text.c_str(), &ext);
+  const double dx = align == Align::kLeft     ? 0.0
+                    : align == Align::kCentre ? -0.5 * ext.x_advance
+                                              : -ext.x_advance;
+  cairo_move_to(cr, x + dx, y);
+  cairo_show_text(cr, text.c_str());
+}
+
+cairo_status_t append_to_string(void* closure, const unsigned char* data, unsigned int length) {
+  static_cast<std::string*>(closure)->append(reinterpret_cast<const char*>(data), length);
+  return CAIRO_STATUS_SUCCESS;
+}
+
+// Encodes the surface as PNG in memory, then writes the file atomically.
+std::optional<Error> save_png(cairo_surface_t* surface, const std::filesystem::path& path) {
+  cairo_surface_flush(surface);
+  std::string png;
+  const cairo_status_t status = cairo_surface_write_to_png_stream(surface, &append_to_string, &png);
+  if (status != CAIRO_STATUS_SUCCESS) {
+    return Error{ErrorCode::kIo, path.string(),
+                 std::string("cannot encode the picture: ") + cairo_status_to_string(status)};
+  }
+  if (auto err = write_file_atomically(path, png)) {
+    err->item = path.string();
+    return err;
+  }
+  return std::nullopt;
+}
+
+struct Rect {
+  double x, y, w, h;
+};
+
+void draw_histogram(cairo_t* cr, const Rect& area, const HistogramPanel& panel) {
+  std::vector<std::string> notes = panel.notes;
+  BinSpec bins;
+  if (panel.bins) {
+    bins = *panel.bins;
+  } else if (panel.clip_tails && panel.values.size() >= 2) {
+    std::vector<double> sorted;
+    for (double v : panel.values) {
+      if (std::isfinite(v)) sorted.push_back(v);
+    }
+    std::sort(sorted.begin(), sorted.end());
+    const double range[] = {quantile_sorted(sorted, 0.01), quantile_sorted(sorted, 0.99)};
+    bins = choose_bins(range, 30, !panel.zero_line);
+    const double hi = bins.lo + bins.width * static_cast<double>(bins.count);
+    const auto below =
+        std::count_if(sorted.begin(), sorted.end(), [&](double v) { return v < bins.lo; });
+    const auto above =
+        std::count_if(sorted.begin(), sorted.end(), [&](double v) { return v > hi; });
+    if (below + above > 0) {
+      notes.push_back(fmt::format("{} below, {} above the axis: in the end bins", below, above));
+    }
+  } else {
+    bins = choose_bins(panel.values, 30, !panel.zero_line);
+  }
+  const std::vector<std::size_t> counts = bin_counts(panel.values, bins, panel.clip_tails);
+  const std::size_t peak = counts.empty() ? 0 : *std::max_element(counts.begin(), counts.end());
+  const double y_step = nice_step(std::max(1.0, static_cast<double>(peak)) / 5.0);
+  const double y_top = std::max(1.0, std::ceil(static_cast<double>(peak) / y_step) * y_step);
+  const double x_lo = bins.lo;
+  const double x_hi = bins.lo + bins.width * static_cast<double>(bins.count);
+
+  const double font = 13.0;
+  const Rect plot{area.x + 70.0, area.y + 28.0, area.w - 90.0, area.h - 28.0 - 52.0};
+  const auto px = [&](double x) { return plot.x + (x - x_lo) / (x_hi - x_lo) * plot.w; };
+  const auto py = [&](double c) { return plot.y + plot.h - c / y_top * plot.h; };
+
+  cairo_set_font_size(cr, font + 1.0);
+  set_rgb(cr, 0x000000);
+  text_at(cr, plot.x + 0.5 * plot.w, area.y + 18.0, panel.title, Align::kCentre);
+
+  // Bars.
+  for (std::size_t i = 0; i < counts.size(); ++i) {
+    if (counts[i] == 0) continue;
+    const double x0 = px(bins.lo + bins.width * static_cast<double>(i));
+    const double x1 = px(bins.lo + bins.width * static_cast<double>(i + 1));
+    const double y0 = py(static_cast<double>(counts[i]));
+    cairo_rectangle(cr, x0, y0, x1 - x0, plot.y + plot.h - y0);
+    set_rgb(cr, panel.rgb);
+    cairo_fill_preserve(cr);
+    set_rgb(cr, 0x333333);
+    cairo_set_line_width(cr, 0.6);
+    cairo_stroke(cr);
+  }
+  if (panel.zero_line && x_lo < 0.0 && x_hi > 0.0) {
+    set_rgb(cr, 0x000000);
+    cairo_set_line_width(cr, 1.2);
+    const double dashes[] = {5.0, 4.0};
+    cairo_set_dash(cr, dashes, 2, 0.0);
+    cairo_move_to(cr, px(0.0), plot.y);
+    cairo_line_to(cr, px(0.0), plot.y + plot.h);
+    cairo_stroke(cr);
+    cairo_set_dash(cr, nullptr, 0, 0.0);
+  }
+
+  // Axes, ticks and labels.
+  set_rgb(cr, 0x000000);
+  cairo_set_line_width(cr, 1.0);
+  cairo_rectangle(cr, plot.x, plot.y, plot.w, plot.h);
+  cairo_stroke(cr);
+  cairo_set_font_size(cr, font);
+  const double x_step = nice_step((x_hi - x_lo) / 8.0);
+  const int x_dec = decimals_for(x_step);
+  for (double t = std::ceil(x_lo / x_step - 1e-9) * x_step; t <= x_hi + 1e-9 * x_step;
+       t += x_step) {
+    const double x = px(t);
+    cairo_move_to(cr, x, plot.y + plot.h);
+    cairo_line_to(cr, x, plot.y + plot.h + 5.0);
+    cairo_stroke(cr);
+    const double shown = std::abs(t) < 0.5 * x_step ? 0.0 : t;  // no "-0"
+    text_at(cr, x, plot.y + plot.h + 19.0, fmt::format("{:.{}f}", shown, x_dec), Align::kCentre);
+  }
+  for (double c = 0.0; c <= y_top + 1e-9; c += y_step) {
+    const double y = py(c);
+    cairo_move_to(cr, plot.x - 5.0, y);
+    cairo_line_to(cr, plot.x, y);
+    cairo_stroke(cr);
+    text_at(cr, plot.x - 8.0, y + 4.5, fmt::format("{:g}", c), Align::kRight);
+  }
+  text_at(cr, plot.x + 0.5 * plot.w, plot.y + plot.h + 40.0, panel.x_label, Align::kCentre);
+  cairo_save(cr);
+  cairo_move_to(cr, area.x + 18.0, plot.y + 0.5 * plot.h);
+  cairo_rotate(cr, -kPi / 2.0);
+  text_at(cr, 0.0, 0.0, "trials", Align::kCentre);
+  cairo_restore(cr);
+
+  double y = plot.y + 18.0;
+  for (const std::string& note : notes) {
+    text_at(cr, plot.x + plot.w - 8.0, y, note, Align::kRight);
+    y += font + 4.0;
+  }
+}
+
+}  // namespace
+
+BinSpec choose_bins(std::span<const double> values, std::size_t target_bins, bool from_zero) {
+  double lo = kInf;
+  double hi = -kInf;
+  for (double v : values) {
+    if (!std::isfinite(v)) continue;
+    lo = std::min(lo, v);
+    hi = std::max(hi, v);
+  }
+  if (!(lo <= hi)) return BinSpec{0.0, 1.0, 1};
+  if (from_zero && lo >= 0.0) lo = 0.0;
+  if (!(hi > lo)) return BinSpec{std::floor(lo), 1.0, 1};
+  const double width =
+      nice_step((hi - lo) / static_cast<double>(std::max<std::size_t>(1, target_bins)));
+  const double start = std::floor(lo / width) * width;
+  const auto count = static_cast<std::size_t>(std::floor((hi - start) / width)) + 1;
+  return BinSpec{start, width, count};
+}
+
+std::vector<std::size_t> bin_counts(std::span<const double> values, const BinSpec& bins,
+                                    bool clamp) {
+  std::vector<std::size_t> counts(bins.count, 0);
+  const double hi = bins.lo + bins.width * static_cast<double>(bins.count);
+  for (double v : values) {
+    if (!std::isfinite(v)) continue;
+    if (clamp) v = std::clamp(v, bins.lo, hi);
+    if (v < bins.lo || v > hi) continue;
+    auto i = static_cast<std::size_t>(std::floor((v - bins.lo) / bins.width));
+    counts[std::min(i, bins.count - 1)] += 1;  // the last bin is closed on the right
+  }
+  return counts;
+}
+
+std::optional<Error> write_histograms_png(const std::filesystem::path& path,
+                                          const std::string& title,
+                                          std::span<const HistogramPanel> panels, int width_px) {
+  if (panels.empty()) return Error{ErrorCode::kUsage, path.string(), "a figure needs a panel"};
+  const double panel_h = 300.0;
+  const double title_h = title.empty() ? 8.0 : 40.0;
+  const int height_px =
+      static_cast<int>(title_h + panel_h * static_cast<double>(panels.size()) + 8.0);
+  SurfacePtr surface(cairo_image_surface_create(CAIRO_FORMAT_RGB24, width_px, height_px));
+  ContextPtr cr(cairo_create(surface.get()));
+  cairo_set_source_rgb(cr.get(), 1.0, 1.0, 1.0);
+  cairo_paint(cr.get());
+  cairo_select_font_face(cr.get(), "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
+  if (!title.empty()) {
+    cairo_set_font_size(cr.get(), 17.0);
+    set_rgb(cr.get(), 0x000000);
+    text_at(cr.get(), 0.5 * width_px, 27.0, title, Align::kCentre);
+  }
+  for (std::size_t i = 0; i < panels.size(); ++i) {
+    const Rect area{0.0, title_h + panel_h * static_cast<double>(i), static_cast<double>(width_px),
+                    panel_h};
+    draw_histogram(cr.get(), area, panels[i]);
+  }
+  if (cairo_status(cr.get()) != CAIRO_STATUS_SUCCESS) {
+    return Error{ErrorCode::kIo, path.string(),
+                 std::string("cannot draw: ") + cairo_status_to_string(cairo_status(cr.get()))};
+  }
+  return save_png(surface.get(), path);
+}
+
+std::optional<Error> write_target_map_png(const std::filesystem::path& path,
+                                          const Scenario& scenario, const std::string& title,
+                                          std::span<const MarkedTargets> groups, int width_px) {
+  const Box2 view = scenario.region.inflated(0.02 * scenario.d_sr());
+  const double margin = 20.0;
+  const double title_h = title.empty() ? margin : 44.0;
+  const double legend_h = 36.0;
+  const double scale = (width_px - 2.0 * margin) / view.size().x;
+  const double plot_h = view.size().y * scale;
+  const int height_px = static_cast<int>(std::ceil(title_h + plot_h + legend_h));
+  const auto to_px = [&](Vec2 p) {
+    return Vec2{margin + (p.x - view.min.x) * scale, title_h + (view.max.y - p.y) * scale};
+  };
+  SurfacePtr surface(cairo_image_surface_create(CAIRO_FORMAT_RGB24, width_px, height_px));
+  ContextPtr owner(cairo_create(surface.get()));
+  cairo_t* cr = owner.get();
+  cairo_set_source_rgb(cr, 1.0, 1.0, 1.0);
+  cairo_paint(cr);
+  cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
+
+  cairo_save(cr);
+  cairo_rectangle(cr, margin, title_h, width_px - 2.0 * margin, plot_h);
+  cairo_clip(cr);
+  for (const ConvexPolygon& hazard : scenario.hazards) {
+    const auto verts = hazard.vertices();
+    for (std::size_t i = 0; i < verts.size(); ++i) {
+      const Vec2 p = to_px(verts[i]);
+      if (i == 0) {
+        cairo_move_to(cr, p.x, p.y);
+      } else {
+        cairo_line_to(cr, p.x, p.y);
+      }
+    }
+    cairo_close_path(cr);
+    set_rgb(cr, 0xc8c8c8);
+    cairo_fill_preserve(cr);
+    set_rgb(cr, 0x666666);
+    cairo_set_line_width(cr, 1.0);
+    cairo_stroke(cr);
+  }
+  const Vec2 a = to_px(scenario.region.min);
+  const Vec2 b = to_px(scenario.region.max);
+  cairo_rectangle(cr, a.x, b.y, b.x - a.x, a.y - b.y);
+  set_rgb(cr, 0x000000);
+  cairo_set_line_width(cr, 1.5);
+  cairo_stroke(cr);
+  const double arm = 4.0;
+  for (const MarkedTargets& g : groups) {
+    set_rgb(cr, g.rgb);
+    cairo_set_line_width(cr, 2.0);
+    for (Vec2 t : g.targets) {
+      const Vec2 p = to_px(t);
+      cairo_move_to(cr, p.x - arm, p.y - arm);
+      cairo_line_to(cr, p.x + arm, p.y + arm);
+      cairo_move_to(cr, p.x - arm, p.y + arm);
+      cairo_line_to(cr, p.x + arm, p.y - arm);
+    }
+    cairo_stroke(cr);
+  }
+  cairo_restore(cr);
+
+  set_rgb(cr, 0x000000);
+  if (!title.empty()) {
+    cairo_set_font_size(cr, 17.0);
+    text_at(cr, 0.5 * width_px, 28.0, title, Align::kCentre);
+  }
+  cairo_set_font_size(cr, 13.0);
+  double x = margin;
+  const double y = title_h + plot_h + 24.0;
+  for (const MarkedTargets& g : groups) {
+    set_rgb(cr, g.rgb);
+    cairo_rectangle(cr, x, y - 10.0, 10.0, 10.0);
+    cairo_fill(cr);
+    set_rgb(cr, 0x000000);
+    const std::string label = fmt::format("{} ({})", g.label, g.targets.size());
+    text_at(cr, x + 15.0, y, label, Align::kLeft);
+    cairo_text_extents_t ext;
+    cairo_text_extents(cr, label.c_str(), &ext);
+    x += 15.0 + ext.x_advance + 25.0;
+  }
+  if (cairo_status(cr) != CAIRO_STATUS_SUCCESS) {
+    return Error{ErrorCode::kIo, path.string(),
+                 std::string("cannot draw: ") + cairo_status_to_string(cairo_status(cr))};
+  }
+  return save_png(surface.get(), path);
+}
+
+}  // namespace landsite::experiments
