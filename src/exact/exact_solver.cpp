@@ -144,10 +144,13 @@ void ExactSolver::branch_and_bound(Vec2 target, const SolveSettings& settings,
   const int m = symmetry_.order;
   const int roots = std::max(2, (kRootIntervals + m - 1) / m);
   const double w0 = kPi / (m * roots);
-  for (int i = 0; i < roots && !out.timed_out; ++i) {
-    evaluate(Node{0.0, -kPi / m + (2 * i + 1) * w0, w0, 0, false}, 0.0, target, out);
+  int evaluated = 0;
+  for (; evaluated < roots && !out.timed_out; ++evaluated) {
+    evaluate(Node{0.0, -kPi / m + (2 * evaluated + 1) * w0, w0, 0, false}, 0.0, target, out);
     out.timed_out = Clock::now() > deadline;
   }
+  // Root intervals that the time limit left unsearched have only the trivial bound 0.
+  if (evaluated < roots) unresolved_min = 0.0;
   while (!heap_.empty() && !out.timed_out) {
     std::pop_heap(heap_.begin(), heap_.end(), heap_after<Node>);
     const Node n = heap_.back();

@@ -242,20 +242,32 @@ TEST(Exact, CorridorIsPassedOnlyWhenTurned) {
 }
 
 TEST(Exact, TimeLimitReturnsTheBestSoFarWithAValidBound) {
-  const Scenario s = random_map(7, 40);
-  Planner planner(s);
-  SolveSettings full;
-  const SolveResult certified = planner.solve(*s.target, full);
-  ASSERT_EQ(certified.status, Status::kOptimal);
-  SolveSettings quick;
-  quick.time_limit_s = 1e-9;  // stops after the first interval
-  const SolveResult r = planner.solve(*s.target, quick);
-  EXPECT_TRUE(r.status == Status::kFeasible || r.status == Status::kNoSolution ||
-              r.status == Status::kOptimal);
-  EXPECT_LE(r.bound, certified.offset + 1e-12);
-  if (r.pose) {
-    EXPECT_TRUE(safe(s, *r.pose));
-    EXPECT_GE(r.offset, certified.offset - 1e-6 * s.d_sr());
+  for (unsigned seed = 7; seed < 10; ++seed) {
+    const Scenario s = random_map(seed, 40);
+    Planner planner(s);
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> coord(0.0, 10.0);
+    for (int i = 0; i < 6; ++i) {
+      const Vec2 target = i == 0 ? *s.target : Vec2{coord(rng), coord(rng)};
+      const SolveResult certified = planner.solve(target, SolveSettings{});
+      ASSERT_EQ(certified.status, Status::kOptimal);
+      for (const double limit : {1e-9, 1e-5, 1e-4}) {
+        SolveSettings quick;
+        quick.time_limit_s = limit;  // stops after the first interval or a few
+        const SolveResult r = planner.solve(target, quick);
+        // A proven bound is at most the optimum, which is at most the certified bound plus the
+        // tolerance.
+        EXPECT_LE(r.bound, certified.bound + 1e-6 * s.d_sr()) << "seed " << seed << " i " << i;
+        if (r.pose) {
+          EXPECT_TRUE(r.status == Status::kFeasible || r.status == Status::kOptimal);
+          EXPECT_TRUE(safe(s, *r.pose));
+          EXPECT_GE(r.offset, certified.bound);
+          EXPECT_LE(r.bound, r.offset);
+        } else {
+          EXPECT_EQ(r.status, Status::kNoSolution);
+        }
+      }
+    }
   }
 }
 
