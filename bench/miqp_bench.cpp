@@ -4,9 +4,10 @@
 // answer before it times anything.
 //
 //   landsite_bench --benchmark_filter=Miqp
-//   landsite_bench --benchmark_filter=MiqpMonteCarlo   (the figures of docs/miqp.md)
+//   landsite_bench --benchmark_filter='MiqpPaperComparison|MiqpMonteCarlo'  (docs/miqp.md)
 
 #include <benchmark/benchmark.h>
+#include <time.h>
 
 #include <algorithm>
 #include <random>
@@ -150,62 +151,169 @@ void BM_MiqpSolve(benchmark::State& state) {
 }
 BENCHMARK(BM_MiqpSolve)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
-// Sec. IV.C: 1000 uniform random targets (seed 2021), every one solved once; the counters are
-// the figures of docs/miqp.md. Variant: 0 faithful, 1 --axes complete, 2 --prune,
-// 3 --constraint-form vertex, 4 all three.
+// CPU time of the calling thread, in milliseconds: the figures below do not depend on how
+// busy the (shared) machine is.
+double thread_cpu_ms() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return 1e3 * static_cast<double>(ts.tv_sec) + 1e-6 * static_cast<double>(ts.tv_nsec);
+}
+
+struct Trial {
+  bool solved = false;
+  double offset_pct = 0.0;
+  double cpu_ms = 0.0;
+  bool repaired = false;
+  double qp_limits = 0.0;  // node QPs stopped by the solver's cycling guard
+};
+
+// Solves every target once and checks each pose with verify (a benchmark that returned an
+// unsafe pose reports an error instead of figures).
+std::vector<Trial> run_trials(Planner& planner, const SolveSettings& st,
+                              const std::vector<Vec2>& targets, bool& unsafe) {
+  std::vector<Trial> out;
+  for (Vec2 t : targets) {
+    const double t0 = thread_cpu_ms();
+    const SolveResult r = planner.solve(t, st);
+    Trial trial;
+    trial.cpu_ms = thread_cpu_ms() - t0;
+    trial.qp_limits = r.counter("qp_limits").value_or(0.0);
+    if (r.pose) {
+      trial.solved = true;
+      trial.offset_pct = r.offset_pct;
+      trial.repaired = r.counter("repaired").value_or(0.0) > 0.0;
+      if (!verify(planner.scenario(), *r.pose).safe) unsafe = true;
+    }
+    out.push_back(trial);
+  }
+  return out;
+}
+
+struct Summary {
+  double mean_pct = 0.0, max_pct = 0.0, median_ms = 0.0, mean_ms = 0.0, qp_limits = 0.0;
+  int failures = 0, repaired = 0;
+};
+
+Summary summarise(const std::vector<Trial>& trials) {
+  Summary s;
+  std::vector<double> ms;
+  int solved = 0;
+  for (const Trial& t : trials) {
+    ms.push_back(t.cpu_ms);
+    s.mean_ms += t.cpu_ms;
+    s.qp_limits += t.qp_limits;
+    if (!t.solved) {
+      ++s.failures;
+      continue;
+    }
+    ++solved;
+    s.mean_pct += t.offset_pct;
+    s.max_pct = std::max(s.max_pct, t.offset_pct);
+    s.repaired += t.repaired ? 1 : 0;
+  }
+  std::sort(ms.begin(), ms.end());
+  s.median_ms = ms[ms.size() / 2];
+  s.mean_ms /= static_cast<double>(trials.size());
+  s.mean_pct = solved > 0 ? s.mean_pct / solved : 0.0;
+  return s;
+}
+
+constexpr int kTrials = 1000;
+constexpr unsigned kSeed = 2021;
+
+// Sec. IV.C as the paper ran it: fine and coarse on the same 1000 uniform random targets of
+// paper_map (seed 2021), paired per trial (Figs. 9-10), and the certified optimum of the exact
+// method for the gap the paper could not measure.
+void BM_MiqpPaperComparison(benchmark::State& state) {
+  const Scenario& s = paper_map();
+  Planner planner(s);
+  const std::vector<Vec2> targets = random_targets(s, kTrials, kSeed);
+  bool unsafe = false;
+  std::vector<Trial> fine, coarse, exact;
+  for (auto _ : state) {
+    fine = run_trials(planner, method_settings(Method::kFine), targets, unsafe);
+    coarse = run_trials(planner, method_settings(Method::kCoarse), targets, unsafe);
+    exact = run_trials(planner, method_settings(Method::kExact), targets, unsafe);
+  }
+  if (unsafe) {
+    state.SkipWithError("unsafe pose returned");
+    return;
+  }
+  const Summary f = summarise(fine);
+  const Summary c = summarise(coarse);
+  const Summary e = summarise(exact);
+  double diff_sum = 0.0, diff_min = 0.0, gap_fine = 0.0, gap_coarse = 0.0;
+  int paired = 0;
+  for (std::size_t i = 0; i < targets.size(); ++i) {
+    if (fine[i].solved && exact[i].solved) gap_fine += fine[i].offset_pct - exact[i].offset_pct;
+    if (coarse[i].solved && exact[i].solved) {
+      gap_coarse += coarse[i].offset_pct - exact[i].offset_pct;
+    }
+    if (!fine[i].solved || !coarse[i].solved) continue;
+    const double d = fine[i].offset_pct - coarse[i].offset_pct;  // Fig. 10b: < 0, fine closer
+    diff_sum += d;
+    diff_min = std::min(diff_min, d);
+    ++paired;
+  }
+  state.counters["fine_mean_pct"] = f.mean_pct;
+  state.counters["fine_max_pct"] = f.max_pct;
+  state.counters["fine_failures"] = f.failures;
+  state.counters["fine_repaired"] = f.repaired;
+  state.counters["fine_median_ms"] = f.median_ms;
+  state.counters["fine_mean_ms"] = f.mean_ms;
+  state.counters["qp_limits"] = f.qp_limits + c.qp_limits;
+  state.counters["coarse_mean_pct"] = c.mean_pct;
+  state.counters["coarse_max_pct"] = c.max_pct;
+  state.counters["coarse_failures"] = c.failures;
+  state.counters["coarse_repaired"] = c.repaired;
+  state.counters["coarse_median_ms"] = c.median_ms;
+  state.counters["coarse_mean_ms"] = c.mean_ms;
+  state.counters["paired_mean_diff_pct"] = paired > 0 ? diff_sum / paired : 0.0;
+  state.counters["paired_best_diff_pct"] = diff_min;
+  state.counters["fine_over_coarse_time"] = f.mean_ms / c.mean_ms;
+  state.counters["exact_mean_pct"] = e.mean_pct;
+  state.counters["exact_failures"] = e.failures;
+  state.counters["fine_gap_pct"] = gap_fine / std::max(1, kTrials - f.failures);
+  state.counters["coarse_gap_pct"] = gap_coarse / std::max(1, kTrials - c.failures);
+}
+BENCHMARK(BM_MiqpPaperComparison)->Iterations(1)->Unit(benchmark::kSecond);
+
+// The beyond-the-paper switches on the same 1000 targets, one at a time and all together.
+// Variant: 0 faithful, 1 --axes complete, 2 --prune, 3 --constraint-form vertex, 4 all three,
+// 5 big-M D_i = D_sr (Eq. 10c) = 1.5 x the region's longest side (so that no row bites with
+// its binary at 0; docs/miqp.md), 6 all three switches and that big-M.
 void BM_MiqpMonteCarlo(benchmark::State& state) {
   const Scenario& s = paper_map();
   SolveSettings st = method_settings(state.range(0) == 0 ? Method::kFine : Method::kCoarse);
   const int variant = static_cast<int>(state.range(1));
-  st.miqp.complete_axes = variant == 1 || variant == 4;
-  st.miqp.prune = variant == 2 || variant == 4;
-  st.miqp.vertex_form = variant == 3 || variant == 4;
+  st.miqp.complete_axes = variant == 1 || variant == 4 || variant == 6;
+  st.miqp.prune = variant == 2 || variant == 4 || variant == 6;
+  st.miqp.vertex_form = variant == 3 || variant == 4 || variant == 6;
+  if (variant >= 5) st.miqp.big_m = st.miqp.upper_bound = 1.5 * s.d_sr();
   Planner planner(s);
-  const std::vector<Vec2> targets = random_targets(s, 1000, 2021);
-  double sum_pct = 0.0;
-  double max_pct = 0.0;
-  int failures = 0;
-  int unsafe = 0;
-  int repaired = 0;
-  std::vector<double> times;
-  for (auto _ : state) {
-    sum_pct = max_pct = 0.0;
-    failures = unsafe = repaired = 0;
-    times.clear();
-    for (Vec2 t : targets) {
-      const SolveResult r = planner.solve(t, st);
-      times.push_back(r.time_ms);
-      if (!r.pose) {
-        ++failures;
-        continue;
-      }
-      if (!verify(s, *r.pose).safe) ++unsafe;
-      sum_pct += r.offset_pct;
-      max_pct = std::max(max_pct, r.offset_pct);
-      if (r.counter("repaired").value_or(0.0) > 0.0) ++repaired;
-    }
-  }
-  if (unsafe > 0) {
+  const std::vector<Vec2> targets = random_targets(s, kTrials, kSeed);
+  bool unsafe = false;
+  std::vector<Trial> trials;
+  for (auto _ : state) trials = run_trials(planner, st, targets, unsafe);
+  if (unsafe) {
     state.SkipWithError("unsafe pose returned");
     return;
   }
-  std::sort(times.begin(), times.end());
-  const int solved = static_cast<int>(targets.size()) - failures;
-  state.counters["mean_pct"] = solved > 0 ? sum_pct / solved : 0.0;
-  state.counters["max_pct"] = max_pct;
-  state.counters["failures"] = failures;
-  state.counters["repaired"] = repaired;
-  state.counters["median_ms"] = times[times.size() / 2];
-  state.counters["mean_ms"] = [&] {
-    double t = 0.0;
-    for (double v : times) t += v;
-    return t / static_cast<double>(times.size());
-  }();
-  static const char* const kVariant[] = {"faithful", "complete-axes", "prune", "vertex", "all"};
+  const Summary m = summarise(trials);
+  state.counters["mean_pct"] = m.mean_pct;
+  state.counters["max_pct"] = m.max_pct;
+  state.counters["failures"] = m.failures;
+  state.counters["repaired"] = m.repaired;
+  state.counters["qp_limits"] = m.qp_limits;
+  state.counters["median_ms"] = m.median_ms;
+  state.counters["mean_ms"] = m.mean_ms;
+  static const char* const kVariant[] = {
+      "faithful",       "complete-axes",      "prune", "vertex", "all",
+      "big-M 1.5 D_sr", "all, big-M 1.5 D_sr"};
   state.SetLabel(std::string(state.range(0) == 0 ? "fine " : "coarse ") + kVariant[variant]);
 }
 BENCHMARK(BM_MiqpMonteCarlo)
-    ->ArgsProduct({{0, 1}, {0, 1, 2, 3, 4}})
+    ->ArgsProduct({{0, 1}, {0, 1, 2, 3, 4, 5, 6}})
     ->Iterations(1)
     ->Unit(benchmark::kSecond);
 

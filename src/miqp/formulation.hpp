@@ -23,9 +23,10 @@
 // Which lander point p (deliberate departures from the printed Alg. 2, see DESIGN.md
 // "Reading the printed algorithm with care"):
 // - Paper form. Eq. 2 needs the piece's extent *opposite* to n. Alg. 2 line 13 prints one
-//   fixed vector r_V/C,h = [rho_h1, rho_h2] for every n, which gives the extent opposite to n
-//   only when both frame-F components of n are positive: taken literally the row is wrong for
-//   the other directions (it measures the piece on the wrong side). We implement the intent:
+//   fixed vector r_V/C,h = [rho_h1, rho_h2] for every n, which points to the side opposite to n
+//   only when both frame-F components of n are positive (and even then measures along +f1, +f2
+//   what lies along -f1, -f2 unless the piece is symmetric about its centroid): taken literally
+//   the row is wrong for the other directions. We implement the intent:
 //   p = r_C/F,h - r_V/C,h is the corner of piece h's F-frame bounding box (Alg. 1's rho along
 //   +/- f1, f2) that is extreme toward -n at the reference heading.
 // - Vertex form (beyond the paper, `vertex_form`): one row per lander vertex v, p = v, all

@@ -191,13 +191,33 @@ class Solver {
     return mu;
   }
 
+  // Constraints that must not be dropped again at this point: dropping one made the very next
+  // step block on it at zero length. In exact arithmetic a constraint with a negative multiplier
+  // cannot block the step taken once it is dropped (that step moves into its interior), so its
+  // multiplier is rounding of zero; without this, such a pair can cycle forever.
+  struct Kept {
+    std::array<QpConstraint, 3> c{};
+    int size = 0;
+    bool has(QpConstraint x) const noexcept {
+      for (int i = 0; i < size; ++i) {
+        if (c[static_cast<std::size_t>(i)] == x) return true;
+      }
+      return false;
+    }
+    void add(QpConstraint x) noexcept {
+      if (size < 3 && !has(x)) c[static_cast<std::size_t>(size++)] = x;
+    }
+  };
+
   // The working entry to drop: the most negative multiplier below -threshold, or after a
-  // degenerate (zero-length) step the negative one with the smallest id (Bland). -1: none.
-  int pick_drop(const std::array<double, 3>& mu, double threshold, bool degenerate) const noexcept {
+  // degenerate (zero-length) step the negative one with the smallest id (Bland); never one in
+  // `kept`. -1: none.
+  int pick_drop(const std::array<double, 3>& mu, double threshold, bool degenerate,
+                const Kept& kept) const noexcept {
     int pick = -1;
     for (int i = 0; i < w.size; ++i) {
       const double m = mu[static_cast<std::size_t>(i)];
-      if (!(m < -threshold)) continue;
+      if (!(m < -threshold) || kept.has(w.c[static_cast<std::size_t>(i)])) continue;
       if (pick < 0) {
         pick = i;
       } else if (degenerate) {
@@ -209,6 +229,19 @@ class Solver {
       }
     }
     return pick;
+  }
+
+  // After the step alpha p, blocked by `blocker` or not: remember a drop that was undone at once;
+  // forget everything once z really moves (re-adding the constraint leaves a step of rounding
+  // size only, which must not reset the memory).
+  void note_step(Kept& kept, bool& just_dropped, QpConstraint dropped, bool blocked,
+                 QpConstraint blocker, double alpha, Vec3 p) const noexcept {
+    if (alpha * norm(p) > kBlockRel * (1.0 + norm(z))) {
+      kept.size = 0;
+    } else if (just_dropped && blocked && blocker == dropped) {
+      kept.add(dropped);
+    }
+    just_dropped = false;
   }
 
   // c projected onto the null space of the working normals.
@@ -233,6 +266,9 @@ class Solver {
     const Vec3 c = normal(r);
     const double c_len = norm(c);
     bool degenerate = false;
+    Kept kept;
+    bool just_dropped = false;
+    QpConstraint dropped;
     while (iterations < max_iterations_) {
       ++iterations;
       const double s_r = slack(r);
@@ -242,11 +278,13 @@ class Solver {
         // Stationary on W: optimal for the LP unless a multiplier of max c . z is negative
         // (c = -sum mu_k n_k with mu >= 0 at the optimum).
         const auto mu = multipliers(-c);
-        const int drop = pick_drop(mu, kMultiplierRel * c_len, degenerate);
+        const int drop = pick_drop(mu, kMultiplierRel * c_len, degenerate, kept);
         if (drop < 0) {
           infeasible = true;  // the multipliers certify max n_r . z < bound - tol
           return false;
         }
+        dropped = w.c[static_cast<std::size_t>(drop)];
+        just_dropped = true;
         remove(drop);
         continue;
       }
@@ -259,6 +297,7 @@ class Solver {
         if (w.size < 3) add(r);
         return true;
       }
+      note_step(kept, just_dropped, dropped, blocked, blocker, alpha_b, d);
       z = z + d * alpha_b;
       add(blocker);
       degenerate = alpha_b == 0.0;
@@ -301,14 +340,19 @@ class Solver {
   bool minimise() noexcept {
     bool at_minimum = false;
     bool degenerate = false;
+    Kept kept;
+    bool just_dropped = false;
+    QpConstraint dropped;
     while (iterations < max_iterations_) {
       ++iterations;
       if (at_minimum) {
         const Vec3 g = gradient();
         const double g_size = std::max({std::abs(g.x), std::abs(g.y), 1e-300});
         const auto mu = multipliers(g);
-        const int drop = pick_drop(mu, kMultiplierRel * g_size, degenerate);
+        const int drop = pick_drop(mu, kMultiplierRel * g_size, degenerate, kept);
         if (drop < 0) return true;
+        dropped = w.c[static_cast<std::size_t>(drop)];
+        just_dropped = true;
         remove(drop);
         at_minimum = false;
         continue;
@@ -317,6 +361,7 @@ class Solver {
       QpConstraint blocker;
       bool blocked = false;
       const double alpha = ratio_test(p, false, 1.0, blocker, blocked);
+      note_step(kept, just_dropped, dropped, blocked, blocker, alpha, p);
       z = z + p * alpha;
       if (blocked) {
         add(blocker);

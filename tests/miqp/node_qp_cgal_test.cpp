@@ -137,6 +137,15 @@ TEST(NodeQpVsCgal, FarkasSliversEitherSide) {
   EXPECT_GT(infeasible, 100);
 }
 
+TEST(NodeQpVsCgal, TheSavedCyclingInstance) {
+  const test::SavedQp saved = test::load_saved_qp("cycling_root_qp.txt");
+  ASSERT_TRUE(saved.ok);
+  int feasible = 0;
+  int infeasible = 0;
+  cross_check(saved.qp, 0, feasible, infeasible);
+  EXPECT_EQ(feasible, 1);
+}
+
 TEST(NodeQpVsCgal, KnownOptimaAgreeToo) {
   QpGenerator gen(31337);
   int feasible = 0;

@@ -219,6 +219,19 @@ TEST(NodeQp, FarFromTheOriginIsTheSameProblemShifted) {
   }
 }
 
+TEST(NodeQp, NearlyZeroMultiplierDoesNotCycle) {
+  // A real root node (data/cycling_root_qp.txt): a multiplier of -1e-11 on a near-degenerate
+  // pair once made drop and re-add alternate until the iteration guard. It must end optimal, in
+  // a handful of iterations, at a feasible point that no nearby point of lower cost beats.
+  const test::SavedQp saved = test::load_saved_qp("cycling_root_qp.txt");
+  ASSERT_TRUE(saved.ok);
+  const QpSolution s = solve_node_qp(saved.qp.view(), saved.z_warm, {});
+  ASSERT_EQ(s.status, QpStatus::kOptimal);
+  EXPECT_LT(s.iterations, 20);
+  EXPECT_LE(max_violation(saved.qp.view(), s.z), 1e-9);
+  EXPECT_NEAR(s.cost, 1.68928, 1e-5);
+}
+
 TEST(NodeQp, ThetaRangeAroundPlusMinusPi) {
   // The solver does not care where the attitude range lies: theta in [pi - 0.2, pi + 0.2] with
   // the tie-break toward the smallest |theta| picks the lower end.

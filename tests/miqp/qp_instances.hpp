@@ -5,7 +5,11 @@
 
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
+#include <fstream>
 #include <random>
+#include <sstream>
+#include <string>
 #include <vector>
 
 #include "miqp/node_qp.hpp"
@@ -51,6 +55,53 @@ struct KnownQp {
   OwnedQp qp;
   Vec3 optimum;
 };
+
+/// A node QP saved from a solve (tests/miqp/data/*.txt; format in the file's header), with the
+/// node's warm start. Rows keep their ids, so that the file reads back bit for bit.
+struct SavedQp {
+  OwnedQp qp;
+  Vec3 z_warm;
+  bool ok = false;
+};
+
+inline SavedQp load_saved_qp(const std::string& name) {
+  const char* dir = std::getenv("LANDSITE_SOURCE_DIR");
+  std::ifstream in(std::string(dir ? dir : ".") + "/tests/miqp/data/" + name);
+  std::stringstream text;
+  std::string line;
+  while (std::getline(in, line)) {
+    if (!line.empty() && line[0] != '#') text << line << '\n';
+  }
+  SavedQp s;
+  OwnedQp& qp = s.qp;
+  int warm = 0;
+  std::size_t rows = 0;
+  text >> qp.weights.x >> qp.weights.y >> qp.target.x >> qp.target.y;
+  text >> qp.lo_box.x >> qp.lo_box.y >> qp.lo_box.t >> qp.hi_box.x >> qp.hi_box.y >> qp.hi_box.t;
+  text >> s.z_warm.x >> s.z_warm.y >> s.z_warm.t >> warm >> rows;
+  if (!text || warm != 0) return s;
+  for (std::size_t i = 0; i < rows; ++i) {
+    std::uint32_t id = 0;
+    Vec3 a;
+    double lo = 0.0;
+    double hi = 0.0;
+    text >> id >> a.x >> a.y >> a.t >> lo >> hi;
+    if (!text) return s;
+    if (qp.a.size() <= id) {
+      qp.a.resize(id + 1);
+      qp.lo.resize(id + 1);
+      qp.hi.resize(id + 1);
+    }
+    qp.a[id] = a;
+    qp.lo[id] = lo;
+    qp.hi[id] = hi;
+    qp.rows.push_back(id);
+  }
+  qp.tol = 1e-11 * 20.0 + 1e-14 * 20.0;  // what method fine uses on paper_map
+  qp.tol_theta = 1e-11;
+  s.ok = true;
+  return s;
+}
 
 class QpGenerator {
  public:
