@@ -271,10 +271,13 @@ std::string table1_markdown(const Table1& table, const std::string& image_prefix
       md += " - | - |\n";
     }
   }
-  md +=
+  md += fmt::format(
       "\nThe paper does not give its three targets, and its map is not ours, so rows match by "
-      "role, not by number. " +
-      table.search_note + "\n\n";
+      "role, not by number. Trials 1 and 2 are the fixed targets given by --dense and --large; "
+      "their defaults, fixed before any run, are the bundled map's own target among small "
+      "hazards and (4, 12.5) on the edge of a large hazard, where the paper's coarse failures "
+      "cluster. {}\n\n",
+      table.search_note);
   for (const PickedTrial& t : table.trials) {
     md += fmt::format("![Table 1 trial {}]({}trial_{}.png)\n", t.label, image_prefix, t.label);
   }

@@ -232,15 +232,15 @@ std::string optimum_findings(const PaperRun& run) {
       return ours_v > paper_v ? "above" : ours_v < paper_v ? "below" : "equal to";
     };
     md += fmt::format(
-        "- **Against the paper's numbers.** Our fine and coarse mean offsets ({}% and {}%) are "
-        "{} and {} the paper's ({:.1f}% and {:.1f}%), and coarse returned no pose {} times "
+        "- **Against the paper's numbers.** Our fine mean offset ({}%) is {} the paper's "
+        "{:.1f}%, our coarse mean ({}%) {} its {:.1f}%, and coarse returned no pose {} times "
         "against the paper's {}. The maps are not the same, so these differences mix the map "
         "with the method; the certified optimum on our map ({}% mean) separates the two, and "
         "{}.\n",
-        f3(fine->offset_pct.mean), f3(coarse->offset_pct.mean),
-        compare(fine->offset_pct.mean, paper::kFineMeanPct),
-        compare(coarse->offset_pct.mean, paper::kCoarseMeanPct), paper::kFineMeanPct,
-        paper::kCoarseMeanPct, coarse->no_solution, paper::kCoarseFailures, f3(x->offset_pct.mean),
+        f3(fine->offset_pct.mean), compare(fine->offset_pct.mean, paper::kFineMeanPct),
+        paper::kFineMeanPct, f3(coarse->offset_pct.mean),
+        compare(coarse->offset_pct.mean, paper::kCoarseMeanPct), paper::kCoarseMeanPct,
+        coarse->no_solution, paper::kCoarseFailures, f3(x->offset_pct.mean),
         x->offset_pct.mean < paper::kFineMeanPct
             ? fmt::format("it is below even the paper's fine mean ({:.1f}%). On another map that "
                           "proves nothing about the paper's solver, but it agrees with what the "
@@ -249,23 +249,37 @@ std::string optimum_findings(const PaperRun& run) {
             : std::string("it is not below the paper's fine mean, so the two sets of numbers "
                           "cannot be told apart this way"));
   }
-  const GapSummary* gf = gap_summary(s, Method::kFine);
-  const GapSummary* gc = gap_summary(s, Method::kCoarse);
-  const PairedSummary* fc = pair_summary(s, Method::kFine, Method::kCoarse);
-  if (gf && gc && fc && std::isfinite(gf->gap_pct.mean) && std::isfinite(gc->gap_pct.mean)) {
-    md += fmt::format(
-        "- **Fine against coarse, measured from the optimum.** The paper could compare the two "
-        "only with each other (fine - coarse = {:.1f}% of D_sr on average). Here fine - coarse "
-        "is {}% on average over {} trials, while their mean gaps to the optimum are {}% (fine) "
-        "and {}% (coarse): {}\n",
-        paper::kFineMinusCoarseMeanPct, f3(fc->offset_diff_pct.mean), fc->both,
-        f3(gf->gap_pct.mean), f3(gc->gap_pct.mean),
-        gf->gap_pct.mean < gc->gap_pct.mean
-            ? fmt::format("fine recovers {}% of coarse's shortfall.",
-                          gc->gap_pct.mean > 0.0
-                              ? f1(100.0 * (gc->gap_pct.mean - gf->gap_pct.mean) / gc->gap_pct.mean)
-                              : std::string("-"))
-            : std::string("fine is not closer to the optimum than coarse on this map."));
+  // Fine against coarse on the same trials: where exact proved the optimum and both landed.
+  const TrialGrid& grid = run.mc.grid;
+  const std::size_t kx = grid.index_of(Method::kExact);
+  const std::size_t kf = grid.index_of(Method::kFine);
+  const std::size_t kc = grid.index_of(Method::kCoarse);
+  if (kf < grid.methods.size() && kc < grid.methods.size()) {
+    std::vector<double> gap_f;
+    std::vector<double> gap_c;
+    for (std::size_t i = 0; i < grid.targets.size(); ++i) {
+      const SolveResult& rx = grid.at(i, kx);
+      const SolveResult& rf = grid.at(i, kf);
+      const SolveResult& rc = grid.at(i, kc);
+      if (rx.status != Status::kOptimal || !has_pose(rf.status) || !has_pose(rc.status)) continue;
+      gap_f.push_back(rf.offset_pct - rx.offset_pct);
+      gap_c.push_back(rc.offset_pct - rx.offset_pct);
+    }
+    const Stats f = describe(gap_f);
+    const Stats c = describe(gap_c);
+    if (f.count > 0) {
+      md += fmt::format(
+          "- **Fine against coarse, measured from the optimum.** The paper could compare the two "
+          "only with each other (fine - coarse = {:.1f}% of D_sr on average). On the {} trials "
+          "where both landed, fine is {}% above the optimum on average and coarse {}%; their "
+          "difference ({}%) is what the paper measured as fine - coarse, and {}\n",
+          paper::kFineMinusCoarseMeanPct, f.count, f3(f.mean), f3(c.mean), f3(f.mean - c.mean),
+          f.mean < c.mean && c.mean > 0.0
+              ? fmt::format("fine closes {}% of coarse's distance to the optimum and leaves the "
+                            "rest.",
+                            f1(100.0 * (c.mean - f.mean) / c.mean))
+              : std::string("fine is not closer to the optimum than coarse on this map."));
+    }
   }
   return md;
 }
@@ -363,6 +377,11 @@ std::string results_markdown(const Scenario& map, const Scenario& grid_map,
       "by hand: run the script again.\n\n";
   md += fmt::format("- machine: {}\n", describe_machine());
   md += fmt::format("- methods measured: {}\n", names(run.mc_config.methods));
+  md +=
+      "  (exact: the certified optimum over every heading, branch and bound on heading "
+      "intervals, beyond the paper; fine and coarse: the paper's MIQP with the fine search set "
+      "of hazard face normals and the coarse one of the S axes; circle: the non-conforming "
+      "baseline, the nearest place where the lander's enclosing circle fits)\n";
   if (!run.missing.empty()) {
     md += fmt::format(
         "- **not measured: {}**: this build does not provide {} yet (the planner answers {} with "
@@ -398,8 +417,8 @@ std::string results_markdown(const Scenario& map, const Scenario& grid_map,
   }
   if (slowest && std::isfinite(slowest->time_ms.mean) && slowest->time_ms.mean > 0.0) {
     md += fmt::format(
-        "- **Time.** The slowest method here ({}) averages {} per solve, about {:.0f} times less "
-        "than the paper's ~30 s (other machine, other code: an order of magnitude, not a "
+        "- **Time.** The slowest method here ({}) averages {} per solve, about {:.0f} times "
+        "shorter than the paper's ~30 s (other machine, other code: an order of magnitude, not a "
         "benchmark).\n",
         to_string(slowest->method), duration(slowest->time_ms.mean),
         30000.0 / slowest->time_ms.mean);
