@@ -171,6 +171,7 @@ struct PaperOptions {
   std::string methods = "exact,fine,coarse,circle";
   std::string out;
   std::string doc;
+  std::string source_label;
   std::size_t trials = 1000;
   std::string seed = "1";
   unsigned jobs = ex::default_jobs();
@@ -218,6 +219,7 @@ int run_paper_command(const PaperOptions& o) {
   config.seed = *seed;
   config.methods = *methods;
   config.jobs = o.jobs;
+  config.source_label = o.source_label;
   const bool tty = ::isatty(STDERR_FILENO) == 1;
   const auto start = std::chrono::steady_clock::now();
   bool finished = false;
@@ -310,6 +312,8 @@ void register_experiment(CLI::App& root, int& exit_code) {
   paper->add_option("--out", p->out, "output folder (figures, reports), written as a whole")
       ->required();
   paper->add_option("--doc", p->doc, "also write the results document here, linking into --out");
+  paper->add_option("--source-label", p->source_label,
+                    "what was built (a commit), named in the document");
   paper->callback([p, &exit_code] { exit_code = run_paper_command(*p); });
 }
 

@@ -376,6 +376,7 @@ std::string results_markdown(const Scenario& map, const Scenario& grid_map,
       "`landsite experiment paper`; every number below was measured in that run. Do not edit "
       "by hand: run the script again.\n\n";
   md += fmt::format("- machine: {}\n", describe_machine());
+  if (!config.source_label.empty()) md += fmt::format("- source: {}\n", config.source_label);
   md += fmt::format("- methods measured: {}\n", names(run.mc_config.methods));
   md +=
       "  (exact: the certified optimum over every heading, branch and bound on heading "

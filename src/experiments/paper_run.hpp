@@ -28,6 +28,7 @@ struct PaperConfig {
   std::vector<Method> methods;  ///< asked for; those this build lacks are left out and named
   SolveSettings settings;       ///< the paper's parameters by default
   unsigned jobs = 1;
+  std::string source_label;  ///< what was built, e.g. a commit; shown when not empty
 };
 
 /// Everything the document shows.
