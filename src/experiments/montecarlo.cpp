@@ -163,7 +163,10 @@ Expected<std::vector<Figure>> write_figures(const Scenario& scenario, const Mont
         const SolveResult& r = grid.at(i, k);
         const SolveResult& x = grid.at(i, kx);
         if (x.status == Status::kOptimal && has_pose(r.status)) {
-          p.values.push_back(r.offset_pct - x.offset_pct);
+          // exact's offset is optimal within the tolerance, so another method may undercut it by
+          // that much: drawn as 0, so that rounding does not open a bin below the optimum.
+          const double gap = r.offset_pct - x.offset_pct;
+          p.values.push_back(gap < 0.0 && gap >= -summary.tie_tolerance_pct ? 0.0 : gap);
         }
       }
       p.title = fmt::format("{}: offset above the certified optimum ({} trials)",
