@@ -10,6 +10,7 @@
 #include "landsite/expected.hpp"
 #include "landsite/geometry.hpp"
 #include "landsite/io.hpp"
+#include "landsite/solve.hpp"
 
 namespace landsite::cli {
 
@@ -28,6 +29,22 @@ std::optional<Scenario> load_scenario_or_report(const std::string& path);
 
 /// An option value that must not be empty: `--svg ""` is a usage error, not "not given".
 CLI::Validator non_empty(std::string what);
+
+/// The solver options shared by every command that solves (solve, montecarlo): the option
+/// values CLI11 cannot store into SolveSettings directly are kept as text until finish().
+struct SolverOptionText {
+  std::string axes = "paper";
+  std::string constraint_form = "paper";
+  bool no_index = false;
+};
+
+/// Adds --time-limit, --tolerance, --margin, --footprint-radius, --no-index and the fine/coarse
+/// options, bound to `settings` and `text` (both must outlive the app).
+void add_solver_options(CLI::App* cmd, SolveSettings& settings, SolverOptionText& text,
+                        const std::string& time_limit_help);
+
+/// Moves the text options into `settings`; false after reporting a usage error.
+bool finish_solver_options(const SolverOptionText& text, SolveSettings& settings);
 
 /// "X,Y" -> point; nullopt unless exactly two finite numbers.
 std::optional<Vec2> parse_point(std::string_view text);

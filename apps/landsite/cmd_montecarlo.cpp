@@ -23,15 +23,13 @@ struct MonteCarloOptions {
   std::string scenario_path = LANDSITE_DEFAULT_SCENARIO;
   std::string methods = "exact,fine,coarse,circle";
   std::string out;
-  std::string axes = "paper";
-  std::string constraint_form = "paper";
   std::size_t trials = 1000;
   std::string seed = "1";
   unsigned jobs = experiments::default_jobs();
   std::size_t draw = 8;
-  bool no_index = false;
   bool quiet = false;
   SolveSettings settings;
+  SolverOptionText solver_text;
 };
 
 // A one-line bar, redrawn in place; only on a terminal, so that logs and pipes stay clean.
@@ -68,17 +66,7 @@ int run_montecarlo(MonteCarloOptions& o) {
     report_usage(fmt::format("--seed: {}", seed.error().message()));
     return kExitBadInput;
   }
-  if (o.axes != "paper" && o.axes != "complete") {
-    report_usage(fmt::format("--axes: '{}' is not paper or complete", o.axes));
-    return kExitBadInput;
-  }
-  if (o.constraint_form != "paper" && o.constraint_form != "vertex") {
-    report_usage(fmt::format("--constraint-form: '{}' is not paper or vertex", o.constraint_form));
-    return kExitBadInput;
-  }
-  o.settings.miqp.complete_axes = o.axes == "complete";
-  o.settings.miqp.vertex_form = o.constraint_form == "vertex";
-  o.settings.use_index = !o.no_index;
+  if (!finish_solver_options(o.solver_text, o.settings)) return kExitBadInput;
   // Checked before the trials run: a bad --out is found in milliseconds, not after minutes.
   if (auto err = experiments::check_output_folder(o.out)) {
     report_error("--out", *err);
@@ -147,41 +135,8 @@ void register_montecarlo(CLI::App& root, int& exit_code) {
   cmd->add_option("--headings", o->settings.headings, "sweep: number of evenly spaced headings")
       ->check(CLI::Range(1, 1000000))
       ->capture_default_str();
-  cmd->add_option("--time-limit", o->settings.time_limit_s,
-                  "seconds per solve (a finite limit makes results depend on the machine)")
-      ->check(CLI::PositiveNumber);
-  cmd->add_option("--tolerance", o->settings.tolerance, "optimality tolerance, fraction of D_sr")
-      ->check(CLI::PositiveNumber)
-      ->capture_default_str();
-  cmd->add_option("--margin", o->settings.margin, "grow every hazard by this distance")
-      ->check(CLI::NonNegativeNumber);
-  cmd->add_option("--footprint-radius", o->settings.footprint_radius,
-                  "circle: radius (default: the lander's enclosing radius)")
-      ->check(CLI::PositiveNumber);
-  cmd->add_flag("--no-index", o->no_index, "scan every hazard instead of the spatial index");
-  cmd->add_option("--reference-angles", o->settings.miqp.reference_angles,
-                  "fine/coarse: number of reference angles theta_R/S")
-      ->check(CLI::Range(1, 3600))
-      ->capture_default_str();
-  cmd->add_option("--reference-angle", o->settings.miqp.reference_angle_deg,
-                  "fine/coarse: solve this reference angle (degrees) only");
-  cmd->add_option("--iteration-factor", o->settings.miqp.iteration_factor,
-                  "fine/coarse: Lambda = factor x tree depth")
-      ->check(CLI::PositiveNumber)
-      ->capture_default_str();
-  cmd->add_option("--zeta", o->settings.miqp.zeta, "fine/coarse: iteration reduction factor")
-      ->check(CLI::Range(0.0, 1.0))
-      ->capture_default_str();
-  cmd->add_option("--tau", o->settings.miqp.tau, "fine/coarse: feasibility tolerance")
-      ->check(CLI::PositiveNumber);
-  cmd->add_option("--big-m", o->settings.miqp.big_m, "fine/coarse: big-M D_i (default D_sr)")
-      ->check(CLI::PositiveNumber);
-  cmd->add_option("--axes", o->axes, "fine/coarse: paper, or complete (adds lander normals)")
-      ->capture_default_str();
-  cmd->add_flag("--prune", o->settings.miqp.prune,
-                "fine/coarse: drop hazard pairs that cannot touch the lander near the target");
-  cmd->add_option("--constraint-form", o->constraint_form, "fine/coarse: paper or vertex")
-      ->capture_default_str();
+  add_solver_options(cmd, o->settings, o->solver_text,
+                     "seconds per solve (a finite limit makes results depend on the machine)");
   cmd->callback([o, &exit_code] { exit_code = run_montecarlo(*o); });
 }
 

@@ -23,11 +23,9 @@ struct SolveOptions {
   std::string targets_path;
   std::string method = "exact";
   std::string svg_path;
-  std::string axes = "paper";
-  std::string constraint_form = "paper";
   bool json = false;
-  bool no_index = false;
   SolveSettings settings;
+  SolverOptionText solver_text;
 };
 
 std::string describe(const SolveResult& r, const Scenario& s) {
@@ -66,17 +64,7 @@ bool finish_settings(SolveOptions& o) {
     return false;
   }
   o.settings.method = *method;
-  if (o.axes != "paper" && o.axes != "complete") {
-    report_usage(fmt::format("--axes: '{}' is not paper or complete", o.axes));
-    return false;
-  }
-  o.settings.miqp.complete_axes = o.axes == "complete";
-  if (o.constraint_form != "paper" && o.constraint_form != "vertex") {
-    report_usage(fmt::format("--constraint-form: '{}' is not paper or vertex", o.constraint_form));
-    return false;
-  }
-  o.settings.miqp.vertex_form = o.constraint_form == "vertex";
-  o.settings.use_index = !o.no_index;
+  if (!finish_solver_options(o.solver_text, o.settings)) return false;
   if (!o.target.empty() && !o.targets_path.empty()) {
     report_usage("--target and --targets exclude each other");
     return false;
@@ -164,44 +152,11 @@ void register_solve(CLI::App& root, int& exit_code) {
   cmd->add_flag("--json", o->json, "print result records as JSON (JSON Lines with --targets)");
   cmd->add_option("--svg", o->svg_path, "also draw the landing into this SVG/PNG/PDF file")
       ->check(non_empty("a file name"));
-  cmd->add_option("--time-limit", o->settings.time_limit_s, "seconds per target")
-      ->check(CLI::PositiveNumber);
-  cmd->add_option("--tolerance", o->settings.tolerance, "optimality tolerance, fraction of D_sr")
-      ->check(CLI::PositiveNumber)
-      ->capture_default_str();
-  cmd->add_option("--margin", o->settings.margin, "grow every hazard by this distance")
-      ->check(CLI::NonNegativeNumber);
-  cmd->add_option("--footprint-radius", o->settings.footprint_radius,
-                  "circle: radius (default: the lander's enclosing radius)")
-      ->check(CLI::PositiveNumber);
   cmd->add_option("--alternatives", o->settings.alternatives, "also report K ranked backups")
       ->check(CLI::Range(0, 1000));
   cmd->add_option("--separation", o->settings.separation, "minimum distance between ranked poses")
       ->check(CLI::NonNegativeNumber);
-  cmd->add_flag("--no-index", o->no_index, "scan every hazard instead of the spatial index");
-  cmd->add_option("--reference-angles", o->settings.miqp.reference_angles,
-                  "fine/coarse: number of reference angles theta_R/S")
-      ->check(CLI::Range(1, 3600))
-      ->capture_default_str();
-  cmd->add_option("--reference-angle", o->settings.miqp.reference_angle_deg,
-                  "fine/coarse: solve this reference angle (degrees) only");
-  cmd->add_option("--iteration-factor", o->settings.miqp.iteration_factor,
-                  "fine/coarse: Lambda = factor x tree depth")
-      ->check(CLI::PositiveNumber)
-      ->capture_default_str();
-  cmd->add_option("--zeta", o->settings.miqp.zeta, "fine/coarse: iteration reduction factor")
-      ->check(CLI::Range(0.0, 1.0))
-      ->capture_default_str();
-  cmd->add_option("--tau", o->settings.miqp.tau, "fine/coarse: feasibility tolerance")
-      ->check(CLI::PositiveNumber);
-  cmd->add_option("--big-m", o->settings.miqp.big_m, "fine/coarse: big-M D_i (default D_sr)")
-      ->check(CLI::PositiveNumber);
-  cmd->add_option("--axes", o->axes, "fine/coarse: paper, or complete (adds lander normals)")
-      ->capture_default_str();
-  cmd->add_flag("--prune", o->settings.miqp.prune,
-                "fine/coarse: drop hazard pairs that cannot touch the lander near the target");
-  cmd->add_option("--constraint-form", o->constraint_form, "fine/coarse: paper or vertex")
-      ->capture_default_str();
+  add_solver_options(cmd, o->settings, o->solver_text, "seconds per target");
   cmd->callback([o, &exit_code] { exit_code = run_solve(*o); });
 }
 
