@@ -26,6 +26,9 @@ pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 
 add_subdirectory(src)
 add_subdirectory(apps/landsite)
+set(landsite_solver_targets landsite_solve landsite_exact landsite_miqp landsite_circle)
+landsite_check_layer(landsite_io FORBIDS ${landsite_solver_targets})
+landsite_check_layer(landsite_render FORBIDS ${landsite_solver_targets})
 
 if(LANDSITE_BUILD_TESTS)
   enable_testing()

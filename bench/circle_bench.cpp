@@ -89,10 +89,17 @@ std::vector<Vec2> random_targets(const Box2& region, int n, unsigned seed) {
 
 // One scenario with its index and circle solver, set up once.
 struct Rig {
-  explicit Rig(Scenario sc) : s(std::move(sc)), index(s.hazards), solver(s, index) {}
+  explicit Rig(Scenario sc)
+      : s(std::move(sc)),
+        index(s.hazards),
+        scan_index(s.hazards, HazardIndex::Mode::kScan),
+        solver(s, index),
+        scanning(s, scan_index) {}
   Scenario s;
   HazardIndex index;
+  HazardIndex scan_index;
   CircleSolver solver;
+  CircleSolver scanning;
 };
 
 SolveSettings circle_settings() {
@@ -117,9 +124,7 @@ bool answers_check(Rig& rig, const std::vector<Vec2>& targets, std::size_t full_
       return false;
     }
     if (i < full_checks) {
-      st.use_index = false;
-      const SolveResult plain = rig.solver.solve(targets[i], st);
-      st.use_index = true;
+      const SolveResult plain = rig.scanning.solve(targets[i], st);
       if (plain.status != res.status || (res.pose && plain.pose->t != res.pose->t)) {
         state.SkipWithError("results differ with and without the spatial index");
         return false;
@@ -192,7 +197,7 @@ void BM_CircleBoulderFieldSearchOnly(benchmark::State& state) {
   const double r = rig.s.lander_radius();
   std::size_t i = 0;
   for (auto _ : state) {
-    auto found = rig.solver.nearest_centre(targets[i], r, true);
+    auto found = rig.solver.nearest_centre(targets[i], r);
     benchmark::DoNotOptimize(found);
     if (++i == targets.size()) i = 0;
   }

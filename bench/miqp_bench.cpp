@@ -286,10 +286,11 @@ void BM_MiqpMonteCarlo(benchmark::State& state) {
   const Scenario& s = paper_map();
   SolveSettings st = method_settings(state.range(0) == 0 ? Method::kFine : Method::kCoarse);
   const int variant = static_cast<int>(state.range(1));
-  st.miqp.complete_axes = variant == 1 || variant == 4 || variant == 6;
-  st.miqp.prune = variant == 2 || variant == 4 || variant == 6;
-  st.miqp.vertex_form = variant == 3 || variant == 4 || variant == 6;
-  if (variant >= 5) st.miqp.big_m = st.miqp.upper_bound = 1.5 * s.d_sr();
+  MiqpSettings& m = st.miqp_settings();
+  m.complete_axes = variant == 1 || variant == 4 || variant == 6;
+  m.prune = variant == 2 || variant == 4 || variant == 6;
+  m.vertex_form = variant == 3 || variant == 4 || variant == 6;
+  if (variant >= 5) m.big_m = m.upper_bound = 1.5 * s.d_sr();
   Planner planner(s);
   const std::vector<Vec2> targets = random_targets(s, kTrials, kSeed);
   bool unsafe = false;

@@ -78,6 +78,7 @@ std::string check(const Scenario& s, const SolveResult& r) {
 void run(benchmark::State& state, int count, double side) {
   const Scenario s = field(count, side);
   Planner planner(s);
+  Planner scanning(s, PlannerOptions{.scan_every_hazard = true});
   const SolveSettings settings;  // method exact by default
   std::mt19937_64 rng(7);
   std::uniform_real_distribution<double> x(s.region.min.x, s.region.max.x);
@@ -93,9 +94,7 @@ void run(benchmark::State& state, int count, double side) {
       return;
     }
     if (i < 4) {
-      SolveSettings scan = settings;
-      scan.use_index = false;
-      const SolveResult b = planner.solve(targets[i], scan);
+      const SolveResult b = scanning.solve(targets[i], settings);
       if (b.offset != r.offset || b.bound != r.bound) {
         state.SkipWithError("different result without the spatial index");
         return;

@@ -46,7 +46,8 @@ namespace {
 // Raises the Python form of a library error: OSError for a file that could not be read or
 // written (what Python's own file functions raise), else landsite.Error (a ValueError) with the
 // fields of the C++ Error as attributes. `prefix` names the file, as the command line does
-// (STYLE.md "Errors": the message names the file, the item and the reason).
+// (docs/design.md "Adding an input format": the message names the file, the item and
+// the reason).
 [[noreturn]] void raise_error(const Error& error, const std::string& prefix = {}) {
   const std::string message = prefix.empty() ? error.message() : prefix + ": " + error.message();
   if (error.code == ErrorCode::kIo) {
@@ -144,20 +145,6 @@ void def_value(py::class_<C>& cls, const char* name, D C::*member, const char* d
   cls.def_property(
       name, [member](const C& self) { return self.*member; },
       [member](C& self, D value) { self.*member = std::move(value); }, doc);
-}
-
-// Registers every value of an enum whose to_string names it, so that values added to the C++
-// enum (a new method) appear without touching this file. A value whose name an earlier value
-// already has is the fallback of to_string for an unknown value, not a value of its own.
-template <class E>
-void def_enum_values(py::enum_<E>& e, bool (*is_value)(E)) {
-  std::set<std::string> seen;
-  for (unsigned v = 0; v <= 255; ++v) {
-    const auto value = static_cast<E>(v);
-    const std::string name(to_string(value));
-    if (!is_value(value) || !seen.insert(name).second) continue;
-    e.value(name.c_str(), value);
-  }
 }
 
 // The Python side of a Planner: the planner and the lock that serialises solves on it.
@@ -366,11 +353,11 @@ PYBIND11_MODULE(landsite, m) {
   py::enum_<Status> status(m, "Status",
                            "How a solve ended (FORMATS.md 'status'); .name is the record's "
                            "string. Infeasible is an answer, not an error.");
-  def_enum_values<Status>(status, [](Status) { return true; });
+  for (Status v : kStatuses) status.value(std::string(to_string(v)).c_str(), v);
   py::enum_<Method> method(m, "Method",
                            "The solution methods; .name is the record's and the command line's "
                            "string ('sweep', ...). Members are the methods this build knows.");
-  def_enum_values<Method>(method, [](Method v) { return parse_method(to_string(v)) == v; });
+  for (const MethodInfo& info : kMethods) method.value(std::string(info.name).c_str(), info.id);
   m.def(
       "parse_method", [](const std::string& name) { return parse_method(name); }, "name"_a,
       "The Method named name ('sweep', 'exact', ...), or None.");
@@ -392,16 +379,16 @@ PYBIND11_MODULE(landsite, m) {
       .def_readwrite("zeta", &MiqpSettings::zeta,
                      "Alg. 3 line 11: Lambda <- zeta Lambda per incumbent")
       .def_readwrite("tau", &MiqpSettings::tau, "feasibility tolerance of the relaxed binaries")
-      .def_readwrite("big_m", &MiqpSettings::big_m, "D_i; 0 means D_sr")
+      .def_readwrite("big_m", &MiqpSettings::big_m, "D_i; None means D_sr")
       .def_readwrite("upper_bound", &MiqpSettings::upper_bound,
-                     "D_sr of Eq. 10c; 0 means the region's longest side")
+                     "D_sr of Eq. 10c; None means the region's longest side")
       .def_readwrite("attitude_half_range_rad", &MiqpSettings::attitude_half_range_rad,
-                     "Eq. 10b bound; 0 means half the reference step")
+                     "Eq. 10b bound; None means half the reference step")
       .def_readwrite("complete_axes", &MiqpSettings::complete_axes,
                      "add the lander's normals (beyond the paper)")
       .def_readwrite("prune", &MiqpSettings::prune, "drop hazard pairs that cannot touch near L")
       .def_readwrite("vertex_form", &MiqpSettings::vertex_form,
-                     "one row per lander vertex (DESIGN.md)");
+                     "one row per lander vertex (docs/miqp.md)");
 
   py::class_<SolveSettings> settings(m, "SolveSettings",
                                      "Settings of a solve; read, never written, during it.");
@@ -409,21 +396,36 @@ PYBIND11_MODULE(landsite, m) {
                    "SolveSettings(**fields): any field by keyword (method=Method.sweep, "
                    "headings=360, ...), the rest default.");
   settings.def_readwrite("method", &SolveSettings::method)
-      .def_readwrite("headings", &SolveSettings::headings, "sweep: headings 0, 2 pi / N, ...")
+      .def_readwrite("headings", &SolveSettings::headings,
+                     "sweep: headings 0, 2 pi / N, ...; None means 360")
       .def_readwrite("time_limit_s", &SolveSettings::time_limit_s,
-                     "wall-clock limit per target, seconds (default inf)")
+                     "wall-clock limit per target, seconds; None means the default limit "
+                     "(DEFAULT_TIME_LIMIT_S)")
       .def_readwrite("tolerance", &SolveSettings::tolerance,
-                     "optimality tolerance, a fraction of D_sr")
+                     "exact: optimality tolerance, a fraction of D_sr; None means 1e-6")
       .def_readwrite("margin", &SolveSettings::margin,
                      "hazards grown by this distance (scenario units)")
       .def_readwrite("footprint_radius", &SolveSettings::footprint_radius,
-                     "circle: radius; 0 means the lander's enclosing radius")
+                     "circle: radius; None means the lander's enclosing radius")
       .def_readwrite("alternatives", &SolveSettings::alternatives, "extra ranked poses to report")
       .def_readwrite("separation", &SolveSettings::separation,
-                     "minimum distance between ranked poses")
-      .def_readwrite("use_index", &SolveSettings::use_index,
-                     "query hazards through the spatial index (tests: off)")
-      .def_readwrite("miqp", &SolveSettings::miqp, "MiqpSettings (changed in place)");
+                     "minimum distance between ranked poses; None means the lander's "
+                     "enclosing diameter")
+      .def_property(
+          "miqp", [](SolveSettings& s) -> MiqpSettings& { return s.miqp_settings(); },
+          [](SolveSettings& s, std::optional<MiqpSettings> m) { s.miqp = std::move(m); },
+          py::return_value_policy::reference_internal,
+          "fine/coarse: MiqpSettings, changed in place (reading it gives the paper's settings "
+          "and counts as setting them); assign None to unset");
+  m.attr("DEFAULT_TIME_LIMIT_S") = kDefaultTimeLimitS;
+  m.def(
+      "check_settings",
+      [](const SolveSettings& s) {
+        if (auto err = check_settings(s)) raise_error(*err);
+      },
+      "settings"_a,
+      "Raises landsite.Error (code usage) when settings sets an option that settings.method "
+      "does not use; Planner.solve() checks the same.");
 
   py::class_<Alternative> alternative(m, "Alternative", "One more ranked safe pose.");
   def_copy(alternative, "pose", &Alternative::pose, "Pose2");
@@ -486,6 +488,7 @@ PYBIND11_MODULE(landsite, m) {
       .def(
           "solve",
           [](PyPlanner& p, Vec2 target, const SolveSettings& settings_in) {
+            if (auto err = check_settings(settings_in)) raise_error(*err);
             const SolveSettings copy = settings_in;  // copied with the GIL held
             py::gil_scoped_release release;
             const std::lock_guard<std::mutex> lock(p.mutex);
@@ -493,7 +496,8 @@ PYBIND11_MODULE(landsite, m) {
           },
           "target"_a, "settings"_a = SolveSettings{},
           "The safe pose closest to target by settings.method. The pose (if any) has passed "
-          "verify; clearance comes from it. Runs without the GIL.");
+          "verify; clearance comes from it. Runs without the GIL. Raises landsite.Error when "
+          "settings sets an option that the method does not use.");
 
   // ---- verify ----------------------------------------------------------------------------
   py::class_<Overlap>(m, "Overlap", "One lander piece overlapping one hazard.")

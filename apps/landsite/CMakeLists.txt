@@ -16,6 +16,7 @@ target_link_libraries(landsite PRIVATE
   landsite_render
   landsite_experiments
   landsite_solve
+  landsite_miqp
   landsite_generate
   CLI11::CLI11
   fmt::fmt

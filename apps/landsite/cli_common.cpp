@@ -63,57 +63,62 @@ CLI::Validator non_empty(std::string what) {
       "non-empty");
 }
 
-void add_solver_options(CLI::App* cmd, SolveSettings& settings, SolverOptionText& text,
-                        const std::string& time_limit_help) {
-  cmd->add_option("--time-limit", settings.time_limit_s, time_limit_help)
-      ->check(CLI::PositiveNumber);
-  cmd->add_option("--tolerance", settings.tolerance, "optimality tolerance, fraction of D_sr")
-      ->check(CLI::PositiveNumber)
-      ->capture_default_str();
-  cmd->add_option("--margin", settings.margin, "grow every hazard by this distance")
-      ->check(CLI::NonNegativeNumber);
-  cmd->add_option("--footprint-radius", settings.footprint_radius,
-                  "circle: radius (default: the lander's enclosing radius)")
-      ->check(CLI::PositiveNumber);
-  cmd->add_flag("--no-index", text.no_index, "scan every hazard instead of the spatial index");
-  cmd->add_option("--reference-angles", settings.miqp.reference_angles,
-                  "fine/coarse: number of reference angles theta_R/S")
-      ->check(CLI::Range(1, 3600))
-      ->capture_default_str();
-  cmd->add_option("--reference-angle", settings.miqp.reference_angle_deg,
-                  "fine/coarse: solve this reference angle (degrees) only");
-  cmd->add_option("--iteration-factor", settings.miqp.iteration_factor,
-                  "fine/coarse: Lambda = factor x tree depth")
-      ->check(CLI::PositiveNumber)
-      ->capture_default_str();
-  cmd->add_option("--zeta", settings.miqp.zeta, "fine/coarse: iteration reduction factor")
-      ->check(CLI::Range(0.0, 1.0))
-      ->capture_default_str();
-  cmd->add_option("--tau", settings.miqp.tau, "fine/coarse: feasibility tolerance")
-      ->check(CLI::PositiveNumber);
-  cmd->add_option("--big-m", settings.miqp.big_m, "fine/coarse: big-M D_i (default D_sr)")
-      ->check(CLI::PositiveNumber);
-  cmd->add_option("--axes", text.axes, "fine/coarse: paper, or complete (adds lander normals)")
-      ->capture_default_str();
-  cmd->add_flag("--prune", settings.miqp.prune,
-                "fine/coarse: drop hazard pairs that cannot touch the lander near the target");
-  cmd->add_option("--constraint-form", text.constraint_form, "fine/coarse: paper or vertex")
+void add_solver_options(CLI::App* cmd, SolveSettings& settings, PlannerOptions* planner) {
+  for (const OptionInfo& info : solve_options()) {
+    const std::string flag = "--" + std::string(info.name);
+    const OptionInfo* option = &info;
+    if (info.is_flag()) {
+      cmd->add_flag_callback(
+          flag, [option, &settings] { option->set(settings, "true"); }, std::string(info.help));
+      continue;
+    }
+    cmd->add_option_function<std::string>(
+           flag,
+           [option, &settings](const std::string& value) {
+             if (auto err = option->set(settings, value))
+               throw CLI::ValidationError(err->message());
+           },
+           std::string(info.help))
+        ->type_name(std::string(info.value_name));
+  }
+  if (planner != nullptr) {
+    cmd->add_flag("--no-index", planner->scan_every_hazard,
+                  "scan every hazard instead of the spatial index (the tests' reference)");
+  }
+}
+
+CLI::Option* add_method_option(CLI::App* cmd, std::string& method) {
+  std::string help = "the method:";
+  for (const MethodInfo& m : kMethods) {
+    help += fmt::format("\n  {:<7} {}", m.name, m.summary);
+  }
+  return cmd->add_option("--method", method, help)->capture_default_str();
+}
+
+CLI::Option* add_methods_option(CLI::App* cmd, std::string& methods) {
+  return cmd->add_option("--methods", methods, "comma-separated, of: " + method_names())
       ->capture_default_str();
 }
 
-bool finish_solver_options(const SolverOptionText& text, SolveSettings& settings) {
-  if (text.axes != "paper" && text.axes != "complete") {
-    report_usage(fmt::format("--axes: '{}' is not paper or complete", text.axes));
+bool finish_solver_options(std::string_view name, SolveSettings& settings) {
+  const auto method = parse_method(name);
+  if (!method) {
+    report_usage(fmt::format("--method: unknown method '{}' ({})", name, method_names()));
     return false;
   }
-  if (text.constraint_form != "paper" && text.constraint_form != "vertex") {
-    report_usage(
-        fmt::format("--constraint-form: '{}' is not paper or vertex", text.constraint_form));
+  settings.method = *method;
+  if (auto err = check_settings(settings)) {
+    report_usage(err->message());
     return false;
   }
-  settings.miqp.complete_axes = text.axes == "complete";
-  settings.miqp.vertex_form = text.constraint_form == "vertex";
-  settings.use_index = !text.no_index;
+  return true;
+}
+
+bool finish_solver_options(std::span<const Method> methods, const SolveSettings& settings) {
+  if (auto err = check_settings_for_any(settings, methods)) {
+    report_usage(err->message());
+    return false;
+  }
   return true;
 }
 

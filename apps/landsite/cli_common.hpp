@@ -4,6 +4,7 @@
 
 #include <CLI/CLI.hpp>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 
@@ -30,21 +31,21 @@ std::optional<Scenario> load_scenario_or_report(const std::string& path);
 /// An option value that must not be empty: `--svg ""` is a usage error, not "not given".
 CLI::Validator non_empty(std::string what);
 
-/// The solver options shared by every command that solves (solve, montecarlo): the option
-/// values CLI11 cannot store into SolveSettings directly are kept as text until finish().
-struct SolverOptionText {
-  std::string axes = "paper";
-  std::string constraint_form = "paper";
-  bool no_index = false;
-};
+/// Adds every solve option of the option table (landsite/options.hpp) to `cmd`, storing into
+/// `settings`, and `--no-index` into `planner` when given (both must outlive the app). A bad
+/// value is a usage error naming the option.
+void add_solver_options(CLI::App* cmd, SolveSettings& settings, PlannerOptions* planner = nullptr);
 
-/// Adds --time-limit, --tolerance, --margin, --footprint-radius, --no-index and the fine/coarse
-/// options, bound to `settings` and `text` (both must outlive the app).
-void add_solver_options(CLI::App* cmd, SolveSettings& settings, SolverOptionText& text,
-                        const std::string& time_limit_help);
+/// `--method`: the method table's names in the help text.
+CLI::Option* add_method_option(CLI::App* cmd, std::string& method);
+/// `--methods M,...` for commands that run several methods.
+CLI::Option* add_methods_option(CLI::App* cmd, std::string& methods);
 
-/// Moves the text options into `settings`; false after reporting a usage error.
-bool finish_solver_options(const SolverOptionText& text, SolveSettings& settings);
+/// Parses `name` into settings.method and checks the settings against the method table
+/// (check_settings); false after reporting a usage error.
+bool finish_solver_options(std::string_view name, SolveSettings& settings);
+/// The same for several methods: every option set must be used by one of them.
+bool finish_solver_options(std::span<const Method> methods, const SolveSettings& settings);
 
 /// "X,Y" -> point; nullopt unless exactly two finite numbers.
 std::optional<Vec2> parse_point(std::string_view text);

@@ -250,10 +250,6 @@ int run_paper_command(const PaperOptions& o) {
       return kExitBadInput;
     }
   }
-  for (Method m : run->missing) {
-    fmt::print(stderr, "landsite: warning: method {} is not provided by this build: not run\n",
-               to_string(m));
-  }
   fmt::print("{}", ex::summary_tables_markdown(run->mc.summary));
   fmt::print("\nwritten to {}{}\n", o.out, o.doc.empty() ? "" : " and " + o.doc);
   return kExitOk;

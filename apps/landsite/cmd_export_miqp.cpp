@@ -27,6 +27,7 @@ struct ExportOptions {
   std::string axes = "paper";
   std::string constraint_form = "paper";
   double reference_angle_deg = 0.0;
+  MiqpSettings miqp;
   SolveSettings settings;
 };
 
@@ -40,12 +41,13 @@ int run_export(ExportOptions& o) {
     report_usage(fmt::format("--axes: '{}' is not paper or complete", o.axes));
     return kExitBadInput;
   }
-  o.settings.miqp.complete_axes = o.axes == "complete";
+  o.miqp.complete_axes = o.axes == "complete";
   if (o.constraint_form != "paper" && o.constraint_form != "vertex") {
     report_usage(fmt::format("--constraint-form: '{}' is not paper or vertex", o.constraint_form));
     return kExitBadInput;
   }
-  o.settings.miqp.vertex_form = o.constraint_form == "vertex";
+  o.miqp.vertex_form = o.constraint_form == "vertex";
+  o.settings.miqp = o.miqp;
   std::optional<Vec2> target;
   if (!o.target.empty()) {
     target = parse_point(o.target);
@@ -94,12 +96,11 @@ void register_export_miqp(CLI::App& root, int& exit_code) {
   cmd->add_option("--reference-angle", o->reference_angle_deg, "theta_R/S in degrees")
       ->capture_default_str();
   cmd->add_option("-o,--output", o->output, "the LP file to write")->required();
-  cmd->add_option("--reference-angles", o->settings.miqp.reference_angles,
+  cmd->add_option("--reference-angles", o->miqp.reference_angles,
                   "N: attitude bounds +/- 180/N degrees")
       ->check(CLI::Range(1, 3600))
       ->capture_default_str();
-  cmd->add_option("--big-m", o->settings.miqp.big_m, "big-M D_i (default D_sr)")
-      ->check(CLI::PositiveNumber);
+  cmd->add_option("--big-m", o->miqp.big_m, "big-M D_i (default D_sr)")->check(CLI::PositiveNumber);
   cmd->add_option("--axes", o->axes, "paper, or complete (adds lander normals)")
       ->capture_default_str();
   cmd->add_option("--constraint-form", o->constraint_form, "paper or vertex")

@@ -29,7 +29,6 @@ struct MonteCarloOptions {
   std::size_t draw = 8;
   bool quiet = false;
   SolveSettings settings;
-  SolverOptionText solver_text;
 };
 
 // A one-line bar, redrawn in place; only on a terminal, so that logs and pipes stay clean.
@@ -66,7 +65,7 @@ int run_montecarlo(MonteCarloOptions& o) {
     report_usage(fmt::format("--seed: {}", seed.error().message()));
     return kExitBadInput;
   }
-  if (!finish_solver_options(o.solver_text, o.settings)) return kExitBadInput;
+  if (!finish_solver_options(*methods, o.settings)) return kExitBadInput;
   // Checked before the trials run: a bad --out is found in milliseconds, not after minutes.
   if (auto err = experiments::check_output_folder(o.out)) {
     report_error("--out", *err);
@@ -120,8 +119,7 @@ void register_montecarlo(CLI::App& root, int& exit_code) {
       ->capture_default_str();
   cmd->add_option("--seed", o->seed, "seed of the target generator (mt19937_64)")
       ->capture_default_str();
-  cmd->add_option("--methods", o->methods, "comma-separated: sweep, exact, fine, coarse, circle")
-      ->capture_default_str();
+  add_methods_option(cmd, o->methods);
   cmd->add_option("--out", o->out, "output folder, written as a whole when the run succeeds")
       ->required();
   cmd->add_option("--jobs", o->jobs, "threads, one Planner each (default: the cores)")
@@ -131,12 +129,8 @@ void register_montecarlo(CLI::App& root, int& exit_code) {
       ->check(CLI::Range(std::size_t{0}, std::size_t{1000}))
       ->capture_default_str();
   cmd->add_flag("--quiet", o->quiet, "print nothing on success");
-  // The settings of `landsite solve`, for every method of the run.
-  cmd->add_option("--headings", o->settings.headings, "sweep: number of evenly spaced headings")
-      ->check(CLI::Range(1, 1000000))
-      ->capture_default_str();
-  add_solver_options(cmd, o->settings, o->solver_text,
-                     "seconds per solve (a finite limit makes results depend on the machine)");
+  // The settings of `landsite solve`, each for the methods of the run that honour it.
+  add_solver_options(cmd, o->settings);
   cmd->callback([o, &exit_code] { exit_code = run_montecarlo(*o); });
 }
 

@@ -25,46 +25,13 @@ struct SolveOptions {
   std::string svg_path;
   bool json = false;
   SolveSettings settings;
-  SolverOptionText solver_text;
+  PlannerOptions planner;
 };
-
-std::string describe(const SolveResult& r, const Scenario& s) {
-  std::string line = fmt::format("target ({:g}, {:g}): {} [{}]", r.target.x, r.target.y,
-                                 to_string(r.status), to_string(r.method));
-  if (r.pose) {
-    line += fmt::format(
-        "\n  pose      x = {:.6f}, y = {:.6f}, theta = {:.6f} rad ({:.3f} deg)"
-        "\n  offset    {:.6f} ({:.3f} % of D_sr = {:g})"
-        "\n  clearance {:.6f}",
-        r.pose->t.x, r.pose->t.y, r.pose->theta, r.pose->theta * 180.0 / kPi, r.offset,
-        r.offset_pct, s.d_sr(), r.clearance);
-  } else {
-    line += "\n  no safe pose";
-  }
-  if (std::isfinite(r.bound)) line += fmt::format("\n  bound     {:.6f}", r.bound);
-  for (std::size_t i = 0; i < r.counter_count; ++i) {
-    line += fmt::format("\n  {:<9} {:g}", r.counters[i].name, r.counters[i].value);
-  }
-  for (std::size_t i = 0; i < r.alternatives.size(); ++i) {
-    const Alternative& a = r.alternatives[i];
-    line += fmt::format("\n  alternative {}: x = {:.6f}, y = {:.6f}, theta = {:.6f}, offset {:.6f}",
-                        i + 1, a.pose.t.x, a.pose.t.y, a.pose.theta, a.offset);
-  }
-  line += fmt::format("\n  time      {:.3f} ms", r.time_ms);
-  return line;
-}
 
 // Fills the settings that need checking beyond CLI11's validators; returns false after
 // reporting a usage error.
 bool finish_settings(SolveOptions& o) {
-  const auto method = parse_method(o.method);
-  if (!method) {
-    report_usage(fmt::format("--method: unknown method '{}' (sweep, exact, fine, coarse, circle)",
-                             o.method));
-    return false;
-  }
-  o.settings.method = *method;
-  if (!finish_solver_options(o.solver_text, o.settings)) return false;
+  if (!finish_solver_options(o.method, o.settings)) return false;
   if (!o.target.empty() && !o.targets_path.empty()) {
     report_usage("--target and --targets exclude each other");
     return false;
@@ -107,7 +74,7 @@ int run_solve(SolveOptions& o) {
     report_usage("--svg draws one landing: use it with a single target");
     return kExitBadInput;
   }
-  Planner planner(*scenario);
+  Planner planner(*scenario, o.planner);
   int exit_code = kExitOk;
   std::optional<SolveResult> last;
   for (Vec2 target : *targets) {
@@ -116,7 +83,7 @@ int run_solve(SolveOptions& o) {
     if (o.json) {
       fmt::print("{}\n", result_to_json(r, planner.scenario()));
     } else {
-      fmt::print("{}\n", describe(r, planner.scenario()));
+      fmt::print("{}\n", result_to_text(r, planner.scenario()));
     }
     std::fflush(stdout);
     last = std::move(r);
@@ -125,7 +92,8 @@ int run_solve(SolveOptions& o) {
   if (!o.svg_path.empty() && exit_code == kExitOk) {
     RenderOptions ro;
     ro.target = last->target;
-    ro.poses.push_back({*last->pose, std::string(to_string(last->method)), true, 0x1f5fd6});
+    ro.poses.push_back(
+        {*last->pose, std::string(to_string(last->method)), true, method_info(last->method).rgb});
     if (auto err = render_to_file(planner.scenario(), ro, o.svg_path)) {
       report_error(o.svg_path, *err);
       return kExitBadInput;
@@ -144,19 +112,11 @@ void register_solve(CLI::App& root, int& exit_code) {
       ->check(non_empty("X,Y"));
   cmd->add_option("--targets", o->targets_path, "CSV of targets x,y: one record per line")
       ->check(non_empty("a file name"));
-  cmd->add_option("--method", o->method, "sweep, exact, fine, coarse or circle")
-      ->capture_default_str();
-  cmd->add_option("--headings", o->settings.headings, "sweep: number of evenly spaced headings")
-      ->check(CLI::Range(1, 1000000))
-      ->capture_default_str();
+  add_method_option(cmd, o->method);
   cmd->add_flag("--json", o->json, "print result records as JSON (JSON Lines with --targets)");
   cmd->add_option("--svg", o->svg_path, "also draw the landing into this SVG/PNG/PDF file")
       ->check(non_empty("a file name"));
-  cmd->add_option("--alternatives", o->settings.alternatives, "also report K ranked backups")
-      ->check(CLI::Range(0, 1000));
-  cmd->add_option("--separation", o->settings.separation, "minimum distance between ranked poses")
-      ->check(CLI::NonNegativeNumber);
-  add_solver_options(cmd, o->settings, o->solver_text, "seconds per target");
+  add_solver_options(cmd, o->settings, &o->planner);
   cmd->callback([o, &exit_code] { exit_code = run_solve(*o); });
 }
 

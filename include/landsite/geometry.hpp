@@ -122,6 +122,9 @@ class ConvexPolygon {
   [[nodiscard]] double support(Vec2 dir) const noexcept;
   /// The polygon moved by `pose`.
   [[nodiscard]] ConvexPolygon transformed(const Pose2& pose) const;
+  /// The same into `out`, reusing its storage (no allocation once `out` has held as many
+  /// vertices).
+  void transform_into(const Pose2& pose, ConvexPolygon& out) const;
 
  private:
   void finish();
@@ -181,5 +184,10 @@ double signed_area2(std::span<const Vec2> verts) noexcept;
 
 /// Convex hull (CCW, collinear points dropped) of any point set; for tests and tools.
 std::vector<Vec2> convex_hull(std::vector<Vec2> pts);
+
+/// A regular polygon with `sides` sides (at least 3) circumscribing the circle of radius
+/// `radius` about `center` (its edges are tangent to the circle, pushed out by rounding's
+/// worth): every point outside its interior is at least `radius` from the centre.
+ConvexPolygon circumscribed_polygon(Vec2 center, double radius, int sides);
 
 }  // namespace landsite

@@ -8,8 +8,8 @@
 #include <vector>
 
 #include "landsite/expected.hpp"
+#include "landsite/result.hpp"
 #include "landsite/scenario.hpp"
-#include "landsite/solve.hpp"
 
 namespace landsite {
 
@@ -41,6 +41,8 @@ Expected<std::vector<Vec2>> load_targets(const std::filesystem::path& path);
 
 /// One result record as a single-line JSON object (FORMATS.md "Result record").
 std::string result_to_json(const SolveResult& result, const Scenario& scenario);
+/// The same record for a person: several lines, no trailing newline.
+std::string result_to_text(const SolveResult& result, const Scenario& scenario);
 
 /// Reads a whole file; kIo error naming the reason (missing, a directory, unreadable).
 Expected<std::string> read_file(const std::filesystem::path& path);

@@ -279,24 +279,25 @@ class EnumsAndSettingsTest(unittest.TestCase):
     def test_settings_defaults_and_keywords(self):
         s = landsite.SolveSettings()
         self.assertIn(s.method, landsite.Method.__members__.values())
-        self.assertEqual(s.headings, 360)
-        self.assertEqual(s.time_limit_s, math.inf)
-        self.assertEqual(s.tolerance, 1e-6)
-        self.assertEqual((s.margin, s.footprint_radius, s.separation), (0.0, 0.0, 0.0))
+        # Unset means the default, stated in the docs: None, never a magic value.
+        self.assertIsNone(s.headings)
+        self.assertIsNone(s.time_limit_s)
+        self.assertGreater(landsite.DEFAULT_TIME_LIMIT_S, 0.0)
+        self.assertIsNone(s.tolerance)
+        self.assertEqual(s.margin, 0.0)
+        self.assertEqual((s.footprint_radius, s.separation), (None, None))
         self.assertEqual(s.alternatives, 0)
-        self.assertTrue(s.use_index)
         m = s.miqp
         self.assertEqual((m.reference_angles, m.iteration_factor, m.zeta, m.tau),
                          (18, 20.0, 0.5, 1.11e-13))
         self.assertIsNone(m.reference_angle_deg)
-        self.assertEqual((m.big_m, m.upper_bound, m.attitude_half_range_rad), (0.0, 0.0, 0.0))
+        self.assertEqual((m.big_m, m.upper_bound, m.attitude_half_range_rad), (None, None, None))
         self.assertEqual((m.complete_axes, m.prune, m.vertex_form), (False, False, False))
         s.miqp.zeta = 0.25  # in place
         s.miqp.reference_angle_deg = 40.0
         self.assertEqual((s.miqp.zeta, s.miqp.reference_angle_deg), (0.25, 40.0))
-        k = landsite.SolveSettings(headings=90, use_index=False,
-                                   miqp=landsite.MiqpSettings(prune=True))
-        self.assertEqual((k.headings, k.use_index, k.miqp.prune), (90, False, True))
+        k = landsite.SolveSettings(headings=90, miqp=landsite.MiqpSettings(prune=True))
+        self.assertEqual((k.headings, k.miqp.prune), (90, True))
         with self.assertRaises(TypeError):
             landsite.SolveSettings(heading=90)
         with self.assertRaises(TypeError):
@@ -371,10 +372,34 @@ class SolveTest(unittest.TestCase):
                 self.check_result(s, r, (5, 5))
                 self.assertGreaterEqual(r.offset, SQUARE_OPTIMUM - slack)
                 if r.status == landsite.Status.optimal:
-                    self.assertLessEqual(r.offset, optimum + settings.tolerance * s.d_sr() + slack)
+                    self.assertLessEqual(r.offset, optimum + 1e-6 * s.d_sr() + slack)
                 if not math.isnan(r.bound):
                     self.assertLessEqual(r.bound, r.offset + slack)
                     self.assertLessEqual(r.bound, optimum + slack)
+
+    def test_an_option_the_method_ignores_is_refused(self):
+        # The option layer: never silently ignored, an error naming the method and the option.
+        s = landsite.parse_scenario(SQUARE_TEXT)
+        planner = landsite.Planner(s)
+        bad = landsite.SolveSettings(method=landsite.Method.circle, headings=12)
+        with self.assertRaises(landsite.Error) as caught:
+            planner.solve((5, 5), bad)
+        self.assertEqual(caught.exception.code, landsite.ErrorCode.usage)
+        self.assertIn("circle", str(caught.exception))
+        self.assertIn("headings", str(caught.exception))
+        with self.assertRaises(landsite.Error):
+            landsite.check_settings(bad)
+        landsite.check_settings(landsite.SolveSettings(method=landsite.Method.sweep, headings=12))
+
+    def test_alternatives_for_every_method(self):
+        s = landsite.load_scenario(PAPER_MAP)
+        planner = landsite.Planner(s)
+        for name, method in landsite.Method.__members__.items():
+            with self.subTest(name):
+                r = planner.solve(s.target, landsite.SolveSettings(method=method, alternatives=2))
+                self.assertEqual(len(r.alternatives), 2)
+                for a in r.alternatives:
+                    self.assertTrue(landsite.verify(s, a.pose).safe)
 
     def test_no_pose(self):
         # A hazard over the whole region: no safe pose, and the result says so.

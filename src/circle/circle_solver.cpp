@@ -13,8 +13,15 @@ CircleSolver::CircleSolver(const Scenario& scenario, const HazardIndex& index)
 }
 
 std::optional<circle::FreeCentre> CircleSolver::nearest_centre(
-    Vec2 target, double r, bool use_index, std::chrono::steady_clock::time_point deadline) {
+    Vec2 target, double r, const Deadline& deadline, std::span<const ConvexPolygon> keep_outs) {
   stats_ = Stats{};
+  // Keep-outs follow the hazards in one list, so that index k < hazard count is hazard k.
+  std::span<const ConvexPolygon> obstacles = scenario_.hazards;
+  if (!keep_outs.empty()) {
+    obstacles_.assign(scenario_.hazards.begin(), scenario_.hazards.end());
+    obstacles_.insert(obstacles_.end(), keep_outs.begin(), keep_outs.end());
+    obstacles = obstacles_;
+  }
   const Box2& region = scenario_.region;
   const Vec2 w = scenario_.weights;
   double cover = 0.0;  // W-distance from the target to the farthest region corner
@@ -42,14 +49,16 @@ std::optional<circle::FreeCentre> CircleSolver::nearest_centre(
     q.limit = covers_region ? cover * (1.0 + 1e-9) + scenario_.tolerance() : radius;
     const double rx = q.limit / std::sqrt(w.x) + r;
     const double ry = q.limit / std::sqrt(w.y) + r;
-    index_.query({{target.x - rx, target.y - ry}, {target.x + rx, target.y + ry}}, near_,
-                 use_index);
-    const auto found = circle::nearest_free_centre(scenario_.hazards, near_, q, ws_);
+    index_.query({{target.x - rx, target.y - ry}, {target.x + rx, target.y + ry}}, near_);
+    for (std::size_t j = 0; j < keep_outs.size(); ++j) {
+      near_.push_back(static_cast<std::uint32_t>(scenario_.hazards.size() + j));
+    }
+    const auto found = circle::nearest_free_centre(obstacles, near_, q, ws_);
     ++stats_.rounds;
     stats_.hazards = ws_.live.size();
     stats_.candidates = ws_.candidates.size();
     if (found || covers_region) return found;
-    if (std::chrono::steady_clock::now() > deadline) {
+    if (deadline.passed()) {
       stats_.timed_out = true;
       return std::nullopt;
     }
@@ -57,11 +66,11 @@ std::optional<circle::FreeCentre> CircleSolver::nearest_centre(
   }
 }
 
-double CircleSolver::hazard_distance(Vec2 p, bool use_index) {
+double CircleSolver::hazard_distance(Vec2 p) {
   if (scenario_.hazards.empty()) return kInf;
   double reach = std::max(scenario_.lander_radius(), 1e-3 * scenario_.d_sr());
   for (;;) {
-    index_.query({{p.x - reach, p.y - reach}, {p.x + reach, p.y + reach}}, near_, use_index);
+    index_.query({{p.x - reach, p.y - reach}, {p.x + reach, p.y + reach}}, near_);
     double best = kInf;
     for (std::uint32_t k : near_) {
       const ConvexPolygon& h = scenario_.hazards[k];
@@ -74,29 +83,30 @@ double CircleSolver::hazard_distance(Vec2 p, bool use_index) {
   }
 }
 
-SolveResult CircleSolver::solve(Vec2 target, const SolveSettings& settings) {
+SolveResult CircleSolver::solve(Vec2 target, const SolveSettings& settings,
+                                const SolveContext& ctx) {
   using Clock = std::chrono::steady_clock;
   const auto start = Clock::now();
   SolveResult result;
   result.method = Method::kCircle;
   result.target = target;
-  const double r = settings.footprint_radius > 0.0 && std::isfinite(settings.footprint_radius)
-                       ? settings.footprint_radius
-                       : scenario_.lander_radius();
+  const double r = settings.footprint_radius.value_or(scenario_.lander_radius());
   result.set_counter("footprint_radius", r);
-  auto deadline = Clock::time_point::max();
-  // Limits beyond a year are no limit (and would overflow the clock's representation).
-  if (settings.time_limit_s < 3.2e7) {
-    deadline = start + std::chrono::duration_cast<Clock::duration>(
-                           std::chrono::duration<double>(std::max(settings.time_limit_s, 0.0)));
+  std::vector<ConvexPolygon> keep_outs;
+  for (const KeepOut& ko : ctx.keep_outs) {
+    // At least a hair wide, so that the polygon is valid; rounded by r it still contains the
+    // keep-out disc (see the file comment).
+    const double inner = std::max(ko.radius - r, scenario_.tolerance());
+    keep_outs.push_back(circumscribed_polygon(ko.centre, inner, KeepOut::kKeepOutSides));
   }
-  const auto found = nearest_centre(target, r, settings.use_index, deadline);
+  const auto found = nearest_centre(target, r, ctx.deadline, keep_outs);
+  result.time_limit_reached = stats_.timed_out;
   if (!found) {
     // Covering the whole region without a free candidate proves that none exists.
     result.status = stats_.timed_out ? Status::kNoSolution : Status::kInfeasible;
   } else if (accept_if_verified(result, scenario_, Pose2{found->p, 0.0})) {
     result.status = Status::kOptimal;
-    result.set_counter("circle_clearance", hazard_distance(found->p, settings.use_index) - r);
+    result.set_counter("circle_clearance", hazard_distance(found->p) - r);
   } else {
     // Only possible with a footprint_radius below the enclosing radius: the circle no longer
     // contains the footprint, and the circle's answer overlaps a hazard. No pose, no claim.

@@ -16,6 +16,11 @@
 // record adds `footprint_radius` (r) and `circle_clearance` (distance from F to the nearest
 // hazard minus r, >= 0 up to the tolerance). No `bound` is reported: the circle's optimum is
 // not a lower bound on the conforming footprint's.
+//
+// Keep-outs (SolveContext: F at least `radius` from `centre`) become more rounded obstacles:
+// the regular polygon circumscribing the disc of radius max(radius - r, 0) about the centre,
+// rounded by r, contains the keep-out disc, so a free centre keeps its distance. (When
+// radius < r it keeps r, more than asked: the circle cannot tell the two apart.)
 
 #include <chrono>
 #include <cstdint>
@@ -24,6 +29,7 @@
 
 #include "circle/free_centre.hpp"
 #include "core/hazard_index.hpp"
+#include "core/solve_context.hpp"
 #include "landsite/scenario.hpp"
 #include "landsite/solve.hpp"
 
@@ -35,20 +41,19 @@ class CircleSolver {
   CircleSolver(const Scenario& scenario, const HazardIndex& index);
 
   /// The circle method's result for `target` (see the file comment).
-  SolveResult solve(Vec2 target, const SolveSettings& settings);
+  SolveResult solve(Vec2 target, const SolveSettings& settings, const SolveContext& ctx = {});
 
   /// The W-nearest free centre for a circle of radius r > 0, searching outward in doubling radii
   /// until one is found or the whole region is covered (then nullopt proves that no centre in
   /// the region is free). Stops early, with nullopt and timed_out set, once `deadline` passes
-  /// between two rounds.
-  std::optional<circle::FreeCentre> nearest_centre(
-      Vec2 target, double r, bool use_index,
-      std::chrono::steady_clock::time_point deadline =
-          std::chrono::steady_clock::time_point::max());
+  /// between two rounds. `keep_outs` are further obstacles for the centre (rounded by r too).
+  std::optional<circle::FreeCentre> nearest_centre(Vec2 target, double r,
+                                                   const Deadline& deadline = {},
+                                                   std::span<const ConvexPolygon> keep_outs = {});
 
   /// Euclidean distance from p to the nearest hazard (signed: negative inside one; +inf without
   /// hazards), through the spatial index.
-  double hazard_distance(Vec2 p, bool use_index);
+  double hazard_distance(Vec2 p);
 
   /// Statistics of the last nearest_centre call.
   struct Stats {
@@ -63,6 +68,7 @@ class CircleSolver {
   const Scenario& scenario_;
   const HazardIndex& index_;
   std::vector<std::uint32_t> near_;
+  std::vector<ConvexPolygon> obstacles_;  // hazards and keep-outs, when there are keep-outs
   circle::CentreWorkspace ws_;
   Stats stats_;
 };

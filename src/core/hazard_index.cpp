@@ -21,8 +21,8 @@ struct HazardIndex::Tree {
   bgi::rtree<Entry, bgi::rstar<16>> rtree;
 };
 
-HazardIndex::HazardIndex(std::span<const ConvexPolygon> hazards)
-    : hazards_(hazards), tree_(std::make_unique<Tree>()) {
+HazardIndex::HazardIndex(std::span<const ConvexPolygon> hazards, Mode mode)
+    : hazards_(hazards), mode_(mode), tree_(std::make_unique<Tree>()) {
   std::vector<Entry> entries;
   entries.reserve(hazards.size());
   for (std::size_t k = 0; k < hazards.size(); ++k) {
@@ -35,9 +35,9 @@ HazardIndex::~HazardIndex() = default;
 HazardIndex::HazardIndex(HazardIndex&&) noexcept = default;
 HazardIndex& HazardIndex::operator=(HazardIndex&&) noexcept = default;
 
-void HazardIndex::query(const Box2& box, std::vector<std::uint32_t>& out, bool use_index) const {
+void HazardIndex::query(const Box2& box, std::vector<std::uint32_t>& out) const {
   out.clear();
-  if (!use_index) {
+  if (mode_ == Mode::kScan) {
     for (std::size_t k = 0; k < hazards_.size(); ++k) {
       if (hazards_[k].bbox().intersects(box)) out.push_back(static_cast<std::uint32_t>(k));
     }

@@ -19,30 +19,6 @@ std::string_view to_string(Status s) noexcept {
   return "no_solution";
 }
 
-std::string_view to_string(Method m) noexcept {
-  switch (m) {
-    case Method::kSweep:
-      return "sweep";
-    case Method::kExact:
-      return "exact";
-    case Method::kFine:
-      return "fine";
-    case Method::kCoarse:
-      return "coarse";
-    case Method::kCircle:
-      return "circle";
-  }
-  return "sweep";
-}
-
-std::optional<Method> parse_method(std::string_view name) noexcept {
-  for (Method m :
-       {Method::kSweep, Method::kExact, Method::kFine, Method::kCoarse, Method::kCircle}) {
-    if (to_string(m) == name) return m;
-  }
-  return std::nullopt;
-}
-
 void SolveResult::set_counter(const char* name, double value) noexcept {
   for (std::size_t i = 0; i < counter_count; ++i) {
     if (std::strcmp(counters[i].name, name) == 0) {

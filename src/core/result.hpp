@@ -1,10 +1,10 @@
 #pragma once
 // Filling a SolveResult the same way for every method: the pose goes through verify, and only a
-// pose that passed it is stored (DESIGN.md: "no pose leaves the library as safe unless it
-// passed").
+// pose that passed it is stored (docs/design.md "Invariants": no pose leaves the library as safe
+// unless it passed).
 
+#include "landsite/result.hpp"
 #include "landsite/scenario.hpp"
-#include "landsite/solve.hpp"
 #include "landsite/verify.hpp"
 
 namespace landsite {

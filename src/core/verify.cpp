@@ -1,5 +1,5 @@
-// The independent exact safety check (DESIGN.md "verify"). It places the true, rotated lander
-// pieces and tests them against every hazard with SAT; it deliberately uses no spatial index
+// The independent exact safety check (docs/design.md "Invariants"). It places the true, rotated
+// lander pieces and tests them against every hazard with SAT; it deliberately uses no spatial index
 // and no configuration-space obstacle, so that it shares no failure mode with the solvers.
 
 #include "landsite/verify.hpp"
@@ -13,8 +13,11 @@ VerifyReport verify(const Scenario& scenario, const Pose2& pose, double tol) {
   if (tol < 0.0) tol = scenario.tolerance();
   VerifyReport report;
   report.in_region = scenario.region.contains(pose.t, tol);
+  // The placed piece's storage is kept per thread, so that the check that ends every solve
+  // allocates nothing once warm (docs/design.md "Invariants": hot paths allocate nothing).
+  thread_local ConvexPolygon placed;
   for (std::size_t h = 0; h < scenario.lander.size(); ++h) {
-    const ConvexPolygon placed = scenario.lander[h].transformed(pose);
+    scenario.lander[h].transform_into(pose, placed);
     for (std::size_t k = 0; k < scenario.hazards.size(); ++k) {
       const ConvexPolygon& hazard = scenario.hazards[k];
       // A hazard whose box is farther than the clearance so far cannot lower it and cannot

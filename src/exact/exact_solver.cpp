@@ -50,7 +50,7 @@ bool ExactSolver::locally_safe(const Pose2& pose) {
   if (!scenario_.region.contains(pose.t, tol)) return false;
   const double r = scenario_.lander_radius();
   const Box2 reach{{pose.t.x - r, pose.t.y - r}, {pose.t.x + r, pose.t.y + r}};
-  index_.query(reach, near_, use_index_);
+  index_.query(reach, near_);
   const double c = std::cos(pose.theta);
   const double s = std::sin(pose.theta);
   for (std::size_t h = 0; h < scenario_.lander.size(); ++h) {
@@ -103,7 +103,7 @@ void ExactSolver::evaluate(const Node& node, double parent_lower, Vec2 target, O
   const bool covers = reach >= cover_;
   const double limit = covers ? cover_ : reach;
   // Both bounds from the same obstacles, built once for points closer than the limit.
-  heading_.prepare(node.theta_m, target, std::min(out.best.offset, limit), use_index_);
+  heading_.prepare(node.theta_m, target, std::min(out.best.offset, limit));
   const double bound_limit = std::max(0.0, std::min(cut(), limit));
   const auto b = heading_.prepared_bound(node.half_width, bound_limit);
   double lower = kInf;
@@ -124,13 +124,11 @@ void ExactSolver::evaluate(const Node& node, double parent_lower, Vec2 target, O
   std::push_heap(heap_.begin(), heap_.end(), heap_after<Node>);
 }
 
-void ExactSolver::branch_and_bound(Vec2 target, const SolveSettings& settings,
-                                   Clock::time_point deadline, Outcome& out) {
+void ExactSolver::branch_and_bound(Vec2 target, const Deadline& deadline, Outcome& out) {
   out.best.target = target;
   out.best.offset = kInf;
   heap_.clear();
   pruned_min_ = kInf;
-  use_index_ = settings.use_index;
   // The W-distance from the target to the farthest corner of the region that the bound admits
   // (verify's tolerance around the region), with room for rounding.
   const Box2 r = scenario_.region.inflated(scenario_.tolerance());
@@ -147,7 +145,7 @@ void ExactSolver::branch_and_bound(Vec2 target, const SolveSettings& settings,
   int evaluated = 0;
   for (; evaluated < roots && !out.timed_out; ++evaluated) {
     evaluate(Node{0.0, -kPi / m + (2 * evaluated + 1) * w0, w0, 0, false}, 0.0, target, out);
-    out.timed_out = Clock::now() > deadline;
+    out.timed_out = deadline.passed();
   }
   // Root intervals that the time limit left unsearched have only the trivial bound 0.
   if (evaluated < roots) unresolved_min = 0.0;
@@ -174,17 +172,16 @@ void ExactSolver::branch_and_bound(Vec2 target, const SolveSettings& settings,
         evaluate(Node{0.0, theta, w, n.depth + 1, false}, n.lower, target, out);
       }
     }
-    out.timed_out = Clock::now() > deadline;
+    out.timed_out = deadline.passed();
   }
   double bound = std::min({out.best.offset, pruned_min_, unresolved_min});
   for (const Node& open : heap_) bound = std::min(bound, open.lower);
   out.bound = bound;
 }
 
-void ExactSolver::search(Vec2 target, const SolveSettings& settings, Clock::time_point deadline,
-                         Outcome& out) {
+void ExactSolver::search(Vec2 target, const Deadline& deadline, Outcome& out) {
   full_verify_ = false;
-  branch_and_bound(target, settings, deadline, out);
+  branch_and_bound(target, deadline, out);
   if (!out.best.pose) return;
   SolveResult checked;
   checked.target = target;
@@ -196,28 +193,28 @@ void ExactSolver::search(Vec2 target, const SolveSettings& settings, Clock::time
   const std::int64_t nodes = out.nodes;
   out = Outcome{};
   full_verify_ = true;
-  branch_and_bound(target, settings, deadline, out);
+  branch_and_bound(target, deadline, out);
   full_verify_ = false;
   out.rejected += rejected;
   out.nodes += nodes;
 }
 
-SolveResult ExactSolver::solve(Vec2 target, const SolveSettings& settings) {
+SolveResult ExactSolver::solve(Vec2 target, const SolveSettings& settings,
+                               const SolveContext& ctx) {
   const auto start = Clock::now();
-  const auto deadline =
-      std::isfinite(settings.time_limit_s) && settings.time_limit_s >= 0.0
-          ? start + std::chrono::duration_cast<Clock::duration>(
-                        std::chrono::duration<double>(std::min(settings.time_limit_s, 1e9)))
-          : Clock::time_point::max();
-  tol_abs_ = std::max(settings.tolerance, 0.0) * scenario_.d_sr();
-  heading_.set_keep_outs({});
+  tol_abs_ = settings.tolerance_or_default() * scenario_.d_sr();
+  keep_outs_.clear();
+  for (const KeepOut& ko : ctx.keep_outs) keep_outs_.push_back(ko.polygon);
+  heading_.set_keep_outs(keep_outs_);
 
   Outcome primary;
-  search(target, settings, deadline, primary);
+  search(target, ctx.deadline, primary);
+  heading_.set_keep_outs({});
   SolveResult result = std::move(primary.best);
   result.method = Method::kExact;
   result.target = target;
   result.bound = primary.bound;
+  result.time_limit_reached = primary.timed_out;
   // A complete search discarded every interval with a bound within the tolerance of the
   // incumbent (or infinite): that is the certificate.
   const bool complete = !primary.timed_out && !primary.unresolved;
@@ -230,34 +227,6 @@ SolveResult ExactSolver::solve(Vec2 target, const SolveSettings& settings) {
   result.set_counter("nodes", static_cast<double>(primary.nodes));
   result.set_counter("depth", primary.depth);
   if (primary.rejected > 0) result.set_counter("rejected", static_cast<double>(primary.rejected));
-
-  // Ranked alternatives: each one the optimum outside keep-outs about every earlier pose.
-  if (result.pose && settings.alternatives > 0) {
-    const double separation =
-        settings.separation > 0.0 ? settings.separation : 2.0 * scenario_.lander_radius();
-    keep_outs_.clear();
-    keep_outs_.push_back(circumscribed_polygon(result.pose->t, separation, kKeepOutSides));
-    std::int64_t alt_nodes = 0;
-    for (int k = 0; k < settings.alternatives && Clock::now() <= deadline; ++k) {
-      heading_.set_keep_outs(keep_outs_);
-      Outcome alt;
-      search(target, settings, deadline, alt);
-      alt_nodes += alt.nodes;
-      if (!alt.best.pose) break;
-      const Pose2 p = *alt.best.pose;
-      // The keep-outs hold F at least `separation` away up to the free-point tolerance; check
-      // the promise directly rather than trust the construction.
-      bool separated = norm(p.t - result.pose->t) >= separation - scenario_.tolerance();
-      for (const Alternative& a : result.alternatives) {
-        separated = separated && norm(p.t - a.pose.t) >= separation - scenario_.tolerance();
-      }
-      if (!separated) break;
-      result.alternatives.push_back(Alternative{p, alt.best.offset, alt.best.clearance});
-      keep_outs_.push_back(circumscribed_polygon(p.t, separation, kKeepOutSides));
-    }
-    heading_.set_keep_outs({});
-    result.set_counter("alternative_nodes", static_cast<double>(alt_nodes));
-  }
   result.time_ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
   return result;
 }

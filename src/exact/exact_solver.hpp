@@ -1,5 +1,5 @@
 #pragma once
-// Method "exact": the certified global optimum over every heading (DESIGN.md "Exact solver").
+// Method "exact": the certified global optimum over every heading (docs/certificate.md).
 //
 //   minimise    |F - L|_W = sqrt(qx (Fx - Lx)^2 + qy (Fy - Ly)^2)
 //   over        F in the region, theta in (-pi, pi]
@@ -25,9 +25,9 @@
 // A lander invariant under rotation by 2 pi / m (exact/symmetry.hpp) is searched over one period
 // of headings, [-pi / m, pi / m), its bounds eroded by m times the symmetry mismatch more.
 //
-// Ranked alternatives: the search is repeated with keep-out polygons (regular 64-gons
-// circumscribing discs of radius `separation`) about every pose found so far, so that each
-// alternative is the certified optimum among poses outside those polygons.
+// Keep-outs (SolveContext, the Planner's ranked alternatives) are more configuration-space
+// obstacles for F at every heading, so the answer is the certified optimum among poses whose F
+// lies outside them.
 
 #include <chrono>
 #include <cstdint>
@@ -35,6 +35,7 @@
 #include <vector>
 
 #include "core/hazard_index.hpp"
+#include "core/solve_context.hpp"
 #include "exact/heading_solver.hpp"
 #include "exact/symmetry.hpp"
 #include "landsite/solve.hpp"
@@ -46,10 +47,9 @@ class ExactSolver {
   /// Both must outlive the solver.
   ExactSolver(const Scenario& scenario, const HazardIndex& index);
 
-  /// The certified nearest safe pose to `target` over every heading; uses settings.tolerance,
-  /// time_limit_s, use_index, alternatives and separation (0: the lander's enclosing
-  /// diameter, so that the footprints of the ranked poses cannot overlap).
-  SolveResult solve(Vec2 target, const SolveSettings& settings);
+  /// The certified nearest safe pose to `target` over every heading, F outside the keep-outs
+  /// of `ctx`, within the tolerance of `settings` and by the deadline of `ctx`.
+  SolveResult solve(Vec2 target, const SolveSettings& settings, const SolveContext& ctx = {});
 
   /// The lander's rotational symmetry found at construction.
   [[nodiscard]] const LanderSymmetry& symmetry() const noexcept { return symmetry_; }
@@ -57,9 +57,6 @@ class ExactSolver {
   /// Root intervals: the circle of headings is first cut into this many equal intervals (a
   /// symmetric lander's period into this many / m, at least 2).
   static constexpr int kRootIntervals = 16;
-  /// Sides of the keep-out polygons of ranked alternatives: they exclude at most
-  /// separation x (1 / cos(pi / 64) - 1) < 0.0013 separation beyond the disc itself.
-  static constexpr int kKeepOutSides = 64;
 
  private:
   using Clock = std::chrono::steady_clock;
@@ -85,9 +82,8 @@ class ExactSolver {
 
   // One certified search, its answer passed through the full verify; when verify refuses it
   // (never expected) the search is repeated with verify on every incumbent.
-  void search(Vec2 target, const SolveSettings& settings, Clock::time_point deadline, Outcome& out);
-  void branch_and_bound(Vec2 target, const SolveSettings& settings, Clock::time_point deadline,
-                        Outcome& out);
+  void search(Vec2 target, const Deadline& deadline, Outcome& out);
+  void branch_and_bound(Vec2 target, const Deadline& deadline, Outcome& out);
   // Bounds the interval (searching within a reach grown from parent_lower) and keeps it open
   // in the heap unless it is pruned.
   void evaluate(const Node& node, double parent_lower, Vec2 target, Outcome& out);
@@ -104,13 +100,12 @@ class ExactSolver {
   HeadingSolver heading_;
   LanderSymmetry symmetry_;
   double first_reach_;        // W-radius of the first search around a target
-  bool use_index_ = true;     // of the running search
   bool full_verify_ = false;  // verify every incumbent (after the final verify refused one)
   double tol_abs_ = 0.0;      // tolerance x D_sr of the running search
   double cover_ = kInf;       // W-reach that covers the whole region from the target
   double pruned_min_ = kInf;  // smallest bound of a discarded interval
   std::vector<Node> heap_;
-  std::vector<ConvexPolygon> keep_outs_;
+  std::vector<ConvexPolygon> keep_outs_;   // the polygons of the running solve's keep-outs
   std::vector<std::uint32_t> near_;        // hazards near a placed lander
   std::vector<std::vector<Vec2>> placed_;  // lander piece h at the checked pose
   std::vector<std::vector<Vec2>> placed_normals_;

@@ -2,7 +2,7 @@
 // The nearest free point: given convex obstacles (open interiors forbidden) and a box, the point
 // of the box outside every obstacle interior that is closest to a target in the weighted norm
 // |d|_W = sqrt(qx dx^2 + qy dy^2). This is the kernel of the exact solver at one heading
-// (DESIGN.md "Exact solver").
+// (docs/certificate.md, section 2).
 //
 // Why the candidates suffice: let p* be the answer. If p* = L we test L first. Otherwise p*
 // lies on the boundary of the free set, which is made of pieces of obstacle edges and box

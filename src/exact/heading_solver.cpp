@@ -48,9 +48,9 @@ Box2 HeadingSolver::reach_box(Vec2 target, double limit) const noexcept {
 }
 
 void HeadingSolver::build_obstacles(double theta_rad, const Box2& query_box, Vec2 target,
-                                    double limit, bool use_index, ObstacleSet& out) {
+                                    double limit, ObstacleSet& out) {
   out.clear();
-  index_.query(query_box, near_, use_index);
+  index_.query(query_box, near_);
   if (!near_.empty()) {
     const double c = std::cos(theta_rad);
     const double s = std::sin(theta_rad);
@@ -279,8 +279,8 @@ std::optional<FreePoint> HeadingSolver::free_point(const ObstacleSet& obstacles,
 }
 
 std::optional<FreePoint> HeadingSolver::solve_within(double theta_rad, double half_width,
-                                                     Vec2 target, double limit, bool use_index) {
-  build_obstacles(theta_rad, reach_box(target, limit), target, limit, use_index, obstacles_);
+                                                     Vec2 target, double limit) {
+  build_obstacles(theta_rad, reach_box(target, limit), target, limit, obstacles_);
   if (half_width < 0.0) return free_point(obstacles_, false, target, limit);
   // verify accepts overlaps up to tol deep: eroding by tol more covers those poses too.
   erode_obstacles(obstacles_, half_width, scenario_.tolerance() + bound_slack_, eroded_);
@@ -288,8 +288,8 @@ std::optional<FreePoint> HeadingSolver::solve_within(double theta_rad, double ha
 }
 
 std::optional<FreePoint> HeadingSolver::search(double theta_rad, double half_width, Vec2 target,
-                                               double limit, bool use_index) {
-  if (std::isfinite(limit)) return solve_within(theta_rad, half_width, target, limit, use_index);
+                                               double limit) {
+  if (std::isfinite(limit)) return solve_within(theta_rad, half_width, target, limit);
   // No incumbent: grow the search radius so that the cost follows the hazards near the target.
   const Box2 r = scenario_.region.inflated(scenario_.tolerance());
   double cover = 0.0;  // W-distance from the target to the farthest region corner
@@ -301,25 +301,24 @@ std::optional<FreePoint> HeadingSolver::search(double theta_rad, double half_wid
   for (;;) {
     const bool covers_region = radius > cover;
     const double lim = covers_region ? cover * (1.0 + 1e-9) + scenario_.tolerance() : radius;
-    if (auto found = solve_within(theta_rad, half_width, target, lim, use_index)) return found;
+    if (auto found = solve_within(theta_rad, half_width, target, lim)) return found;
     if (covers_region) return std::nullopt;
     radius *= 2.0;
   }
 }
 
-std::optional<FreePoint> HeadingSolver::solve(double theta_rad, Vec2 target, double limit,
-                                              bool use_index) {
-  return search(theta_rad, -1.0, target, limit, use_index);
+std::optional<FreePoint> HeadingSolver::solve(double theta_rad, Vec2 target, double limit) {
+  return search(theta_rad, -1.0, target, limit);
 }
 
 std::optional<FreePoint> HeadingSolver::interval_bound(double theta_m, double half_width,
-                                                       Vec2 target, double limit, bool use_index) {
-  return search(theta_m, std::abs(half_width), target, limit, use_index);
+                                                       Vec2 target, double limit) {
+  return search(theta_m, std::abs(half_width), target, limit);
 }
 
-void HeadingSolver::prepare(double theta_rad, Vec2 target, double limit, bool use_index) {
+void HeadingSolver::prepare(double theta_rad, Vec2 target, double limit) {
   prepared_target_ = target;
-  build_obstacles(theta_rad, reach_box(target, limit), target, limit, use_index, obstacles_);
+  build_obstacles(theta_rad, reach_box(target, limit), target, limit, obstacles_);
 }
 
 std::optional<FreePoint> HeadingSolver::prepared_bound(double half_width, double limit) {

@@ -1,8 +1,8 @@
 #pragma once
-// The exact solver at one heading (DESIGN.md "Exact solver"): lander piece h overlaps hazard k
-// exactly when F lies in the interior of the configuration-space obstacle
-// C_hk(theta) = hazard_k (+) (-R(theta) lander_h), a convex polygon; the nearest safe F is the
-// nearest free point of the region outside every C_hk.
+// The exact solver at one heading (docs/certificate.md, section 2): lander piece h overlaps hazard
+// k exactly when F lies in the interior of the configuration-space obstacle C_hk(theta) = hazard_k
+// (+) (-R(theta) lander_h), a convex polygon; the nearest safe F is the nearest free point of the
+// region outside every C_hk.
 //
 // The same machinery gives the lower bound of the branch and bound over headings
 // (docs/certificate.md): for the interval |theta - theta_m| <= w it builds, per C_hk, a convex
@@ -32,8 +32,7 @@ class HeadingSolver {
   /// < limit, or nullopt when there is none. With limit = kInf it searches outward in doubling
   /// radii until it finds one or has covered the whole region (then nullopt proves that no
   /// safe F exists at this heading).
-  std::optional<FreePoint> solve(double theta_rad, Vec2 target, double limit = kInf,
-                                 bool use_index = true);
+  std::optional<FreePoint> solve(double theta_rad, Vec2 target, double limit = kInf);
 
   /// A lower bound for the heading interval [theta_m - half_width, theta_m + half_width]: the
   /// point nearest to `target` that lies in the region (grown by tol) and outside every
@@ -44,13 +43,13 @@ class HeadingSolver {
   /// W-distance < limit (with limit = kInf: none in the region, a proof that the interval holds
   /// no safe pose). Keep-outs are honoured (eroded by tol only).
   std::optional<FreePoint> interval_bound(double theta_m, double half_width, Vec2 target,
-                                          double limit = kInf, bool use_index = true);
+                                          double limit = kInf);
 
   /// Both bounds of one heading interval share the obstacles at its middle heading: prepare()
   /// builds C_hk(theta_rad) for points W-closer than `limit` (finite) to the target, then
   /// prepared_bound() and prepared_solve() answer as interval_bound() and solve() would with
   /// any limit up to the prepared one.
-  void prepare(double theta_rad, Vec2 target, double limit, bool use_index = true);
+  void prepare(double theta_rad, Vec2 target, double limit);
   std::optional<FreePoint> prepared_bound(double half_width, double limit);
   std::optional<FreePoint> prepared_solve(double limit);
 
@@ -71,7 +70,7 @@ class HeadingSolver {
   /// C_hk is h * hazard_count + k. Obstacles whose box is at W-distance >= limit from target
   /// are skipped. Keep-outs follow, tagged kKeepOutTag + their index.
   void build_obstacles(double theta_rad, const Box2& query_box, Vec2 target, double limit,
-                       bool use_index, ObstacleSet& out);
+                       ObstacleSet& out);
 
   /// The box around target that holds every hazard able to block a point within W-distance
   /// `limit`: target +/- (limit / sqrt(q) + lander radius).
@@ -95,9 +94,8 @@ class HeadingSolver {
                       double extra, ObstacleSet& to);
   // half_width < 0: the exact per-heading solve; >= 0: the interval bound.
   std::optional<FreePoint> solve_within(double theta_rad, double half_width, Vec2 target,
-                                        double limit, bool use_index);
-  std::optional<FreePoint> search(double theta_rad, double half_width, Vec2 target, double limit,
-                                  bool use_index);
+                                        double limit);
+  std::optional<FreePoint> search(double theta_rad, double half_width, Vec2 target, double limit);
   std::optional<FreePoint> free_point(const ObstacleSet& obstacles, bool bound, Vec2 target,
                                       double limit);
 

@@ -181,13 +181,4 @@ Scenario grow_hazards(const Scenario& scenario, double margin) {
   return out;
 }
 
-ConvexPolygon circumscribed_polygon(Vec2 center, double radius, int sides) {
-  const int n = std::max(3, sides);
-  const double pad = 1e-11 * std::max({radius, std::abs(center.x), std::abs(center.y)});
-  const double reach = (radius + pad) / std::cos(kPi / n);
-  std::vector<Vec2> pts(static_cast<std::size_t>(n));
-  for (int j = 0; j < n; ++j) pts[j] = center + rotate(Vec2{reach, 0.0}, 2.0 * kPi * (j + 0.5) / n);
-  return ConvexPolygon::from_ccw_unchecked(pts);
-}
-
 }  // namespace landsite

@@ -51,9 +51,4 @@ ConvexPolygon grow_polygon(const ConvexPolygon& polygon, double margin);
 /// weights unchanged.
 Scenario grow_hazards(const Scenario& scenario, double margin);
 
-/// A regular polygon with `sides` sides circumscribing the circle of radius `radius` about
-/// `center` (its edges are tangent to the circle): every point outside its interior is at
-/// least `radius` from the centre.
-ConvexPolygon circumscribed_polygon(Vec2 center, double radius, int sides);
-
 }  // namespace landsite

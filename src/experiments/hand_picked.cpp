@@ -83,9 +83,7 @@ PickedTrial solve_picked(Planner& planner, std::string label, std::string role, 
   t.target = target;
   t.methods.assign(methods.begin(), methods.end());
   for (Method m : methods) {
-    SolveSettings s = settings;
-    s.method = m;
-    t.results.push_back(planner.solve(target, s));
+    t.results.push_back(planner.solve(target, settings_for(settings, m)));
     const SolveResult& r = t.results.back();
     t.hazard_distance.push_back(r.pose ? distance_to_hazards(planner.scenario(), r.pose->t) : kInf);
   }
@@ -224,7 +222,7 @@ Expected<Table1> run_table1(const Scenario& scenario, const Table1Config& config
   const std::size_t kf = search->index_of(Method::kFine);
   const std::size_t kc = search->index_of(Method::kCoarse);
   table.searched = search->targets.size();
-  const double tie = 100.0 * config.settings.tolerance;
+  const double tie = 100.0 * config.settings.tolerance_or_default();
   std::size_t best_i = 0;
   double best = -tie;  // coarse - fine must be below -tie: coarse strictly closer
   bool found = false;

@@ -32,30 +32,33 @@ Json stats_json(const Stats& s) {
               {"p95", s.p95},     {"min", s.min},   {"max", s.max}};
 }
 
+// An optional setting: its value, or null for "the default".
+template <class T>
+Json optional_json(const std::optional<T>& v) {
+  return v ? Json(*v) : Json(nullptr);
+}
+
 Json settings_json(const SolveSettings& s) {
-  Json miqp{{"reference_angles", s.miqp.reference_angles},
-            {"reference_angle_deg",
-             s.miqp.reference_angle_deg ? Json(*s.miqp.reference_angle_deg) : Json(nullptr)},
-            {"iteration_factor", s.miqp.iteration_factor},
-            {"zeta", s.miqp.zeta},
-            {"tau", s.miqp.tau},
-            {"big_m", s.miqp.big_m},
-            {"upper_bound", s.miqp.upper_bound},
-            {"attitude_half_range_rad", s.miqp.attitude_half_range_rad},
-            {"complete_axes", s.miqp.complete_axes},
-            {"prune", s.miqp.prune},
-            {"vertex_form", s.miqp.vertex_form}};
-  return Json{
-      {"headings", s.headings},
-      // null: no limit (JSON has no infinity).
-      {"time_limit_s", std::isfinite(s.time_limit_s) ? Json(s.time_limit_s) : Json(nullptr)},
-      {"tolerance", s.tolerance},
-      {"margin", s.margin},
-      {"footprint_radius", s.footprint_radius},
-      {"alternatives", s.alternatives},
-      {"separation", s.separation},
-      {"use_index", s.use_index},
-      {"miqp", miqp}};
+  const MiqpSettings m = s.miqp_or_default();
+  Json miqp{{"reference_angles", m.reference_angles},
+            {"reference_angle_deg", optional_json(m.reference_angle_deg)},
+            {"iteration_factor", m.iteration_factor},
+            {"zeta", m.zeta},
+            {"tau", m.tau},
+            {"big_m", optional_json(m.big_m)},
+            {"upper_bound", optional_json(m.upper_bound)},
+            {"attitude_half_range_rad", optional_json(m.attitude_half_range_rad)},
+            {"complete_axes", m.complete_axes},
+            {"prune", m.prune},
+            {"vertex_form", m.vertex_form}};
+  return Json{{"headings", s.headings_or_default()},
+              {"time_limit_s", s.time_limit_or_default()},
+              {"tolerance", s.tolerance_or_default()},
+              {"margin", s.margin},
+              {"footprint_radius", optional_json(s.footprint_radius)},
+              {"alternatives", s.alternatives},
+              {"separation", optional_json(s.separation)},
+              {"miqp", miqp}};
 }
 
 std::string pct(double v, int digits = 3) {
@@ -209,21 +212,7 @@ Expected<std::vector<Figure>> write_figures(const Scenario& scenario, const Mont
 
 }  // namespace
 
-unsigned method_colour(Method method) noexcept {
-  switch (method) {
-    case Method::kExact:
-      return 0x2ca02c;  // green
-    case Method::kFine:
-      return 0x1f5fd6;  // blue, the paper's footprint colour
-    case Method::kCoarse:
-      return 0xff7f0e;  // orange
-    case Method::kCircle:
-      return 0x9467bd;  // purple
-    case Method::kSweep:
-      return 0x17becf;  // teal
-  }
-  return 0x7f7f7f;
-}
+unsigned method_colour(Method method) noexcept { return method_info(method).rgb; }
 
 Expected<MonteCarloRun> run_monte_carlo(const Scenario& scenario, const MonteCarloConfig& config,
                                         const ProgressFn& progress) {
@@ -236,7 +225,7 @@ Expected<MonteCarloRun> run_monte_carlo(const Scenario& scenario, const MonteCar
   MonteCarloRun run;
   run.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   run.load_average = load;
-  run.summary = summarize(*grid, scenario.d_sr(), 100.0 * config.settings.tolerance);
+  run.summary = summarize(*grid, scenario.d_sr(), 100.0 * config.settings.tolerance_or_default());
   run.grid = std::move(*grid);
   return run;
 }
@@ -462,26 +451,24 @@ std::string summary_tables_markdown(const Summary& s) {
 
 std::string settings_markdown(const SolveSettings& s) {
   std::string md;
-  md += fmt::format("- sweep: {} headings\n", s.headings);
-  md += fmt::format("- time limit per solve: {}\n", std::isfinite(s.time_limit_s)
-                                                        ? fmt::format("{:g} s", s.time_limit_s)
-                                                        : std::string("none"));
-  md += fmt::format("- optimality tolerance: {:g} of D_sr\n", s.tolerance);
+  const MiqpSettings m = s.miqp_or_default();
+  md += fmt::format("- sweep: {} headings\n", s.headings_or_default());
+  md += fmt::format("- time limit per solve: {:g} s\n", s.time_limit_or_default());
+  md += fmt::format("- optimality tolerance: {:g} of D_sr\n", s.tolerance_or_default());
   md += fmt::format("- hazard margin: {:g}\n", s.margin);
-  md += fmt::format("- circle radius: {}\n", s.footprint_radius > 0.0
-                                                 ? fmt::format("{:g}", s.footprint_radius)
+  md += fmt::format("- circle radius: {}\n", s.footprint_radius
+                                                 ? fmt::format("{:g}", *s.footprint_radius)
                                                  : std::string("the lander's enclosing radius"));
-  md += fmt::format("- spatial index: {}\n", s.use_index ? "on" : "off");
   md += fmt::format(
       "- MIQP (fine, coarse): {} reference angles{}, Lambda = {:g} x tree depth, zeta = {:g}, "
       "tau = {:g}, big-M D_i = {}, axes {}, constraint form {}, pruning {}\n",
-      s.miqp.reference_angles,
-      s.miqp.reference_angle_deg ? fmt::format(" (only {:g} deg)", *s.miqp.reference_angle_deg)
-                                 : std::string(),
-      s.miqp.iteration_factor, s.miqp.zeta, s.miqp.tau,
-      s.miqp.big_m > 0.0 ? fmt::format("{:g}", s.miqp.big_m) : std::string("D_sr"),
-      s.miqp.complete_axes ? "complete (with the lander's normals)" : "paper",
-      s.miqp.vertex_form ? "vertex" : "paper", s.miqp.prune ? "on" : "off");
+      m.reference_angles,
+      m.reference_angle_deg ? fmt::format(" (only {:g} deg)", *m.reference_angle_deg)
+                            : std::string(),
+      m.iteration_factor, m.zeta, m.tau,
+      m.big_m ? fmt::format("{:g}", *m.big_m) : std::string("D_sr"),
+      m.complete_axes ? "complete (with the lander's normals)" : "paper",
+      m.vertex_form ? "vertex" : "paper", m.prune ? "on" : "off");
   return md;
 }
 

@@ -14,22 +14,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// The order of every table: the certified optimum first, then the paper's two, then baselines.
-int rank(Method m) {
-  switch (m) {
-    case Method::kExact:
-      return 0;
-    case Method::kFine:
-      return 1;
-    case Method::kCoarse:
-      return 2;
-    case Method::kCircle:
-      return 3;
-    case Method::kSweep:
-      return 4;
-  }
-  return 5;
-}
+// The order of every table: the method table's rank.
+int rank(Method m) { return method_info(m).rank; }
 
 std::string names(std::span<const Method> methods) {
   std::string s;
@@ -184,7 +170,7 @@ std::string optimum_findings(const PaperRun& run) {
       "- **The map's share.** exact proved the optimum within {:g} of D_sr in {} of {} trials{}. "
       "The optimal offset averages {}% of D_sr (median {}%, max {}%): that much of any method's "
       "offset is forced by the map, not by the method.\n",
-      run.mc_config.settings.tolerance, x->optimal, n,
+      run.mc_config.settings.tolerance_or_default(), x->optimal, n,
       x->infeasible > 0 ? fmt::format(" and proved that no safe pose exists in {}", x->infeasible)
                         : std::string(),
       f3(x->offset_pct.mean), f3(x->offset_pct.median), f3(x->offset_pct.max));
@@ -286,36 +272,13 @@ std::string optimum_findings(const PaperRun& run) {
 
 }  // namespace
 
-std::vector<Method> available_methods(Planner& planner, Vec2 probe, std::span<const Method> wanted,
-                                      std::vector<Method>& missing) {
-  std::vector<Method> out;
-  for (Method m : wanted) {
-    SolveSettings s;
-    s.method = m;
-    const SolveResult r = planner.solve(probe, s);
-    const bool placeholder =
-        r.status == Status::kNoSolution && r.counter_count == 0 && r.time_ms == 0.0;
-    (placeholder ? missing : out).push_back(m);
-  }
-  return out;
-}
-
 Expected<PaperRun> run_paper(const Scenario& map, const Scenario& grid_map,
                              const PaperConfig& config, const ProgressFn& progress) {
   PaperRun run;
   std::vector<Method> wanted = config.methods;
   std::stable_sort(wanted.begin(), wanted.end(),
                    [](Method a, Method b) { return rank(a) < rank(b); });
-  std::vector<Method> methods;
-  {
-    Planner probe(map);
-    const Vec2 centre = (map.region.min + map.region.max) * 0.5;
-    methods = available_methods(probe, map.target.value_or(centre), wanted, run.missing);
-  }
-  if (methods.empty()) {
-    return make_error(ErrorCode::kUsage, "methods",
-                      "none of the methods asked for is provided by this build");
-  }
+  const std::vector<Method> methods = wanted;
   run.mc_config.scenario_path = config.map_path;
   run.mc_config.trials = config.trials;
   run.mc_config.seed = config.seed;
@@ -383,13 +346,6 @@ std::string results_markdown(const Scenario& map, const Scenario& grid_map,
       "intervals, beyond the paper; fine and coarse: the paper's MIQP with the fine search set "
       "of hazard face normals and the coarse one of the S axes; circle: the non-conforming "
       "baseline, the nearest place where the lander's enclosing circle fits)\n";
-  if (!run.missing.empty()) {
-    md += fmt::format(
-        "- **not measured: {}**: this build does not provide {} yet (the planner answers {} with "
-        "no pose and no work done), so {} columns read \"not run\".\n",
-        names(run.missing), run.missing.size() == 1 ? "it" : "them",
-        run.missing.size() == 1 ? "it" : "them", run.missing.size() == 1 ? "its" : "their");
-  }
   md += fmt::format(
       "- map: `{}` ({} hazards, D_sr = {:g}): built to the paper's description (20 x 20 units, 14 "
       "convex hazards, a four-legged lander of five polygons within 1.75 x 1.75); the paper's own "

@@ -39,14 +39,7 @@ struct PaperRun {
   PickedTrial grid;
   Table1Config table1_config;
   Table1 table1;
-  std::vector<Method> missing;  ///< asked for, but not provided by this build
 };
-
-/// The methods of `wanted` that this build provides, in order; the others go to `missing`. A
-/// method is taken as not provided when the Planner answers it with its placeholder: status
-/// no_solution with no counters and no measured time (every solver reports its time).
-std::vector<Method> available_methods(Planner& planner, Vec2 probe, std::span<const Method> wanted,
-                                      std::vector<Method>& missing);
 
 /// Runs the three experiments. Fails (kUsage) when none of the methods is provided.
 Expected<PaperRun> run_paper(const Scenario& map, const Scenario& grid_map,

@@ -41,7 +41,7 @@ Expected<std::vector<Method>> parse_method_list(std::string_view text) {
     const auto method = parse_method(name);
     if (!method) {
       return make_error(ErrorCode::kUsage, std::string(name),
-                        "unknown method (sweep, exact, fine, coarse, circle)");
+                        "unknown method (" + method_names() + ")");
     }
     if (std::find(methods.begin(), methods.end(), *method) != methods.end()) {
       return make_error(ErrorCode::kUsage, std::string(name), "method named twice");
@@ -79,8 +79,9 @@ Expected<TrialGrid> run_trials(const Scenario& scenario, std::vector<Vec2> targe
   const unsigned threads =
       static_cast<unsigned>(std::min<std::size_t>(jobs, std::max<std::size_t>(n, 1)));
 
-  std::vector<SolveSettings> per_method(m, settings);
-  for (std::size_t k = 0; k < m; ++k) per_method[k].method = grid.methods[k];
+  // Each method gets the options it honours (the caller checked that each is used by one).
+  std::vector<SolveSettings> per_method;
+  for (std::size_t k = 0; k < m; ++k) per_method.push_back(settings_for(settings, grid.methods[k]));
 
   // Work is handed out one trial at a time (trials differ a lot in cost: a target inside a large
   // hazard takes the MIQP many more nodes); each result goes into its own slot.

@@ -167,14 +167,28 @@ double ConvexPolygon::support(Vec2 dir) const noexcept { return landsite::suppor
 
 ConvexPolygon ConvexPolygon::transformed(const Pose2& pose) const {
   ConvexPolygon out;
+  transform_into(pose, out);
+  return out;
+}
+
+void ConvexPolygon::transform_into(const Pose2& pose, ConvexPolygon& out) const {
   const double c = std::cos(pose.theta);
   const double s = std::sin(pose.theta);
-  out.vertices_.reserve(vertices_.size());
+  out.vertices_.clear();
+  out.normals_.clear();
+  out.bbox_ = Box2{};
   for (Vec2 p : vertices_) out.vertices_.push_back(rotate(p, c, s) + pose.t);
-  out.normals_.reserve(normals_.size());
   for (Vec2 nrm : normals_) out.normals_.push_back(rotate(nrm, c, s));
   for (Vec2 p : out.vertices_) out.bbox_.expand(p);
-  return out;
+}
+
+ConvexPolygon circumscribed_polygon(Vec2 center, double radius, int sides) {
+  const int n = std::max(3, sides);
+  const double pad = 1e-11 * std::max({radius, std::abs(center.x), std::abs(center.y)});
+  const double reach = (radius + pad) / std::cos(kPi / n);
+  std::vector<Vec2> pts(static_cast<std::size_t>(n));
+  for (int j = 0; j < n; ++j) pts[j] = center + rotate(Vec2{reach, 0.0}, 2.0 * kPi * (j + 0.5) / n);
+  return ConvexPolygon::from_ccw_unchecked(pts);
 }
 
 }  // namespace landsite

@@ -3,7 +3,7 @@
 add_library(landsite_io STATIC files.cpp scenario_json.cpp targets.cpp records.cpp)
 target_include_directories(landsite_io PUBLIC ${PROJECT_SOURCE_DIR}/include
                                        PRIVATE ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(landsite_io PUBLIC landsite_solve PRIVATE nlohmann_json::nlohmann_json fmt::fmt)
+target_link_libraries(landsite_io PUBLIC landsite_core PRIVATE nlohmann_json::nlohmann_json fmt::fmt)
 landsite_configure_target(landsite_io)
 
 add_library(landsite_render STATIC render.cpp)

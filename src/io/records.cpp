@@ -1,12 +1,15 @@
 // Result records (FORMATS.md, "Result record"): one single-line JSON object per target, the
 // contract's fields first and in its order, then the method's counters, then the alternatives.
 
+#include <fmt/core.h>
+
 #include <cmath>
 #include <exception>
 #include <nlohmann/json.hpp>
 #include <string>
 
 #include "landsite/io.hpp"
+#include "landsite/methods.hpp"
 
 namespace landsite {
 namespace {
@@ -47,6 +50,8 @@ std::string result_to_json(const SolveResult& result, const Scenario& /*scenario
     j["bound"] = number(result.bound);
     j["clearance"] = number(result.clearance);
     j["time_ms"] = number(result.time_ms);
+    // Only when it happened: the time limit stopped a search (docs/FORMATS.md).
+    if (result.time_limit_reached) j["time_limit_reached"] = true;
     // "Methods may add fields": the counters. A counter never replaces a contract field.
     for (std::size_t i = 0; i < result.counter_count && i < result.counters.size(); ++i) {
       const Counter& c = result.counters[i];
@@ -73,6 +78,33 @@ std::string result_to_json(const SolveResult& result, const Scenario& /*scenario
     // empty string (which allocates nothing) is no record at all rather than a wrong one.
     return {};
   }
+}
+
+std::string result_to_text(const SolveResult& r, const Scenario& s) {
+  std::string text = fmt::format("target ({:g}, {:g}): {} [{}]", r.target.x, r.target.y,
+                                 to_string(r.status), to_string(r.method));
+  if (r.pose) {
+    text += fmt::format(
+        "\n  pose      x = {:.6f}, y = {:.6f}, theta = {:.6f} rad ({:.3f} deg)"
+        "\n  offset    {:.6f} ({:.3f} % of D_sr = {:g})"
+        "\n  clearance {:.6f}",
+        r.pose->t.x, r.pose->t.y, r.pose->theta, r.pose->theta * 180.0 / kPi, r.offset,
+        r.offset_pct, s.d_sr(), r.clearance);
+  } else {
+    text += "\n  no safe pose";
+  }
+  if (std::isfinite(r.bound)) text += fmt::format("\n  bound     {:.6f}", r.bound);
+  for (std::size_t i = 0; i < r.counter_count; ++i) {
+    text += fmt::format("\n  {:<9} {:g}", r.counters[i].name, r.counters[i].value);
+  }
+  for (std::size_t i = 0; i < r.alternatives.size(); ++i) {
+    const Alternative& a = r.alternatives[i];
+    text += fmt::format("\n  alternative {}: x = {:.6f}, y = {:.6f}, theta = {:.6f}, offset {:.6f}",
+                        i + 1, a.pose.t.x, a.pose.t.y, a.pose.theta, a.offset);
+  }
+  text += fmt::format("\n  time      {:.3f} ms", r.time_ms);
+  if (r.time_limit_reached) text += " (stopped by the time limit)";
+  return text;
 }
 
 }  // namespace landsite

@@ -16,6 +16,30 @@ double extent_along(std::span<const Vec2> vertices, Vec2 centroid, Vec2 n) noexc
 
 }  // namespace
 
+HazardGeometry hazard_geometry(const ConvexPolygon& hazard) {
+  HazardGeometry k;
+  k.centroid = hazard.vertex_centroid();
+  const auto v = hazard.vertices();
+  k.vertices.assign(v.begin(), v.end());
+  k.normals.assign(hazard.normals().begin(), hazard.normals().end());
+  k.rho_fine.reserve(k.normals.size());
+  for (Vec2 n : k.normals) k.rho_fine.push_back(extent_along(v, k.centroid, n));  // line 8
+  for (std::size_t i = 0; i < kCoarseDirections.size(); ++i) {
+    k.rho_coarse[i] = extent_along(v, k.centroid, kCoarseDirections[i]);
+  }
+  k.box = hazard.bbox();
+  return k;
+}
+
+MiqpGeometry keep_out_geometry(std::span<const ConvexPolygon> keep_outs) {
+  MiqpGeometry g;
+  PieceGeometry probe;  // the point F itself: no extent, no normals, a vertex at the origin
+  probe.vertices = {Vec2{0.0, 0.0}};
+  g.pieces.push_back(std::move(probe));
+  for (const ConvexPolygon& ko : keep_outs) g.hazards.push_back(hazard_geometry(ko));
+  return g;
+}
+
 MiqpGeometry preprocess(const Scenario& scenario) {
   MiqpGeometry g;
   g.pieces.reserve(scenario.lander.size());
@@ -33,25 +57,13 @@ MiqpGeometry preprocess(const Scenario& scenario) {
     g.pieces.push_back(std::move(p));
   }
   g.hazards.reserve(scenario.hazards.size());
-  for (const ConvexPolygon& hazard : scenario.hazards) {
-    HazardGeometry k;
-    k.centroid = hazard.vertex_centroid();
-    const auto v = hazard.vertices();
-    k.vertices.assign(v.begin(), v.end());
-    k.normals.assign(hazard.normals().begin(), hazard.normals().end());
-    k.rho_fine.reserve(k.normals.size());
-    for (Vec2 n : k.normals) k.rho_fine.push_back(extent_along(v, k.centroid, n));  // line 8
-    for (std::size_t i = 0; i < kCoarseDirections.size(); ++i) {
-      k.rho_coarse[i] = extent_along(v, k.centroid, kCoarseDirections[i]);
-    }
-    k.box = hazard.bbox();
-    g.hazards.push_back(std::move(k));
-  }
+  for (const ConvexPolygon& hazard : scenario.hazards) g.hazards.push_back(hazard_geometry(hazard));
   return g;
 }
 
 void build_instance(const MiqpGeometry& geometry, const FormulationOptions& options,
-                    std::span<const std::uint32_t> hazards, MiqpInstance& out) {
+                    std::span<const std::uint32_t> hazards, MiqpInstance& out,
+                    const KeepOutPairs& keep_outs) {
   out.rows.clear();
   out.binaries.clear();
   out.pairs.clear();
@@ -93,77 +105,92 @@ void build_instance(const MiqpGeometry& geometry, const FormulationOptions& opti
     out.rows.push_back(row);
   };
 
-  for (std::uint32_t h = 0; h < geometry.pieces.size(); ++h) {
-    const PieceGeometry& piece = geometry.pieces[h];
-    const Vec2 centroid_s = p_alpha(piece.centroid);
-    for (std::uint32_t k : hazards) {
-      const HazardGeometry& hazard = geometry.hazards[k];
-      const auto pair_index = static_cast<std::uint32_t>(out.pairs.size());
-      MiqpPair pair;
-      pair.piece = h;
-      pair.hazard = k;
-      pair.big_gamma = norm(target - hazard.centroid);  // Alg. 2 line 10
-      pair.binary_begin = static_cast<std::uint32_t>(out.binaries.size());
+  // Every piece of `g` with every hazard of `which`; pieces are numbered from piece_base.
+  const auto add_pairs = [&](const MiqpGeometry& g, std::span<const std::uint32_t> which,
+                             std::uint32_t piece_base, bool keep_out) {
+    for (std::uint32_t h = 0; h < g.pieces.size(); ++h) {
+      const PieceGeometry& piece = g.pieces[h];
+      const Vec2 centroid_s = p_alpha(piece.centroid);
+      for (std::uint32_t k : which) {
+        const HazardGeometry& hazard = g.hazards[k];
+        const auto pair_index = static_cast<std::uint32_t>(out.pairs.size());
+        MiqpPair pair;
+        pair.piece = piece_base + h;
+        pair.hazard = k;
+        pair.big_gamma = norm(target - hazard.centroid);  // Alg. 2 line 10
+        pair.binary_begin = static_cast<std::uint32_t>(out.binaries.size());
 
-      const auto add_direction = [&](Vec2 n, double rho) {
-        const auto b = static_cast<std::uint32_t>(out.binaries.size());
-        MiqpBinary bin;
-        bin.pair = pair_index;
-        bin.beta = b - pair.binary_begin;
-        bin.n = n;
-        bin.support = dot(n, hazard.centroid) + rho;
-        // Alg. 2 line 12: signed distance of the piece's centroid (F at L, theta_F/R = 0) from
-        // the hazard's support line along n.
-        bin.gamma = dot(n, target + centroid_s) - bin.support;
-        bin.row_begin = static_cast<std::uint32_t>(out.rows.size());
-        if (options.vertex_form) {
-          for (std::uint32_t j = 0; j < piece.vertices.size(); ++j) {
-            add_row(n, bin.support, piece.vertices[j], b, j);
+        const auto add_direction = [&](Vec2 n, double rho) {
+          const auto b = static_cast<std::uint32_t>(out.binaries.size());
+          MiqpBinary bin;
+          bin.pair = pair_index;
+          bin.beta = b - pair.binary_begin;
+          bin.n = n;
+          bin.support = dot(n, hazard.centroid) + rho;
+          // Alg. 2 line 12: signed distance of the piece's centroid (F at L, theta_F/R = 0) from
+          // the hazard's support line along n.
+          bin.gamma = dot(n, target + centroid_s) - bin.support;
+          bin.row_begin = static_cast<std::uint32_t>(out.rows.size());
+          if (options.vertex_form) {
+            for (std::uint32_t j = 0; j < piece.vertices.size(); ++j) {
+              add_row(n, bin.support, piece.vertices[j], b, j);
+            }
+          } else {
+            // The corner of the piece's F-frame box extreme toward -n at the reference heading:
+            // m = R(theta_R)^T n is n in frame F; r_V/C,h takes rho on the side m faces away from.
+            const Vec2 m = rotate(n, c, -s);
+            const Vec2 p{m.x >= 0.0 ? piece.centroid.x - piece.extent_neg.x
+                                    : piece.centroid.x + piece.extent_pos.x,
+                         m.y >= 0.0 ? piece.centroid.y - piece.extent_neg.y
+                                    : piece.centroid.y + piece.extent_pos.y};
+            add_row(n, bin.support, p, b, 0);
+          }
+          bin.row_end = static_cast<std::uint32_t>(out.rows.size());
+          out.binaries.push_back(bin);
+        };
+
+        // A keep-out always takes its own face normals: the coarse set would hold F outside its
+        // bounding box, much more than the keep-out asks.
+        if (options.search_set == SearchSet::kCoarse && !keep_out) {
+          for (std::size_t i = 0; i < kCoarseDirections.size(); ++i) {
+            add_direction(kCoarseDirections[i], hazard.rho_coarse[i]);
           }
         } else {
-          // The corner of the piece's F-frame box extreme toward -n at the reference heading:
-          // m = R(theta_R)^T n is n in frame F; r_V/C,h takes rho on the side m faces away from.
-          const Vec2 m = rotate(n, c, -s);
-          const Vec2 p{m.x >= 0.0 ? piece.centroid.x - piece.extent_neg.x
-                                  : piece.centroid.x + piece.extent_pos.x,
-                       m.y >= 0.0 ? piece.centroid.y - piece.extent_neg.y
-                                  : piece.centroid.y + piece.extent_pos.y};
-          add_row(n, bin.support, p, b, 0);
+          for (std::size_t i = 0; i < hazard.normals.size(); ++i) {
+            add_direction(hazard.normals[i], hazard.rho_fine[i]);
+          }
         }
-        bin.row_end = static_cast<std::uint32_t>(out.rows.size());
-        out.binaries.push_back(bin);
-      };
+        if (options.complete_axes) {
+          // Beyond the paper: SAT in 2D needs both polygons' normals. The piece's outward normal
+          // m separates when the hazard lies beyond that face, i.e. the lander lies beyond the
+          // hazard along -R(theta_R) m; the axis is fixed at the reference heading.
+          for (Vec2 m : piece.normals) {
+            const Vec2 n = -p_alpha(m);
+            add_direction(n, extent_along(hazard.vertices, hazard.centroid, n));
+          }
+        }
+        pair.binary_end = static_cast<std::uint32_t>(out.binaries.size());
+        out.pairs.push_back(pair);
 
-      if (options.search_set == SearchSet::kCoarse) {
-        for (std::size_t i = 0; i < kCoarseDirections.size(); ++i) {
-          add_direction(kCoarseDirections[i], hazard.rho_coarse[i]);
-        }
-      } else {
-        for (std::size_t i = 0; i < hazard.normals.size(); ++i) {
-          add_direction(hazard.normals[i], hazard.rho_fine[i]);
-        }
+        // Alg. 2 line 19: the lateral order, gamma descending (ties by beta: deterministic).
+        const auto first = static_cast<std::ptrdiff_t>(out.lateral.size());
+        for (std::uint32_t b = pair.binary_begin; b < pair.binary_end; ++b)
+          out.lateral.push_back(b);
+        const auto& bins = out.binaries;
+        std::sort(out.lateral.begin() + first, out.lateral.end(),
+                  [&bins](std::uint32_t i, std::uint32_t j) {
+                    return bins[i].gamma != bins[j].gamma ? bins[i].gamma > bins[j].gamma : i < j;
+                  });
       }
-      if (options.complete_axes) {
-        // Beyond the paper: SAT in 2D needs both polygons' normals. The piece's outward normal
-        // m separates when the hazard lies beyond that face, i.e. the lander lies beyond the
-        // hazard along -R(theta_R) m; the axis is fixed at the reference heading.
-        for (Vec2 m : piece.normals) {
-          const Vec2 n = -p_alpha(m);
-          add_direction(n, extent_along(hazard.vertices, hazard.centroid, n));
-        }
-      }
-      pair.binary_end = static_cast<std::uint32_t>(out.binaries.size());
-      out.pairs.push_back(pair);
-
-      // Alg. 2 line 19: the lateral order, gamma descending (ties by beta: deterministic).
-      const auto first = static_cast<std::ptrdiff_t>(out.lateral.size());
-      for (std::uint32_t b = pair.binary_begin; b < pair.binary_end; ++b) out.lateral.push_back(b);
-      const auto& bins = out.binaries;
-      std::sort(out.lateral.begin() + first, out.lateral.end(),
-                [&bins](std::uint32_t i, std::uint32_t j) {
-                  return bins[i].gamma != bins[j].gamma ? bins[i].gamma > bins[j].gamma : i < j;
-                });
     }
+  };
+  add_pairs(geometry, hazards, 0, false);
+  // Keep-outs: the point F outside each keep-out polygon, the same disjunction over the
+  // polygon's search directions as a lander piece against a hazard (exact for a point: it has
+  // no extent and does not turn). Their pieces are numbered after the lander's.
+  if (keep_outs.geometry != nullptr) {
+    add_pairs(*keep_outs.geometry, keep_outs.hazards,
+              static_cast<std::uint32_t>(geometry.pieces.size()), true);
   }
   // Alg. 2 line 20: the depth order, Gamma descending: the hazard farthest from L first.
   for (std::uint32_t p = 0; p < out.pairs.size(); ++p) out.levels.push_back(p);

@@ -20,7 +20,7 @@
 //   a_b = (n_1, n_2, n . p_theta),   l_b = max_k(n) - n . p_alpha - D,   u_b = D_sr - n . p_alpha
 // where max_k(n) = n . r_C,k + rho_k(n) is hazard k's support value (Alg. 1 line 8).
 //
-// Which lander point p (deliberate departures from the printed Alg. 2, see DESIGN.md
+// Which lander point p (deliberate departures from the printed Alg. 2, see docs/miqp.md
 // "Reading the printed algorithm with care"):
 // - Paper form. Eq. 2 needs the piece's extent *opposite* to n. Alg. 2 line 13 prints one
 //   fixed vector r_V/C,h = [rho_h1, rho_h2] for every n, which points to the side opposite to n
@@ -92,6 +92,18 @@ struct MiqpGeometry {
 
 /// Alg. 1: centroids and support values of every lander piece and hazard.
 MiqpGeometry preprocess(const Scenario& scenario);
+/// Alg. 1 for one hazard.
+HazardGeometry hazard_geometry(const ConvexPolygon& hazard);
+/// Keep-out polygons as hazards of a lander that is the single point F (ranked alternatives:
+/// F must lie outside each of them).
+MiqpGeometry keep_out_geometry(std::span<const ConvexPolygon> keep_outs);
+
+/// Keep-out pairs to add to an instance: the probe piece of `geometry` (keep_out_geometry)
+/// with its `hazards`.
+struct KeepOutPairs {
+  const MiqpGeometry* geometry = nullptr;
+  std::span<const std::uint32_t> hazards;
+};
 
 /// Everything Alg. 2 needs besides the geometry, for one target and reference angle.
 struct FormulationOptions {
@@ -167,8 +179,10 @@ struct MiqpInstance {
 
 /// Alg. 2: assembles the rows and orderings for the pairs (every lander piece) x `hazards`
 /// into `out`, reusing its capacity (no allocation once `out` has held an instance this large).
+/// With `keep_outs`, their pairs follow the lander's.
 void build_instance(const MiqpGeometry& geometry, const FormulationOptions& options,
-                    std::span<const std::uint32_t> hazards, MiqpInstance& out);
+                    std::span<const std::uint32_t> hazards, MiqpInstance& out,
+                    const KeepOutPairs& keep_outs = {});
 
 /// Eq. 13 as matrices: z = (F_x, F_y, theta, eps_0, ..., eps_{B-1}).
 /// Rows of A: 0-2 the pose bounds (Eq. 12's identity block), then one per MiqpRow (Eq. 10c),

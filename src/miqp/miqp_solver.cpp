@@ -34,13 +34,13 @@ MiqpSolver::MiqpSolver(const Scenario& scenario, const HazardIndex& index)
   near_.reserve(scenario.hazards.size());
 }
 
-int MiqpSolver::reference_count(const SolveSettings& settings) noexcept {
-  if (settings.miqp.reference_angle_deg) return 1;
-  return settings.miqp.reference_angles > 0 ? settings.miqp.reference_angles : 18;
+int MiqpSolver::reference_count(const MiqpSettings& settings) noexcept {
+  if (settings.reference_angle_deg) return 1;
+  return std::max(settings.reference_angles, 1);
 }
 
-double MiqpSolver::reference_angle(const SolveSettings& settings, int j) noexcept {
-  if (settings.miqp.reference_angle_deg) return *settings.miqp.reference_angle_deg * kPi / 180.0;
+double MiqpSolver::reference_angle(const MiqpSettings& settings, int j) noexcept {
+  if (settings.reference_angle_deg) return *settings.reference_angle_deg * kPi / 180.0;
   const int n = reference_count(settings);
   return 2.0 * kPi * j / n;
 }
@@ -48,20 +48,19 @@ double MiqpSolver::reference_angle(const SolveSettings& settings, int j) noexcep
 FormulationOptions MiqpSolver::formulation_options(Vec2 target, const SolveSettings& settings,
                                                    double theta_ref_rad,
                                                    const Box2& position_box) const {
-  const MiqpSettings& m = settings.miqp;
+  const MiqpSettings m = settings.miqp_or_default();
   FormulationOptions o;
   o.search_set = settings.method == Method::kCoarse ? SearchSet::kCoarse : SearchSet::kFine;
   o.complete_axes = m.complete_axes;
   o.vertex_form = m.vertex_form;
   // Sec. IV: D_i = D_sr = the region's longest side, unless overridden.
-  o.big_m = m.big_m > 0.0 ? m.big_m : scenario_.d_sr();
-  o.upper_bound = m.upper_bound > 0.0 ? m.upper_bound : scenario_.d_sr();
+  o.big_m = m.big_m.value_or(scenario_.d_sr());
+  o.upper_bound = m.upper_bound.value_or(scenario_.d_sr());
   o.tau = m.tau;
   o.theta_ref_rad = theta_ref_rad;
   // Eq. 10b, which the paper leaves open: half the reference step, so that the attitude
-  // ranges of the N reference angles cover every heading once (DESIGN.md).
-  const int n = m.reference_angles > 0 ? m.reference_angles : 18;
-  o.theta_half_range_rad = m.attitude_half_range_rad > 0.0 ? m.attitude_half_range_rad : kPi / n;
+  // ranges of the N reference angles cover every heading once (docs/miqp.md).
+  o.theta_half_range_rad = m.attitude_half_range_rad.value_or(kPi / reference_count(m));
   o.position_box = position_box;
   o.target = target;
   o.weights = scenario_.weights;
@@ -74,10 +73,10 @@ void MiqpSolver::build(Vec2 target, const SolveSettings& settings, double theta_
                  all_hazards_, out);
 }
 
-BnbSettings MiqpSolver::bnb_settings(const SolveSettings& settings) const {
+BnbSettings MiqpSolver::bnb_settings(const MiqpSettings& settings) const {
   BnbSettings b;
-  b.iteration_factor = settings.miqp.iteration_factor;
-  b.zeta = settings.miqp.zeta;
+  b.iteration_factor = settings.iteration_factor;
+  b.zeta = settings.zeta;
   // Node QP tolerances: 1e-11 D_sr is ~10^5 ulps of the map's size yet 100 times below
   // verify's tolerance (1e-9 D_sr), so no node QP decision hides a real overlap; the second
   // term keeps it above rounding when the map lies far from the origin.
@@ -93,12 +92,15 @@ void MiqpSolver::solve_angles(Vec2 target, const SolveSettings& settings, const 
                               std::span<const std::uint32_t> hazards, const BnbSettings& bnb,
                               Totals& totals) {
   candidates_.clear();
-  const int n = reference_count(settings);
+  const MiqpSettings m = settings.miqp_or_default();
+  const int n = reference_count(m);
+  const KeepOutPairs keep_outs{keep_out_index_.empty() ? nullptr : &keep_out_geometry_,
+                               keep_out_index_};
   for (int j = 0; j < n; ++j) {
     if (j > 0 && Clock::now() > bnb.deadline) break;
-    const double theta_ref = reference_angle(settings, j);
+    const double theta_ref = reference_angle(m, j);
     build_instance(geometry_, formulation_options(target, settings, theta_ref, box), hazards,
-                   instance_);
+                   instance_, keep_outs);
     const BnbResult r = bnb_.run(instance_, bnb);
     totals.nodes += r.nodes;
     totals.qp_solves += r.qp_solves;
@@ -108,7 +110,7 @@ void MiqpSolver::solve_angles(Vec2 target, const SolveSettings& settings, const 
   }
 }
 
-SolveResult MiqpSolver::solve(Vec2 target, const SolveSettings& settings) {
+SolveResult MiqpSolver::solve(Vec2 target, const SolveSettings& settings, const SolveContext& ctx) {
   const auto start = Clock::now();
   SolveResult result;
   result.method = settings.method;
@@ -117,17 +119,35 @@ SolveResult MiqpSolver::solve(Vec2 target, const SolveSettings& settings) {
     result.status = Status::kNoSolution;
     return result;
   }
-  candidates_.reserve(static_cast<std::size_t>(reference_count(settings)));
-  BnbSettings bnb = bnb_settings(settings);
-  if (std::isfinite(settings.time_limit_s) && settings.time_limit_s >= 0.0) {
-    bnb.deadline = start + std::chrono::duration_cast<Clock::duration>(
-                               std::chrono::duration<double>(settings.time_limit_s));
+  const MiqpSettings m = settings.miqp_or_default();
+  candidates_.reserve(static_cast<std::size_t>(reference_count(m)));
+  BnbSettings bnb = bnb_settings(m);
+  bnb.deadline = ctx.deadline.at();
+  keep_out_polygons_.clear();
+  keep_out_index_.clear();
+  for (const KeepOut& ko : ctx.keep_outs) {
+    // An octagon circumscribing the keep-out disc, not the 64-gon: each side is one more
+    // branch of the keep-out's level, and with 64 of them the depth-first search spends its
+    // budget before it leaves the first keep-out (docs/FORMATS.md "Alternatives").
+    keep_out_index_.push_back(static_cast<std::uint32_t>(keep_out_polygons_.size()));
+    keep_out_polygons_.push_back(circumscribed_polygon(ko.centre, ko.radius, kKeepOutSides));
   }
+  if (!keep_out_polygons_.empty()) keep_out_geometry_ = keep_out_geometry(keep_out_polygons_);
+  heading_.set_keep_outs(keep_out_polygons_);
 
   Totals totals;
-  if (!settings.miqp.prune) {
+  if (!m.prune) {
     // The faithful mode: every (piece, hazard) pair, F anywhere in the region.
     solve_angles(target, settings, scenario_.region, all_hazards_, bnb, totals);
+    // Keep-outs (ranked alternatives) exclude the neighbourhood of the target, where Alg. 3's
+    // depth-first order looks first: when its budget ends there without a leaf, the same
+    // search is repeated with ten and a hundred times the budget, while time remains.
+    for (int retry = 0;
+         retry < 2 && candidates_.empty() && !ctx.keep_outs.empty() && !ctx.deadline.passed();
+         ++retry) {
+      bnb.iteration_factor *= 10.0;
+      solve_angles(target, settings, scenario_.region, all_hazards_, bnb, totals);
+    }
   } else {
     // Beyond the paper (--prune): solve over the box of weighted half-width R about L with only
     // the hazards that can touch the lander for F in that box. A pose outside the box is
@@ -144,7 +164,7 @@ SolveResult MiqpSolver::solve(Vec2 target, const SolveSettings& settings) {
           box.min.x <= scenario_.region.min.x && box.min.y <= scenario_.region.min.y &&
           box.max.x >= scenario_.region.max.x && box.max.y >= scenario_.region.max.y;
       if (!is_empty(box)) {
-        index_.query(box.inflated(lander_r), near_, settings.use_index);
+        index_.query(box.inflated(lander_r), near_);
         solve_angles(target, settings, box, near_, bnb, totals);
         double best = kInf;
         for (const Candidate& c : candidates_) best = std::min(best, std::sqrt(2.0 * c.cost));
@@ -180,7 +200,7 @@ SolveResult MiqpSolver::solve(Vec2 target, const SolveSettings& settings) {
       continue;
     }
     // Repair: the exact nearest safe F at this heading, if closer than what we hold.
-    const auto fixed = heading_.solve(heading, target, best_offset, settings.use_index);
+    const auto fixed = heading_.solve(heading, target, best_offset);
     if (fixed && accept_if_verified(result, scenario_, Pose2{fixed->p, heading})) {
       best_offset = result.offset;
       chosen = &c;
@@ -189,7 +209,9 @@ SolveResult MiqpSolver::solve(Vec2 target, const SolveSettings& settings) {
     }
   }
 
+  heading_.set_keep_outs({});
   result.status = result.pose ? Status::kFeasible : Status::kNoSolution;
+  result.time_limit_reached = Clock::now() > bnb.deadline;
   if (chosen) {
     double deg = chosen->theta_ref * 180.0 / kPi;
     deg = std::fmod(deg, 360.0);

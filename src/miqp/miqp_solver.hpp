@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "core/hazard_index.hpp"
+#include "core/solve_context.hpp"
 #include "exact/heading_solver.hpp"
 #include "landsite/solve.hpp"
 #include "miqp/branch_and_bound.hpp"
@@ -37,7 +38,9 @@ class MiqpSolver {
   MiqpSolver(const Scenario& scenario, const HazardIndex& index);
 
   /// Preconditions: settings.method is kFine or kCoarse (anything else gives no_solution).
-  SolveResult solve(Vec2 target, const SolveSettings& settings);
+  /// Keep-outs of `ctx` are more pairs: the point F outside each keep-out polygon
+  /// (formulation.hpp keep_out_geometry); the repair honours them too.
+  SolveResult solve(Vec2 target, const SolveSettings& settings, const SolveContext& ctx = {});
 
   /// The Alg. 2 options that `solve` uses at one reference angle over `position_box`.
   [[nodiscard]] FormulationOptions formulation_options(Vec2 target, const SolveSettings& settings,
@@ -51,13 +54,17 @@ class MiqpSolver {
 
   /// Alg. 3's settings for this scenario: the budget of `settings`, and node QP tolerances
   /// relative to the scenario's scale (no deadline).
-  [[nodiscard]] BnbSettings bnb_settings(const SolveSettings& settings) const;
+  [[nodiscard]] BnbSettings bnb_settings(const MiqpSettings& settings) const;
 
-  /// How many reference angles `solve` tries: N = settings.miqp.reference_angles (18 if not
-  /// positive), or 1 when settings.miqp.reference_angle_deg is set.
-  static int reference_count(const SolveSettings& settings) noexcept;
+  /// How many reference angles `solve` tries: N = settings.reference_angles, or 1 when
+  /// settings.reference_angle_deg is set.
+  static int reference_count(const MiqpSettings& settings) noexcept;
   /// The j-th reference angle theta_R/S in radians: 2 pi j / N, or the one given.
-  static double reference_angle(const SolveSettings& settings, int j) noexcept;
+  static double reference_angle(const MiqpSettings& settings, int j) noexcept;
+
+  /// Sides of the polygon that stands for a keep-out disc in the MIQP: it excludes at most
+  /// 1 / cos(pi / 8) - 1 < 8.3 % of the radius beyond the disc.
+  static constexpr int kKeepOutSides = 8;
 
   /// Alg. 1's output for the scenario.
   [[nodiscard]] const MiqpGeometry& geometry() const noexcept { return geometry_; }
@@ -88,6 +95,9 @@ class MiqpSolver {
   std::vector<std::uint32_t> all_hazards_;
   std::vector<std::uint32_t> near_;
   std::vector<Candidate> candidates_;
+  MiqpGeometry keep_out_geometry_;             // of the running solve's keep-outs
+  std::vector<std::uint32_t> keep_out_index_;  // 0, 1, ... over them
+  std::vector<ConvexPolygon> keep_out_polygons_;
 };
 
 }  // namespace landsite

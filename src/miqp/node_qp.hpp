@@ -1,6 +1,6 @@
 #pragma once
 // The node QP of the MIQP branch and bound. Every binary of a node is fixed by its bounds, so
-// the node is a QP in z = (x, y, theta) alone (DESIGN.md "MIQP solver"):
+// the node is a QP in z = (x, y, theta) alone (docs/miqp.md "The node QP solver"):
 //
 //   minimise   f(z) = 1/2 qx (x - Lx)^2 + 1/2 qy (y - Ly)^2        (Q = diag(qx, qy, 0))
 //   and, among the minimisers of f, |theta|                          (ties toward theta = 0)

@@ -2,5 +2,8 @@
 add_library(landsite_solve STATIC planner.cpp)
 target_include_directories(landsite_solve PUBLIC ${PROJECT_SOURCE_DIR}/include
                                           PRIVATE ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(landsite_solve PUBLIC landsite_core landsite_exact landsite_circle landsite_miqp)
+# PRIVATE: the public header (landsite/solve.hpp) includes no solver header, so a user of the
+# Planner does not see the solvers' internals (nor Eigen, which the MIQP uses).
+target_link_libraries(landsite_solve PUBLIC landsite_core
+                                     PRIVATE landsite_exact landsite_circle landsite_miqp)
 landsite_configure_target(landsite_solve)

@@ -1,40 +1,109 @@
-// The Planner: one scenario, its spatial index and every method's workspace; dispatches a solve
-// by method so that callers never branch on it.
+// The Planner: one scenario, its spatial index and every method's workspace. It applies the
+// options that mean the same for every method (docs/design.md "The option layer") once, here:
+// the deadline, the margin and the ranked alternatives; and dispatches to the method's solver.
 
 #include <chrono>
 
 #include "circle/circle_solver.hpp"
 #include "core/hazard_index.hpp"
+#include "core/solve_context.hpp"
 #include "exact/exact_solver.hpp"
 #include "exact/polygon_offset.hpp"
 #include "exact/sweep_solver.hpp"
+#include "landsite/options.hpp"
 #include "landsite/solve.hpp"
 #include "miqp/miqp_solver.hpp"
 
 namespace landsite {
 
 struct Planner::Impl {
-  explicit Impl(Scenario s)
+  Impl(Scenario s, const PlannerOptions& o)
       : scenario(std::move(s)),
-        index(scenario.hazards),
+        options(o),
+        index(scenario.hazards,
+              o.scan_every_hazard ? HazardIndex::Mode::kScan : HazardIndex::Mode::kTree),
         sweep(scenario, index),
         exact(scenario, index),
         circle(scenario, index),
         miqp(scenario, index) {}
 
+  // The method's own answer (docs/design.md "Adding a method": the one switch over methods;
+  // -Werror=switch makes a method without a solver a compile error).
+  SolveResult dispatch(Vec2 target, const SolveSettings& settings, const SolveContext& ctx) {
+    switch (settings.method) {
+      case Method::kExact:
+        return exact.solve(target, settings, ctx);
+      case Method::kSweep:
+        return sweep.solve(target, settings, ctx);
+      case Method::kCircle:
+        return circle.solve(target, settings, ctx);
+      case Method::kFine:
+      case Method::kCoarse:
+        return miqp.solve(target, settings, ctx);
+    }
+    return SolveResult{};  // unreachable: every enumerator has a case
+  }
+
+  void add_alternatives(Vec2 target, const SolveSettings& settings, const Deadline& deadline,
+                        SolveResult& result);
+
   Scenario scenario;
+  PlannerOptions options;
   HazardIndex index;
   SweepSolver sweep;
   ExactSolver exact;
+  CircleSolver circle;
+  MiqpSolver miqp;
   // The same scenario with every hazard grown by `grown_margin`, built on the first solve with
   // that margin and kept for the next ones (--margin).
   std::unique_ptr<Planner> grown;
   double grown_margin = 0.0;
-  CircleSolver circle;
-  MiqpSolver miqp;
+  std::vector<KeepOut> keep_outs;
 };
 
-Planner::Planner(Scenario scenario) : impl_(std::make_unique<Impl>(std::move(scenario))) {}
+namespace {
+
+KeepOut keep_out_about(Vec2 centre, double radius) {
+  return KeepOut{centre, radius, circumscribed_polygon(centre, radius, KeepOut::kKeepOutSides)};
+}
+
+}  // namespace
+
+// Ranked alternatives, the same for every method: each is the method's answer with keep-outs
+// about every pose found so far, so its F keeps `separation` from each of them; the promise is
+// checked directly rather than trusted to the construction, and every pose has passed verify
+// in its solver.
+void Planner::Impl::add_alternatives(Vec2 target, const SolveSettings& settings,
+                                     const Deadline& deadline, SolveResult& result) {
+  const double separation = settings.separation.value_or(2.0 * scenario.lander_radius());
+  const double tol = scenario.tolerance();
+  keep_outs.clear();
+  keep_outs.push_back(keep_out_about(result.pose->t, separation));
+  double alternative_nodes = 0.0;
+  for (int k = 0; k < settings.alternatives && !deadline.passed(); ++k) {
+    const SolveResult alt = dispatch(target, settings, SolveContext{deadline, keep_outs});
+    alternative_nodes += alt.counter("nodes").value_or(0.0);
+    result.time_limit_reached = result.time_limit_reached || alt.time_limit_reached;
+    fprintf(stderr, "DEBUG alt %d status %d pose %d\n", k, (int)alt.status,
+            (int)alt.pose.has_value());
+    if (!alt.pose) break;
+    const Pose2 p = *alt.pose;
+    bool separated = true;
+    for (const KeepOut& ko : keep_outs) {
+      separated = separated && norm(p.t - ko.centre) >= separation - tol;
+    }
+    if (!separated) {
+      fprintf(stderr, "DEBUG not separated %g %g\n", p.t.x, p.t.y);
+      break;
+    }
+    result.alternatives.push_back(Alternative{p, alt.offset, alt.clearance});
+    keep_outs.push_back(keep_out_about(p.t, separation));
+  }
+  if (alternative_nodes > 0.0) result.set_counter("alternative_nodes", alternative_nodes);
+}
+
+Planner::Planner(Scenario scenario, PlannerOptions options)
+    : impl_(std::make_unique<Impl>(std::move(scenario), options)) {}
 Planner::~Planner() = default;
 Planner::Planner(Planner&&) noexcept = default;
 Planner& Planner::operator=(Planner&&) noexcept = default;
@@ -42,37 +111,34 @@ Planner& Planner::operator=(Planner&&) noexcept = default;
 const Scenario& Planner::scenario() const noexcept { return impl_->scenario; }
 
 SolveResult Planner::solve(Vec2 target, const SolveSettings& settings) {
+  const auto start = std::chrono::steady_clock::now();
   if (settings.margin > 0.0) {
     // Safety margin: every method solves, and verifies against, the hazards grown by it
     // (grow_hazards: the grown polygons contain hazard (+) disc(margin)).
     if (!impl_->grown || impl_->grown_margin != settings.margin) {
-      impl_->grown = std::make_unique<Planner>(grow_hazards(impl_->scenario, settings.margin));
+      impl_->grown =
+          std::make_unique<Planner>(grow_hazards(impl_->scenario, settings.margin), impl_->options);
       impl_->grown_margin = settings.margin;
     }
     SolveSettings inner = settings;
     inner.margin = 0.0;
+    // The time spent growing counts against the limit too.
+    const double spent =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    inner.time_limit_s = std::max(settings.time_limit_or_default() - spent, 0.0);
     SolveResult result = impl_->grown->solve(target, inner);
     result.set_counter("margin", settings.margin);
+    result.time_ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     return result;
   }
-  switch (settings.method) {
-    case Method::kExact:
-      return impl_->exact.solve(target, settings);
-    case Method::kSweep:
-      return impl_->sweep.solve(target, settings);
-    case Method::kCircle:
-      return impl_->circle.solve(target, settings);
-    case Method::kFine:
-    case Method::kCoarse:
-      return impl_->miqp.solve(target, settings);
-    default:
-      break;
+  const Deadline deadline = Deadline::after(settings.time_limit_or_default(), start);
+  SolveResult result = impl_->dispatch(target, settings, SolveContext{deadline, {}});
+  if (result.pose && settings.alternatives > 0) {
+    impl_->add_alternatives(target, settings, deadline, result);
   }
-  // A method that this build does not provide yet: no pose, no claim.
-  SolveResult result;
-  result.method = settings.method;
-  result.target = target;
-  result.status = Status::kNoSolution;
+  result.time_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   return result;
 }
 

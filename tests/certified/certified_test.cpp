@@ -9,7 +9,7 @@
 #include <random>
 #include <vector>
 
-#include "certified/test_maps.hpp"
+#include "support/maps.hpp"
 #include "core/hazard_index.hpp"
 #include "exact/exact_solver.hpp"
 #include "exact/heading_solver.hpp"
@@ -111,7 +111,7 @@ TEST(IntervalBound, RelaxedObstaclesLieInsideTheExactOnesAtEveryHeadingOfTheInte
       for (int j = 0; j < 8; ++j) {
         const double theta = theta_m + w * (2.0 * unit(rng) - 1.0);
         ObstacleSet at;
-        exact.build_obstacles(theta, s.region.inflated(20.0), target, kInf, true, at);
+        exact.build_obstacles(theta, s.region.inflated(20.0), target, kInf, at);
         for (std::size_t i = 0; i < r.size(); ++i) {
           // The exact obstacle with the same tag (same piece, same hazard) at theta.
           std::size_t e = 0;
@@ -274,16 +274,15 @@ TEST(Exact, TimeLimitReturnsTheBestSoFarWithAValidBound) {
 TEST(Exact, IdenticalWithAndWithoutTheSpatialIndex) {
   const Scenario s = random_map(8, 150, 30.0, 0.3, 1.5);
   Planner planner(s);
+  Planner scanning(s, PlannerOptions{.scan_every_hazard = true});
   std::mt19937 rng(8);
   std::uniform_real_distribution<double> coord(0.0, 30.0);
   for (int i = 0; i < 12; ++i) {
     const Vec2 target{coord(rng), coord(rng)};
-    SolveSettings indexed;
-    SolveSettings scanned;
-    scanned.use_index = false;
-    indexed.alternatives = scanned.alternatives = i % 3 == 0 ? 2 : 0;
-    const SolveResult a = planner.solve(target, indexed);
-    const SolveResult b = planner.solve(target, scanned);
+    SolveSettings settings;
+    settings.alternatives = i % 3 == 0 ? 2 : 0;
+    const SolveResult a = planner.solve(target, settings);
+    const SolveResult b = scanning.solve(target, settings);
     ASSERT_EQ(a.status, b.status);
     ASSERT_EQ(a.pose.has_value(), b.pose.has_value());
     if (a.pose) {

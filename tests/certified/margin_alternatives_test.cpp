@@ -7,7 +7,7 @@
 #include <random>
 #include <vector>
 
-#include "certified/test_maps.hpp"
+#include "support/maps.hpp"
 #include "core/hazard_index.hpp"
 #include "exact/heading_solver.hpp"
 #include "exact/polygon_offset.hpp"

@@ -1,2 +1,2 @@
-landsite_add_test(circle_tests rounded_geometry_test.cpp circle_solver_test.cpp alloc_counter.cpp)
+landsite_add_test(circle_tests rounded_geometry_test.cpp circle_solver_test.cpp)
 target_link_libraries(circle_tests PRIVATE landsite_circle landsite_solve nlohmann_json::nlohmann_json)

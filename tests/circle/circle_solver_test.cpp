@@ -17,28 +17,20 @@
 #include <string>
 #include <vector>
 
-#include "alloc_counter.hpp"
 #include "core/hazard_index.hpp"
 #include "landsite/solve.hpp"
 #include "landsite/verify.hpp"
+#include "support/alloc_counter.hpp"
+#include "support/maps.hpp"
 
 namespace landsite {
 namespace {
 
-ConvexPolygon polygon(std::vector<Vec2> pts) { return *ConvexPolygon::from_points(pts); }
+using testing::paper_lander;
+using testing::polygon;
 
 ConvexPolygon box_polygon(double x0, double y0, double x1, double y1) {
   return polygon({{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}});
-}
-
-// The paper's four-legged lander (examples/paper_map.json).
-std::vector<ConvexPolygon> paper_lander() {
-  return {
-      polygon({{-0.4, -0.4}, {0.4, -0.4}, {0.4, 0.4}, {-0.4, 0.4}}),
-      polygon({{0.3, 0.4}, {0.4, 0.3}, {0.875, 0.725}, {0.875, 0.875}, {0.725, 0.875}}),
-      polygon({{-0.725, 0.875}, {-0.875, 0.875}, {-0.875, 0.725}, {-0.4, 0.3}, {-0.3, 0.4}}),
-      polygon({{-0.3, -0.4}, {-0.4, -0.3}, {-0.875, -0.725}, {-0.875, -0.875}, {-0.725, -0.875}}),
-      polygon({{0.725, -0.875}, {0.875, -0.875}, {0.875, -0.725}, {0.4, -0.3}, {0.3, -0.4}})};
 }
 
 // A lander whose enclosing radius about F is exactly `r`: a small square with one vertex at
@@ -88,7 +80,8 @@ bool circle_free(const Scenario& s, Vec2 p, double r, double tol) {
 // The circle solver on its own scenario and index (the Planner's dispatch is tested apart).
 class CircleRig {
  public:
-  explicit CircleRig(Scenario s) : s_(std::move(s)), index_(s_.hazards), solver_(s_, index_) {}
+  explicit CircleRig(Scenario s, HazardIndex::Mode mode = HazardIndex::Mode::kTree)
+      : s_(std::move(s)), index_(s_.hazards, mode), solver_(s_, index_) {}
   SolveResult solve(Vec2 target, const SolveSettings& st) { return solver_.solve(target, st); }
 
  private:
@@ -100,7 +93,7 @@ class CircleRig {
 SolveSettings circle_settings(double footprint_radius = 0.0) {
   SolveSettings st;
   st.method = Method::kCircle;
-  st.footprint_radius = footprint_radius;
+  if (footprint_radius > 0.0) st.footprint_radius = footprint_radius;
   return st;
 }
 
@@ -398,6 +391,7 @@ TEST(CircleRandom, OptimalAgainstDenseSamplesAndIndexInvariant) {
     const Vec2 w = weights[seed % 3];
     const Scenario s = random_scenario(seed, 6 + static_cast<int>(seed % 5), w);
     CircleRig planner(s);
+    CircleRig scanning(s, HazardIndex::Mode::kScan);
     std::mt19937 rng(100 + seed);
     std::uniform_real_distribution<double> coord(0.0, 10.0);
     std::vector<Vec2> targets = {
@@ -423,8 +417,7 @@ TEST(CircleRandom, OptimalAgainstDenseSamplesAndIndexInvariant) {
         ++found;
         check_optimal(s, target, r, res);
         // Identical without the spatial index.
-        st.use_index = false;
-        const SolveResult plain = planner.solve(target, st);
+        const SolveResult plain = scanning.solve(target, st);
         ASSERT_EQ(plain.status, res.status);
         ASSERT_TRUE(plain.pose.has_value());
         EXPECT_EQ(plain.pose->t, res.pose->t);
@@ -477,9 +470,9 @@ TEST(CircleRandom, WarmKernelSolveDoesNotAllocate) {
   HazardIndex index(s.hazards);
   CircleSolver solver(s, index);
   const Vec2 target = s.hazards.front().vertex_centroid();
-  const auto first = solver.nearest_centre(target, s.lander_radius(), true);
+  const auto first = solver.nearest_centre(target, s.lander_radius());
   const long before = test::allocation_count();
-  const auto second = solver.nearest_centre(target, s.lander_radius(), true);
+  const auto second = solver.nearest_centre(target, s.lander_radius());
   EXPECT_EQ(test::allocation_count(), before);
   ASSERT_EQ(first.has_value(), second.has_value());
   if (first) {

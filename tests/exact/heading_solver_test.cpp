@@ -12,32 +12,14 @@
 #include "core/hazard_index.hpp"
 #include "landsite/solve.hpp"
 #include "landsite/verify.hpp"
+#include "support/maps.hpp"
 
 namespace landsite {
 namespace {
 
-ConvexPolygon polygon(std::vector<Vec2> pts) { return *ConvexPolygon::from_points(pts); }
-
-// The paper's four-legged lander (examples/paper_map.json): a body and four feet.
-std::vector<ConvexPolygon> paper_lander() {
-  return {
-      polygon({{-0.4, -0.4}, {0.4, -0.4}, {0.4, 0.4}, {-0.4, 0.4}}),
-      polygon({{0.3, 0.4}, {0.4, 0.3}, {0.875, 0.725}, {0.875, 0.875}, {0.725, 0.875}}),
-      polygon({{-0.725, 0.875}, {-0.875, 0.875}, {-0.875, 0.725}, {-0.4, 0.3}, {-0.3, 0.4}}),
-      polygon({{-0.3, -0.4}, {-0.4, -0.3}, {-0.875, -0.725}, {-0.875, -0.875}, {-0.725, -0.875}}),
-      polygon({{0.725, -0.875}, {0.875, -0.875}, {0.875, -0.725}, {0.4, -0.3}, {0.3, -0.4}})};
-}
-
-// A random convex hazard: the hull of points scattered in a disc about `center`.
-ConvexPolygon random_hazard(std::mt19937& rng, Vec2 center, double radius) {
-  std::uniform_real_distribution<double> angle(0.0, 2.0 * kPi);
-  std::uniform_real_distribution<double> unit(0.3, 1.0);
-  std::vector<Vec2> pts;
-  for (int i = 0; i < 7; ++i) {
-    pts.push_back(center + rotate(Vec2{radius * unit(rng), 0.0}, angle(rng)));
-  }
-  return polygon(convex_hull(pts));
-}
+using testing::paper_lander;
+using testing::polygon;
+using testing::random_hazard;
 
 Scenario random_scenario(unsigned seed, int hazards) {
   std::mt19937 rng(seed);
@@ -217,8 +199,8 @@ TEST(SweepSolver, EveryPoseVerifiesAndNoHeadingOfTheSweepDoesBetter) {
     // Each heading of the sweep on its own, from scratch, never beats the sweep's answer.
     const HazardIndex index(s.hazards);
     HeadingSolver single(s, index);
-    for (int i = 0; i < settings.headings; ++i) {
-      const auto found = single.solve(2.0 * kPi * i / settings.headings, *s.target);
+    for (int i = 0; i < *settings.headings; ++i) {
+      const auto found = single.solve(2.0 * kPi * i / *settings.headings, *s.target);
       if (found) {
         EXPECT_GE(found->distance, r.offset - 1e-12) << "heading " << i;
       }

@@ -15,7 +15,7 @@
 #include <string>
 #include <vector>
 
-#include "experiments/test_maps.hpp"
+#include "support/maps.hpp"
 
 extern char** environ;
 
@@ -36,7 +36,7 @@ std::string slurp(const fs::path& p) {
   return s.str();
 }
 
-using landsite::experiments::testing::source_dir;
+using landsite::testing::source_dir;
 
 class ExperimentsCli : public ::testing::Test {
  protected:

@@ -13,7 +13,7 @@
 #include "experiments/folder.hpp"
 #include "experiments/montecarlo.hpp"
 #include "experiments/plots.hpp"
-#include "experiments/test_maps.hpp"
+#include "support/maps.hpp"
 #include "landsite/io.hpp"
 
 namespace landsite::experiments {

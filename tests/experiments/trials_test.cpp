@@ -10,7 +10,7 @@
 #include <random>
 
 #include "experiments/paper_run.hpp"
-#include "experiments/test_maps.hpp"
+#include "support/maps.hpp"
 #include "landsite/io.hpp"
 
 namespace landsite::experiments {
@@ -128,13 +128,9 @@ void expect_same(const SolveResult& a, const SolveResult& b, std::size_t trial) 
 TEST(ExperimentsRunTrials, ResultsDoNotDependOnTheNumberOfThreads) {
   Scenario s;
   ASSERT_TRUE(load_paper_map(s));
-  // Every method this build provides, and the sweep (always there).
-  std::vector<Method> missing;
-  Planner probe(s);
-  const Method wanted[] = {Method::kExact, Method::kFine, Method::kCoarse, Method::kCircle,
-                           Method::kSweep};
-  const std::vector<Method> methods = available_methods(probe, *s.target, wanted, missing);
-  ASSERT_FALSE(methods.empty());
+  // Every method of the method table.
+  std::vector<Method> methods;
+  for (const MethodInfo& m : kMethods) methods.push_back(m.id);
   SolveSettings settings;
   settings.headings = 36;
   const auto targets = uniform_targets(s.region, 24, 3);

@@ -1,6 +1,6 @@
-// ConvexPolygon::from_points on the degenerate inputs of STYLE.md (touching, collinear and
-// duplicate vertices, a repeated closing vertex, clockwise input, zero area, far from the
-// origin, non-convex, self-intersecting), and a fuzz test on a small integer grid (exact
+// ConvexPolygon::from_points on the degenerate inputs of docs/FORMATS.md "Polygons" (touching,
+// collinear and duplicate vertices, a repeated closing vertex, clockwise input, zero area, far from
+// the origin, non-convex, self-intersecting), and a fuzz test on a small integer grid (exact
 // arithmetic) against an independent characterisation of "a convex polygon".
 
 #include <gtest/gtest.h>

@@ -1,7 +1,6 @@
 # The paper's MIQP: node QP by construction, formulation, branch and bound against enumeration,
 # the fine and coarse methods on the public maps, the LP export. CGAL only in miqp_cgal_test.
 landsite_add_test(miqp_test
-  alloc_counter.cpp
   node_qp_test.cpp
   formulation_test.cpp
   bnb_test.cpp

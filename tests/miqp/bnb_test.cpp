@@ -9,11 +9,11 @@
 #include <cmath>
 #include <random>
 
-#include "alloc_counter.hpp"
 #include "miqp/branch_and_bound.hpp"
 #include "miqp/formulation.hpp"
 #include "qp_instances.hpp"
 #include "scenarios.hpp"
+#include "support/alloc_counter.hpp"
 
 namespace landsite {
 namespace {

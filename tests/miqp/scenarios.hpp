@@ -12,6 +12,7 @@
 
 #include "landsite/io.hpp"
 #include "landsite/scenario.hpp"
+#include "support/maps.hpp"
 
 namespace landsite::test {
 
@@ -21,15 +22,7 @@ inline ConvexPolygon polygon(std::vector<Vec2> pts) {
   return std::move(p.value());
 }
 
-/// The paper's four-legged lander (examples/paper_map.json): a square body and four feet.
-inline std::vector<ConvexPolygon> paper_lander() {
-  return {
-      polygon({{-0.4, -0.4}, {0.4, -0.4}, {0.4, 0.4}, {-0.4, 0.4}}),
-      polygon({{0.3, 0.4}, {0.4, 0.3}, {0.875, 0.725}, {0.875, 0.875}, {0.725, 0.875}}),
-      polygon({{-0.725, 0.875}, {-0.875, 0.875}, {-0.875, 0.725}, {-0.4, 0.3}, {-0.3, 0.4}}),
-      polygon({{-0.3, -0.4}, {-0.4, -0.3}, {-0.875, -0.725}, {-0.875, -0.875}, {-0.725, -0.875}}),
-      polygon({{0.725, -0.875}, {0.875, -0.875}, {0.875, -0.725}, {0.4, -0.3}, {0.3, -0.4}})};
-}
+using testing::paper_lander;
 
 /// A random convex polygon: the hull of `n` points in a disc of radius r about c.
 inline ConvexPolygon random_convex(std::mt19937& rng, Vec2 c, double r, int n) {
@@ -68,12 +61,6 @@ inline Scenario small_scenario(std::mt19937& rng, int pieces, int hazards, int m
 }
 
 /// examples/<name>.json.
-inline Scenario example(const std::string& name) {
-  const char* dir = std::getenv("LANDSITE_SOURCE_DIR");
-  const std::string root = dir ? dir : ".";
-  auto loaded = load_scenario(root + "/examples/" + name + ".json");
-  EXPECT_TRUE(loaded.has_value()) << (loaded ? "" : loaded.error().message());
-  return std::move(loaded->scenario);
-}
+inline Scenario example(const std::string& name) { return testing::load_example(name); }
 
 }  // namespace landsite::test

@@ -156,7 +156,7 @@ TEST(MiqpSolver, OneReferenceAngle) {
   Planner planner(s);
   SolveSettings st;
   st.method = Method::kCoarse;
-  st.miqp.reference_angle_deg = 40.0;
+  st.miqp_settings().reference_angle_deg = 40.0;
   const SolveResult r = planner.solve({12.75, 6.5}, st);
   ASSERT_TRUE(r.pose);
   EXPECT_EQ(*r.counter("reference_angle"), 40.0);
@@ -202,7 +202,7 @@ TEST(MiqpSolver, RepairMakesALinearisedOverlapSafe) {
   Planner planner(s);
   SolveSettings st;
   st.method = Method::kFine;
-  st.miqp.reference_angles = 4;
+  st.miqp_settings().reference_angles = 4;
   const SolveResult r = planner.solve(c, st);
   ASSERT_TRUE(r.pose);
   EXPECT_TRUE(verify(s, *r.pose).safe);

@@ -1,7 +1,7 @@
 // The replacement global allocation functions live in their own translation unit, so that the
 // compiler never sees malloc inlined into a new-expression paired with a free.
 
-#include "alloc_counter.hpp"
+#include "support/alloc_counter.hpp"
 
 #include <atomic>
 #include <cstdlib>

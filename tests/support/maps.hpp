@@ -1,13 +1,19 @@
 #pragma once
-// Scenarios shared by the certified-solver tests: the paper's lander, random small maps (fixed
-// seeds), and a lander without any symmetry.
+// Scenarios shared by the test suites: the paper's lander, random small maps (fixed seeds), a
+// lander without any symmetry, and the bundled examples.
+
+#include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
+#include <filesystem>
 #include <random>
+#include <string>
 #include <vector>
 
 #include "landsite/geometry.hpp"
+#include "landsite/io.hpp"
 #include "landsite/scenario.hpp"
 
 namespace landsite::testing {
@@ -70,6 +76,35 @@ inline double distance_to_polygon(const ConvexPolygon& poly, Vec2 p) {
     best = std::min(best, distance_to_segment(v[i], v[(i + 1) % v.size()], p));
   }
   return best;
+}
+
+/// The repository root: LANDSITE_SOURCE_DIR (set by CTest), else the one the tests were built
+/// from, so that a test binary also runs by hand.
+inline std::filesystem::path source_dir() {
+  const char* dir = std::getenv("LANDSITE_SOURCE_DIR");
+  return dir != nullptr ? std::filesystem::path(dir) : std::filesystem::path(LANDSITE_SOURCE_ROOT);
+}
+
+/// examples/<name>.json (a test failure, and an empty scenario, when it cannot be read).
+inline Scenario load_example(const std::string& name) {
+  auto loaded = load_scenario(source_dir() / "examples" / (name + ".json"));
+  if (!loaded) {
+    ADD_FAILURE() << "examples/" << name << ".json: " << loaded.error().message();
+    return Scenario{};
+  }
+  return std::move(loaded->scenario);
+}
+
+/// Loads examples/paper_map.json into `out`; false (with a test failure) when it cannot, so that
+/// callers stop with ASSERT_TRUE instead of solving an empty scenario.
+inline bool load_paper_map(Scenario& out) {
+  auto loaded = load_scenario(source_dir() / "examples" / "paper_map.json");
+  if (!loaded) {
+    ADD_FAILURE() << "examples/paper_map.json: " << loaded.error().message();
+    return false;
+  }
+  out = std::move(loaded->scenario);
+  return true;
 }
 
 }  // namespace landsite::testing

@@ -1,0 +1,293 @@
+// The option table and its rules (landsite/options.hpp).
+
+#include "landsite/options.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <string>
+
+namespace landsite {
+namespace {
+
+std::string flag_name(std::string_view name) { return "--" + std::string(name); }
+
+Error usage(std::string_view name, std::string detail) {
+  return Error{ErrorCode::kUsage, flag_name(name), std::move(detail)};
+}
+
+// A finite number, the whole text (leading '+' and surrounding spaces allowed).
+std::optional<double> parse_number(std::string_view text) {
+  while (!text.empty() && text.front() == ' ') text.remove_prefix(1);
+  while (!text.empty() && text.back() == ' ') text.remove_suffix(1);
+  if (!text.empty() && text.front() == '+') text.remove_prefix(1);
+  double v = 0.0;
+  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
+  if (text.empty() || ec != std::errc() || end != text.data() + text.size() || !std::isfinite(v)) {
+    return std::nullopt;
+  }
+  return v;
+}
+
+enum class Range { kPositive, kNonNegative, kAny, kUnit };
+
+// Parses a number within `range` or says why not.
+std::optional<Error> read_number(std::string_view name, std::string_view text, Range range,
+                                 double& out) {
+  const auto v = parse_number(text);
+  if (!v) return usage(name, "'" + std::string(text) + "' is not a finite number");
+  switch (range) {
+    case Range::kPositive:
+      if (!(*v > 0.0)) return usage(name, "must be positive, not " + std::string(text));
+      break;
+    case Range::kNonNegative:
+      if (!(*v >= 0.0)) return usage(name, "must not be negative, not " + std::string(text));
+      break;
+    case Range::kUnit:
+      if (!(*v >= 0.0 && *v <= 1.0)) {
+        return usage(name, "must lie in [0, 1], not " + std::string(text));
+      }
+      break;
+    case Range::kAny:
+      break;
+  }
+  out = *v;
+  return std::nullopt;
+}
+
+std::optional<Error> read_int(std::string_view name, std::string_view text, int lo, int hi,
+                              int& out) {
+  const auto v = parse_number(text);
+  if (!v || *v != std::floor(*v)) {
+    return usage(name, "'" + std::string(text) + "' is not a whole number");
+  }
+  if (*v < lo || *v > hi) {
+    return usage(name, "must lie in [" + std::to_string(lo) + ", " + std::to_string(hi) +
+                           "], not " + std::string(text));
+  }
+  out = static_cast<int>(*v);
+  return std::nullopt;
+}
+
+std::optional<Error> read_flag(std::string_view name, std::string_view text, bool& out) {
+  if (text == "true" || text == "1") {
+    out = true;
+  } else if (text == "false" || text == "0") {
+    out = false;
+  } else {
+    return usage(name, "'" + std::string(text) + "' is not true or false");
+  }
+  return std::nullopt;
+}
+
+// One of two words, stored as the second one's truth.
+std::optional<Error> read_choice(std::string_view name, std::string_view text, std::string_view no,
+                                 std::string_view yes, bool& out) {
+  if (text != no && text != yes) {
+    return usage(
+        name, "'" + std::string(text) + "' is not " + std::string(no) + " or " + std::string(yes));
+  }
+  out = text == yes;
+  return std::nullopt;
+}
+
+// Stores `value` once the parse succeeded. By reference: the parse that writes it is another
+// argument of the same call, and argument evaluation order is unspecified.
+template <class T>
+std::optional<Error> into_optional(std::optional<Error> err, const T& value,
+                                   std::optional<T>& out) {
+  if (!err) out = value;
+  return err;
+}
+
+// Each setter parses one option; the table below names them.
+std::optional<Error> set_headings(SolveSettings& s, std::string_view t) {
+  int v = 0;
+  return into_optional(read_int("headings", t, 1, 1000000, v), v, s.headings);
+}
+std::optional<Error> set_time_limit(SolveSettings& s, std::string_view t) {
+  double v = 0.0;
+  return into_optional(read_number("time-limit", t, Range::kPositive, v), v, s.time_limit_s);
+}
+std::optional<Error> set_tolerance(SolveSettings& s, std::string_view t) {
+  double v = 0.0;
+  return into_optional(read_number("tolerance", t, Range::kPositive, v), v, s.tolerance);
+}
+std::optional<Error> set_margin(SolveSettings& s, std::string_view t) {
+  return read_number("margin", t, Range::kNonNegative, s.margin);
+}
+std::optional<Error> set_footprint_radius(SolveSettings& s, std::string_view t) {
+  double v = 0.0;
+  return into_optional(read_number("footprint-radius", t, Range::kPositive, v), v,
+                       s.footprint_radius);
+}
+std::optional<Error> set_alternatives(SolveSettings& s, std::string_view t) {
+  return read_int("alternatives", t, 0, 1000, s.alternatives);
+}
+std::optional<Error> set_separation(SolveSettings& s, std::string_view t) {
+  double v = 0.0;
+  return into_optional(read_number("separation", t, Range::kNonNegative, v), v, s.separation);
+}
+std::optional<Error> set_reference_angles(SolveSettings& s, std::string_view t) {
+  return read_int("reference-angles", t, 1, 3600, s.miqp_settings().reference_angles);
+}
+std::optional<Error> set_reference_angle(SolveSettings& s, std::string_view t) {
+  double v = 0.0;
+  MiqpSettings& m = s.miqp_settings();
+  return into_optional(read_number("reference-angle", t, Range::kAny, v), v, m.reference_angle_deg);
+}
+std::optional<Error> set_iteration_factor(SolveSettings& s, std::string_view t) {
+  return read_number("iteration-factor", t, Range::kPositive, s.miqp_settings().iteration_factor);
+}
+std::optional<Error> set_zeta(SolveSettings& s, std::string_view t) {
+  return read_number("zeta", t, Range::kUnit, s.miqp_settings().zeta);
+}
+std::optional<Error> set_tau(SolveSettings& s, std::string_view t) {
+  return read_number("tau", t, Range::kPositive, s.miqp_settings().tau);
+}
+std::optional<Error> set_big_m(SolveSettings& s, std::string_view t) {
+  double v = 0.0;
+  MiqpSettings& m = s.miqp_settings();
+  return into_optional(read_number("big-m", t, Range::kPositive, v), v, m.big_m);
+}
+std::optional<Error> set_axes(SolveSettings& s, std::string_view t) {
+  return read_choice("axes", t, "paper", "complete", s.miqp_settings().complete_axes);
+}
+std::optional<Error> set_prune(SolveSettings& s, std::string_view t) {
+  return read_flag("prune", t, s.miqp_settings().prune);
+}
+std::optional<Error> set_constraint_form(SolveSettings& s, std::string_view t) {
+  return read_choice("constraint-form", t, "paper", "vertex", s.miqp_settings().vertex_form);
+}
+
+constexpr OptionInfo kOptions[] = {
+    {"headings", SolveOption::kHeadings, "N", "sweep: number of evenly spaced headings (360)",
+     set_headings},
+    {"time-limit", SolveOption::kTimeLimit, "SECONDS",
+     "wall-clock limit per target (default 60 s; the best pose found by then is returned)",
+     set_time_limit},
+    {"tolerance", SolveOption::kTolerance, "FRACTION",
+     "exact: optimality tolerance, a fraction of D_sr (1e-6)", set_tolerance},
+    {"margin", SolveOption::kMargin, "M", "grow every hazard by this distance", set_margin},
+    {"footprint-radius", SolveOption::kFootprintRadius, "R",
+     "circle: radius (default: the lander's enclosing radius)", set_footprint_radius},
+    {"alternatives", SolveOption::kAlternatives, "K", "also report K ranked, separated backups",
+     set_alternatives},
+    {"separation", SolveOption::kSeparation, "S",
+     "minimum distance between ranked poses (default: the lander's enclosing diameter)",
+     set_separation},
+    {"reference-angles", SolveOption::kMiqp, "N",
+     "fine/coarse: number of reference angles theta_R/S (18)", set_reference_angles},
+    {"reference-angle", SolveOption::kMiqp, "DEG",
+     "fine/coarse: solve this reference angle (degrees) only", set_reference_angle},
+    {"iteration-factor", SolveOption::kMiqp, "F", "fine/coarse: Lambda = factor x tree depth (20)",
+     set_iteration_factor},
+    {"zeta", SolveOption::kMiqp, "Z", "fine/coarse: iteration reduction factor (0.5)", set_zeta},
+    {"tau", SolveOption::kMiqp, "T", "fine/coarse: feasibility tolerance (1.11e-13)", set_tau},
+    {"big-m", SolveOption::kMiqp, "D", "fine/coarse: big-M D_i (default D_sr)", set_big_m},
+    {"axes", SolveOption::kMiqp, "paper|complete",
+     "fine/coarse: paper, or complete (adds the lander's normals)", set_axes},
+    {"prune", SolveOption::kMiqp, "",
+     "fine/coarse: drop hazard pairs that cannot touch the lander near the target", set_prune},
+    {"constraint-form", SolveOption::kMiqp, "paper|vertex",
+     "fine/coarse: one row per piece (paper) or per lander vertex", set_constraint_form},
+};
+
+std::string_view option_label(SolveOption o) {
+  for (const OptionInfo& info : kOptions) {
+    if (info.group == o) return o == SolveOption::kMiqp ? "the fine/coarse options" : info.name;
+  }
+  return "an option";
+}
+
+}  // namespace
+
+std::span<const OptionInfo> solve_options() noexcept { return kOptions; }
+
+const OptionInfo* find_solve_option(std::string_view name) noexcept {
+  for (const OptionInfo& info : kOptions) {
+    if (info.name == name) return &info;
+  }
+  return nullptr;
+}
+
+OptionSet options_set(const SolveSettings& s) noexcept {
+  OptionSet set;
+  const auto add = [&](bool given, SolveOption o) {
+    if (given) set = set | OptionSet{o};
+  };
+  add(s.headings.has_value(), SolveOption::kHeadings);
+  add(s.time_limit_s.has_value(), SolveOption::kTimeLimit);
+  add(s.tolerance.has_value(), SolveOption::kTolerance);
+  add(s.margin != 0.0, SolveOption::kMargin);
+  add(s.footprint_radius.has_value(), SolveOption::kFootprintRadius);
+  add(s.alternatives != 0, SolveOption::kAlternatives);
+  add(s.separation.has_value(), SolveOption::kSeparation);
+  add(s.miqp.has_value(), SolveOption::kMiqp);
+  return set;
+}
+
+namespace {
+
+constexpr SolveOption kEveryOption[] = {SolveOption::kHeadings,        SolveOption::kTimeLimit,
+                                        SolveOption::kTolerance,       SolveOption::kMargin,
+                                        SolveOption::kFootprintRadius, SolveOption::kAlternatives,
+                                        SolveOption::kSeparation,      SolveOption::kMiqp};
+
+// The values that contradict each other or the physics, whatever the method.
+std::optional<Error> check_values(const SolveSettings& s) {
+  if (s.time_limit_s && !(*s.time_limit_s > 0.0)) {
+    return usage("time-limit", "must be positive");
+  }
+  if (!(s.margin >= 0.0) || !std::isfinite(s.margin)) {
+    return usage("margin", "must be a finite number, not negative");
+  }
+  if (s.alternatives < 0) return usage("alternatives", "must not be negative");
+  if (s.separation && s.alternatives == 0) {
+    return usage("separation", "has no effect without --alternatives");
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
+std::optional<Error> check_settings(const SolveSettings& s) {
+  if (auto err = check_values(s)) return err;
+  const MethodInfo& m = method_info(s.method);
+  const OptionSet given = options_set(s);
+  for (SolveOption o : kEveryOption) {
+    if (given.contains(o) && !m.options.contains(o)) {
+      return Error{ErrorCode::kUsage, "--" + std::string(option_label(o)),
+                   "method " + std::string(m.name) + " does not use it"};
+    }
+  }
+  return std::nullopt;
+}
+
+std::optional<Error> check_settings_for_any(const SolveSettings& s,
+                                            std::span<const Method> methods) {
+  if (auto err = check_values(s)) return err;
+  const OptionSet given = options_set(s);
+  for (SolveOption o : kEveryOption) {
+    if (!given.contains(o)) continue;
+    bool used = false;
+    for (Method m : methods) used = used || method_info(m).options.contains(o);
+    if (!used) {
+      return Error{ErrorCode::kUsage, "--" + std::string(option_label(o)),
+                   "none of the methods asked for uses it"};
+    }
+  }
+  return std::nullopt;
+}
+
+SolveSettings settings_for(const SolveSettings& settings, Method method) {
+  SolveSettings s = settings;
+  s.method = method;
+  const OptionSet honoured = method_info(method).options;
+  if (!honoured.contains(SolveOption::kHeadings)) s.headings.reset();
+  if (!honoured.contains(SolveOption::kTolerance)) s.tolerance.reset();
+  if (!honoured.contains(SolveOption::kFootprintRadius)) s.footprint_radius.reset();
+  if (!honoured.contains(SolveOption::kMiqp)) s.miqp.reset();
+  return s;
+}
+
+}  // namespace landsite

@@ -1,0 +1,168 @@
+// The method table (landsite/methods.hpp) and the option table (landsite/options.hpp): every
+// row names a method the Planner solves, and an option a method does not honour is refused.
+
+#include <gtest/gtest.h>
+
+#include <set>
+#include <string>
+
+#include "landsite/landsite.hpp"
+#include "support/maps.hpp"
+
+namespace landsite {
+namespace {
+
+TEST(MethodTable, EveryRowParsesBackToItsMethod) {
+  std::set<std::string_view> names;
+  for (const MethodInfo& m : kMethods) {
+    EXPECT_EQ(parse_method(m.name), m.id);
+    EXPECT_EQ(to_string(m.id), m.name);
+    EXPECT_EQ(&method_info(m.id), &m);
+    EXPECT_FALSE(m.summary.empty()) << m.name;
+    EXPECT_TRUE(names.insert(m.name).second) << "duplicate name " << m.name;
+    // Every method honours what the Planner applies to all of them.
+    for (SolveOption o : {SolveOption::kTimeLimit, SolveOption::kMargin, SolveOption::kAlternatives,
+                          SolveOption::kSeparation}) {
+      EXPECT_TRUE(m.options.contains(o)) << m.name;
+    }
+  }
+  EXPECT_FALSE(parse_method("Exact").has_value());
+  EXPECT_FALSE(parse_method("").has_value());
+  EXPECT_EQ(method_names(), "sweep, exact, fine, coarse, circle");
+}
+
+TEST(MethodTable, RanksOrderTheCertifiedOptimumFirst) {
+  std::set<int> ranks;
+  for (const MethodInfo& m : kMethods) ranks.insert(m.rank);
+  EXPECT_EQ(ranks.size(), kMethods.size());
+  EXPECT_EQ(method_info(Method::kExact).rank, 0);
+}
+
+// Every row is a solver: the Planner answers it on the paper map with a status the row lists,
+// and a pose that passes verify.
+TEST(MethodTable, EveryMethodSolvesWithAStatusItsRowLists) {
+  const Scenario s = testing::load_example("paper_map");
+  ASSERT_FALSE(s.lander.empty());
+  Planner planner(s);
+  for (const MethodInfo& m : kMethods) {
+    SolveSettings settings;
+    settings.method = m.id;
+    const SolveResult r = planner.solve(*s.target, settings);
+    EXPECT_EQ(r.method, m.id);
+    EXPECT_TRUE(m.statuses.contains(r.status)) << m.name << ": " << to_string(r.status);
+    ASSERT_TRUE(r.pose.has_value()) << m.name;
+    const VerifyReport v = verify(s, *r.pose);
+    EXPECT_TRUE(v.safe && v.in_region) << m.name;
+    EXPECT_FALSE(r.time_limit_reached) << m.name;
+  }
+}
+
+TEST(OptionTable, NamesAreUniqueAndFoundByName) {
+  std::set<std::string_view> names;
+  for (const OptionInfo& o : solve_options()) {
+    EXPECT_TRUE(names.insert(o.name).second) << o.name;
+    EXPECT_EQ(find_solve_option(o.name), &o);
+    EXPECT_FALSE(o.help.empty()) << o.name;
+  }
+  EXPECT_EQ(find_solve_option("method"), nullptr);
+  EXPECT_EQ(find_solve_option("--margin"), nullptr);
+}
+
+TEST(OptionTable, ParsesValuesAsTheCommandLineDoes) {
+  SolveSettings s;
+  EXPECT_FALSE(find_solve_option("time-limit")->set(s, "0.25"));
+  EXPECT_EQ(s.time_limit_s, 0.25);
+  EXPECT_FALSE(find_solve_option("headings")->set(s, "72"));
+  EXPECT_EQ(s.headings, 72);
+  EXPECT_FALSE(find_solve_option("axes")->set(s, "complete"));
+  ASSERT_TRUE(s.miqp.has_value());
+  EXPECT_TRUE(s.miqp->complete_axes);
+  EXPECT_FALSE(find_solve_option("prune")->set(s, "true"));
+  EXPECT_TRUE(s.miqp->prune);
+  EXPECT_FALSE(find_solve_option("margin")->set(s, "0.1"));
+  EXPECT_EQ(s.margin, 0.1);
+}
+
+TEST(OptionTable, BadValuesNameTheOption) {
+  SolveSettings s;
+  const struct {
+    const char* name;
+    const char* value;
+  } bad[] = {{"time-limit", "-1"},      {"time-limit", "0"},        {"time-limit", "nan"},
+             {"time-limit", "soon"},    {"headings", "0"},          {"headings", "2.5"},
+             {"headings", "many"},      {"tolerance", "-1e-6"},     {"margin", "-0.1"},
+             {"margin", "inf"},         {"alternatives", "-1"},     {"zeta", "1.5"},
+             {"axes", "diagonal"},      {"constraint-form", "row"}, {"prune", "maybe"},
+             {"footprint-radius", "0"}, {"separation", "-2"}};
+  for (const auto& b : bad) {
+    const auto err = find_solve_option(b.name)->set(s, b.value);
+    ASSERT_TRUE(err.has_value()) << b.name << " " << b.value;
+    EXPECT_EQ(err->code, ErrorCode::kUsage);
+    EXPECT_EQ(err->item, std::string("--") + b.name);
+  }
+  // Nothing was stored by a refused value.
+  EXPECT_EQ(options_set(s).contains(SolveOption::kTimeLimit), false);
+  EXPECT_FALSE(s.headings.has_value());
+}
+
+TEST(CheckSettings, AnOptionTheMethodIgnoresIsAUsageErrorNamingBoth) {
+  struct Case {
+    Method method;
+    const char* option;
+    const char* value;
+  };
+  const Case refused[] = {
+      {Method::kCircle, "headings", "10"},       {Method::kExact, "headings", "10"},
+      {Method::kExact, "footprint-radius", "1"}, {Method::kSweep, "reference-angles", "4"},
+      {Method::kFine, "tolerance", "1e-3"},      {Method::kCircle, "prune", "true"}};
+  for (const Case& c : refused) {
+    SolveSettings s;
+    s.method = c.method;
+    ASSERT_FALSE(find_solve_option(c.option)->set(s, c.value));
+    const auto err = check_settings(s);
+    ASSERT_TRUE(err.has_value()) << c.option;
+    EXPECT_EQ(err->code, ErrorCode::kUsage);
+    EXPECT_NE(err->detail.find(std::string(to_string(c.method))), std::string::npos)
+        << err->message();
+  }
+  // Each method accepts the options of its own row.
+  for (const MethodInfo& m : kMethods) {
+    for (const OptionInfo& o : solve_options()) {
+      if (!m.options.contains(o.group)) continue;
+      SolveSettings s;
+      s.method = m.id;
+      const std::string value = o.is_flag()                                        ? "true"
+                                : o.name == "axes" || o.name == "constraint-form"  ? "paper"
+                                : o.name == "alternatives" || o.name == "headings" ? "2"
+                                : o.name == "zeta"                                 ? "0.5"
+                                                                                   : "1";
+      ASSERT_FALSE(o.set(s, value)) << o.name;
+      if (o.name == "separation") s.alternatives = 1;
+      EXPECT_FALSE(check_settings(s).has_value()) << m.name << " --" << o.name;
+    }
+  }
+}
+
+TEST(CheckSettings, SeparationWithoutAlternativesIsRefused) {
+  SolveSettings s;
+  s.separation = 2.0;
+  EXPECT_TRUE(check_settings(s).has_value());
+  s.alternatives = 2;
+  EXPECT_FALSE(check_settings(s).has_value());
+}
+
+TEST(CheckSettings, SeveralMethodsNeedOneThatUsesEachOption) {
+  SolveSettings s;
+  s.headings = 36;
+  const Method with_sweep[] = {Method::kExact, Method::kSweep};
+  const Method without[] = {Method::kExact, Method::kCircle};
+  EXPECT_FALSE(check_settings_for_any(s, with_sweep).has_value());
+  EXPECT_TRUE(check_settings_for_any(s, without).has_value());
+  // settings_for hands each method only what it honours.
+  EXPECT_FALSE(settings_for(s, Method::kExact).headings.has_value());
+  EXPECT_EQ(settings_for(s, Method::kSweep).headings, 36);
+  EXPECT_EQ(settings_for(s, Method::kSweep).method, Method::kSweep);
+}
+
+}  // namespace
+}  // namespace landsite
