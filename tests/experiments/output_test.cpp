@@ -13,8 +13,8 @@
 #include "experiments/folder.hpp"
 #include "experiments/montecarlo.hpp"
 #include "experiments/plots.hpp"
-#include "support/maps.hpp"
 #include "landsite/io.hpp"
+#include "support/maps.hpp"
 
 namespace landsite::experiments {
 namespace {

@@ -10,8 +10,8 @@
 #include <random>
 
 #include "experiments/paper_run.hpp"
-#include "support/maps.hpp"
 #include "landsite/io.hpp"
+#include "support/maps.hpp"
 
 namespace landsite::experiments {
 namespace {
