@@ -26,6 +26,8 @@ pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 
 add_subdirectory(src)
 add_subdirectory(apps/landsite)
+# install() rules and the CMake package (docs/install.md).
+include(LandsiteInstall)
 
 if(LANDSITE_BUILD_TESTS)
   enable_testing()

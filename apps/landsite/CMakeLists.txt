@@ -21,6 +21,19 @@ target_link_libraries(landsite PRIVATE
   fmt::fmt
   nlohmann_json::nlohmann_json
 )
-target_compile_definitions(landsite PRIVATE
-  LANDSITE_DEFAULT_SCENARIO="${PROJECT_SOURCE_DIR}/examples/paper_map.json")
+# The bundled examples: installed under share/landsite/examples, found relative to the
+# executable; the source tree's copy for the executable in the build tree (cli_common.cpp).
+include(GNUInstallDirs)
+file(RELATIVE_PATH landsite_examples_from_bin
+     /prefix/${CMAKE_INSTALL_BINDIR} /prefix/${CMAKE_INSTALL_DATADIR}/landsite/examples)
+set_property(SOURCE cli_common.cpp APPEND PROPERTY COMPILE_DEFINITIONS
+  LANDSITE_EXAMPLES_FROM_BIN="${landsite_examples_from_bin}"
+  LANDSITE_SOURCE_EXAMPLES="${PROJECT_SOURCE_DIR}/examples")
+# `landsite --version`: the version and the commit (git describe, at configure time; CMake runs
+# again when HEAD moves, so the text follows new commits). Only main.cpp sees them, so a new
+# commit recompiles one file.
+include(LandsiteGitDescribe)
+landsite_git_describe(landsite_git_describe)
+set_property(SOURCE main.cpp APPEND PROPERTY COMPILE_DEFINITIONS
+  LANDSITE_VERSION="${PROJECT_VERSION}" LANDSITE_GIT_DESCRIBE="${landsite_git_describe}")
 landsite_configure_target(landsite)

@@ -4,6 +4,8 @@
 
 #include <charconv>
 #include <cmath>
+#include <filesystem>
+#include <system_error>
 #include <vector>
 
 namespace landsite::cli {
@@ -32,6 +34,21 @@ std::optional<std::vector<double>> parse_numbers(std::string_view text) {
 }
 
 }  // namespace
+
+std::string bundled_example(std::string_view name) {
+  namespace fs = std::filesystem;
+  // /proc/self/exe rather than argv[0]: it is the executable's real path whatever the PATH
+  // lookup or symbolic links that led to it. LANDSITE_EXAMPLES_FROM_BIN is the installed
+  // examples folder relative to the installed executable's folder.
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  if (!ec) {
+    const fs::path installed =
+        (exe.parent_path() / LANDSITE_EXAMPLES_FROM_BIN / name).lexically_normal();
+    if (fs::is_regular_file(installed, ec)) return installed.string();
+  }
+  return (fs::path(LANDSITE_SOURCE_EXAMPLES) / name).string();
+}
 
 void report_error(std::string_view file, const Error& error) {
   if (file.empty()) {

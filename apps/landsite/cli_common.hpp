@@ -27,6 +27,11 @@ void report_usage(std::string_view message);
 /// returns nullopt (the caller exits with kExitBadInput).
 std::optional<Scenario> load_scenario_or_report(const std::string& path);
 
+/// The path of a bundled example scenario (`paper_map.json`): the installed copy,
+/// <prefix>/share/landsite/examples/NAME found from the executable's own place, else the source
+/// tree's examples/ (the executable in the build tree). docs/install.md.
+std::string bundled_example(std::string_view name);
+
 /// An option value that must not be empty: `--svg ""` is a usage error, not "not given".
 CLI::Validator non_empty(std::string what);
 

@@ -27,9 +27,7 @@ namespace {
 namespace fs = std::filesystem;
 namespace ex = experiments;
 
-std::string default_grid_map() {
-  return (fs::path(LANDSITE_DEFAULT_SCENARIO).parent_path() / "grid_map.json").string();
-}
+std::string default_grid_map() { return bundled_example("grid_map.json"); }
 
 std::optional<std::vector<Method>> methods_or_report(const std::string& text) {
   auto methods = ex::parse_method_list(text);
@@ -115,7 +113,7 @@ int run_grid_command(const GridOptions& o) {
 // ---- table1 ----------------------------------------------------------------------------------
 
 struct Table1Options {
-  std::string scenario_path = LANDSITE_DEFAULT_SCENARIO;
+  std::string scenario_path = bundled_example("paper_map.json");
   std::string methods = "exact,fine,coarse,circle";
   std::string dense = "6,8.5";
   std::string large = "4,12.5";
@@ -166,7 +164,7 @@ int run_table1_command(const Table1Options& o) {
 // ---- paper -----------------------------------------------------------------------------------
 
 struct PaperOptions {
-  std::string map_path = LANDSITE_DEFAULT_SCENARIO;
+  std::string map_path = bundled_example("paper_map.json");
   std::string grid_path = default_grid_map();
   std::string methods = "exact,fine,coarse,circle";
   std::string out;

@@ -20,7 +20,7 @@ namespace landsite::cli {
 namespace {
 
 struct ExportOptions {
-  std::string scenario_path = LANDSITE_DEFAULT_SCENARIO;
+  std::string scenario_path = bundled_example("paper_map.json");
   std::string target;
   std::string method = "fine";
   std::string output;

@@ -20,7 +20,7 @@ namespace landsite::cli {
 namespace {
 
 struct MonteCarloOptions {
-  std::string scenario_path = LANDSITE_DEFAULT_SCENARIO;
+  std::string scenario_path = bundled_example("paper_map.json");
   std::string methods = "exact,fine,coarse,circle";
   std::string out;
   std::size_t trials = 1000;

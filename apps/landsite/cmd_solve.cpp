@@ -18,7 +18,7 @@ namespace landsite::cli {
 namespace {
 
 struct SolveOptions {
-  std::string scenario_path = LANDSITE_DEFAULT_SCENARIO;
+  std::string scenario_path = bundled_example("paper_map.json");
   std::string target;
   std::string targets_path;
   std::string method = "exact";

@@ -13,7 +13,10 @@ int main(int argc, char** argv) {
       "landsite: the safe landing pose closest to a desired location, with the lander's real "
       "footprint"};
   app.require_subcommand(1);
-  app.set_version_flag("--version", "landsite 0.1.0");
+  // The version and the commit of the build (git describe at configure time, "unknown" outside
+  // a git checkout); apps/landsite/CMakeLists.txt.
+  app.set_version_flag("--version",
+                       "landsite " LANDSITE_VERSION " (commit " LANDSITE_GIT_DESCRIBE ")");
   int exit_code = landsite::cli::kExitOk;
   landsite::cli::register_solve(app, exit_code);
   landsite::cli::register_verify(app, exit_code);
