@@ -16,6 +16,22 @@ if(LANDSITE_SANITIZE)
   return()
 endif()
 
+# numpy is a run-time need of the module (Planner.solve_many returns arrays; Debian:
+# python3-numpy). Unless told which interpreter (-DPython_EXECUTABLE=...), take the first python3
+# on PATH that imports numpy, passing over one without it (a version manager's default).
+if(NOT Python_EXECUTABLE)
+  string(REPLACE ":" ";" landsite_path_dirs "$ENV{PATH}")
+  foreach(dir IN LISTS landsite_path_dirs)
+    if(dir AND EXISTS "${dir}/python3")
+      execute_process(COMMAND "${dir}/python3" -c "import numpy" RESULT_VARIABLE numpy_rc
+                      OUTPUT_QUIET ERROR_QUIET)
+      if(numpy_rc EQUAL 0)
+        set(Python_EXECUTABLE "${dir}/python3" CACHE FILEPATH "The Python of the module")
+        break()
+      endif()
+    endif()
+  endforeach()
+endif()
 find_package(Python 3.8 QUIET COMPONENTS Interpreter Development.Module)
 if(Python_FOUND)
   # pybind11's config uses the Python found above (its FindPython mode) instead of searching
@@ -84,11 +100,20 @@ if(LANDSITE_BUILD_TESTS)
     set(landsite_python_interpreter ${Python_EXECUTABLE})
   endif()
   # unittest from the standard library only. PYTHONPATH points at the module's build folder;
-  # the command line runs through subprocess for the cross-check of its records.
+  # the command line runs through subprocess for the cross-check of its records. test_arrays:
+  # points as numpy arrays and Planner.solve_many.
   add_test(NAME python_landsite
-           COMMAND ${landsite_python_interpreter} -m unittest -v test_landsite
+           COMMAND ${landsite_python_interpreter} -m unittest -v test_landsite test_arrays
            WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/tests)
   set_tests_properties(python_landsite PROPERTIES
     ENVIRONMENT "PYTHONPATH=$<TARGET_FILE_DIR:landsite_python>;PYTHONDONTWRITEBYTECODE=1;LANDSITE_SOURCE_DIR=${PROJECT_SOURCE_DIR};LANDSITE_CLI=$<TARGET_FILE:landsite>"
     TIMEOUT 300)
+  # pip install --no-build-isolation . into a virtual environment; setup.py reuses this build
+  # folder (LANDSITE_CMAKE_BUILD_DIR), so the module is not compiled again.
+  add_test(NAME python_pip_install
+           COMMAND ${landsite_python_interpreter} -m unittest -v test_pip_install
+           WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/tests)
+  set_tests_properties(python_pip_install PROPERTIES
+    ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1;LANDSITE_SOURCE_DIR=${PROJECT_SOURCE_DIR};LANDSITE_CMAKE_BUILD_DIR=${PROJECT_BINARY_DIR}"
+    TIMEOUT 600)
 endif()

@@ -12,18 +12,25 @@
 // copied first, with the GIL held, so that no other Python thread can change them mid-solve
 // (solve.hpp: settings are read, never written, during a solve).
 
+#include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 #include <pybind11/stl/filesystem.h>
 
+#include <algorithm>
+#include <array>
+#include <atomic>
 #include <cmath>
 #include <cstdint>
+#include <exception>
 #include <filesystem>
+#include <limits>
 #include <memory>
 #include <mutex>
 #include <optional>
 #include <set>
 #include <string>
+#include <thread>
 #include <utility>
 #include <vector>
 
@@ -107,6 +114,17 @@ Vec2 vec2_from_sequence(const py::sequence& s) {
   }
 }
 
+// A Vec2 from a numpy array of two numbers (shape (2,)); any numeric dtype is converted.
+Vec2 vec2_from_array(const py::array& a) {
+  if (a.ndim() != 1 || a.shape(0) != 2) {
+    throw py::value_error("Vec2: expected an array of shape (2,), got shape " +
+                          std::string(py::str(a.attr("shape"))));
+  }
+  const auto values = py::array_t<double, py::array::forcecast>::ensure(a);
+  if (!values) throw py::type_error("Vec2: expected an array of two numbers");
+  return {values.at(0), values.at(1)};
+}
+
 // Keyword construction of a plain settings-like struct: `SolveSettings(method=..., headings=90)`.
 // Each keyword is set as an attribute of a default-constructed copy, so it goes through the same
 // typed property (and its conversion errors) as `s.headings = 90`; unknown names are a
@@ -160,12 +178,127 @@ void def_enum_values(py::enum_<E>& e, bool (*is_value)(E)) {
   }
 }
 
-// The Python side of a Planner: the planner and the lock that serialises solves on it.
+// The Python side of a Planner: the planner and the lock that serialises solves on it. The
+// extra planners of solve_many(threads=K) are made on first use and kept (they are set up once,
+// like the first), guarded by the same lock.
 struct PyPlanner {
   explicit PyPlanner(Scenario scenario) : planner(std::move(scenario)) {}
   Planner planner;
+  std::vector<std::unique_ptr<Planner>> workers;
   std::mutex mutex;
 };
+
+// The (N, 2) targets of solve_many, copied out of any array-like (a numpy array of any numeric
+// dtype, a list of pairs) with the GIL held.
+std::vector<Vec2> targets_from_array(const py::object& targets) {
+  const auto a = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(targets);
+  if (!a) throw py::type_error("solve_many: targets must be an (N, 2) array of numbers");
+  if (a.ndim() != 2 || a.shape(1) != 2) {
+    throw py::value_error("solve_many: targets must have shape (N, 2), got shape " +
+                          std::string(py::str(a.attr("shape"))));
+  }
+  std::vector<Vec2> out(static_cast<std::size_t>(a.shape(0)));
+  const auto view = a.unchecked<2>();
+  for (py::ssize_t i = 0; i < a.shape(0); ++i) {
+    out[static_cast<std::size_t>(i)] = {view(i, 0), view(i, 1)};
+    if (!std::isfinite(view(i, 0)) || !std::isfinite(view(i, 1))) {
+      throw py::value_error("solve_many: targets[" + std::to_string(i) + "] is not finite");
+    }
+  }
+  return out;
+}
+
+// One row of solve_many's columns: the record's numbers (FORMATS.md "Result record").
+struct SolvedRow {
+  std::uint8_t status = 0;
+  double x = std::numeric_limits<double>::quiet_NaN();
+  double y = std::numeric_limits<double>::quiet_NaN();
+  double theta = std::numeric_limits<double>::quiet_NaN();
+  double offset = kInf;
+  double bound = std::numeric_limits<double>::quiet_NaN();
+  double clearance = kInf;
+};
+
+SolvedRow row_of(const SolveResult& r) {
+  SolvedRow row;
+  row.status = static_cast<std::uint8_t>(r.status);
+  if (r.pose) {
+    row.x = r.pose->t.x;
+    row.y = r.pose->t.y;
+    row.theta = r.pose->theta;
+  }
+  row.offset = r.offset;
+  row.bound = r.bound;
+  row.clearance = r.clearance;
+  return row;
+}
+
+// Solves every target on `threads` planners (the Python Planner's own and threads - 1 kept
+// copies of its scenario), each taking the next unsolved target, so that slow targets do not
+// hold up a fixed share. Runs without the GIL; the caller holds p.mutex.
+std::vector<SolvedRow> solve_all(PyPlanner& p, const std::vector<Vec2>& targets,
+                                 const SolveSettings& settings, int threads) {
+  std::vector<SolvedRow> rows(targets.size());
+  // No more planners than targets; at least the Python Planner's own.
+  const std::size_t count =
+      std::max<std::size_t>(1, std::min(static_cast<std::size_t>(threads), targets.size()));
+  while (p.workers.size() + 1 < count) {
+    p.workers.push_back(std::make_unique<Planner>(p.planner.scenario()));
+  }
+  std::atomic<std::size_t> next{0};
+  std::vector<std::exception_ptr> failures(count);
+  auto work = [&](Planner& planner, std::size_t worker) {
+    try {
+      for (std::size_t i = next++; i < targets.size(); i = next++) {
+        rows[i] = row_of(planner.solve(targets[i], settings));
+      }
+    } catch (...) {
+      failures[worker] = std::current_exception();
+      next = targets.size();  // the others stop after their current target
+    }
+  };
+  std::vector<std::thread> pool;
+  pool.reserve(count - 1);
+  try {
+    for (std::size_t w = 1; w < count; ++w) {
+      pool.emplace_back(work, std::ref(*p.workers[w - 1]), w);
+    }
+  } catch (...) {  // a thread could not be started: stop the started ones, then report
+    next = targets.size();
+    for (std::thread& t : pool) t.join();
+    throw;
+  }
+  work(p.planner, 0);
+  for (std::thread& t : pool) t.join();
+  for (const std::exception_ptr& failure : failures) {
+    if (failure) std::rethrow_exception(failure);
+  }
+  return rows;
+}
+
+// The columns of solve_many as numpy arrays, in a SolveManyResult named tuple.
+py::object columns_of(const std::vector<SolvedRow>& rows) {
+  const auto n = static_cast<py::ssize_t>(rows.size());
+  py::array_t<std::uint8_t> status(n);
+  std::array<py::array_t<double>, 6> values{py::array_t<double>(n), py::array_t<double>(n),
+                                            py::array_t<double>(n), py::array_t<double>(n),
+                                            py::array_t<double>(n), py::array_t<double>(n)};
+  auto s = status.mutable_unchecked<1>();
+  std::array<double*, 6> out{};
+  for (std::size_t c = 0; c < values.size(); ++c) out[c] = values[c].mutable_data();
+  for (py::ssize_t i = 0; i < n; ++i) {
+    const SolvedRow& r = rows[static_cast<std::size_t>(i)];
+    s(i) = r.status;
+    out[0][i] = r.x;
+    out[1][i] = r.y;
+    out[2][i] = r.theta;
+    out[3][i] = r.offset;
+    out[4][i] = r.bound;
+    out[5][i] = r.clearance;
+  }
+  const py::object tuple_type = py::module_::import("landsite").attr("SolveManyResult");
+  return tuple_type(status, values[0], values[1], values[2], values[3], values[4], values[5]);
+}
 
 }  // namespace
 }  // namespace landsite
@@ -202,6 +335,7 @@ PYBIND11_MODULE(landsite, m) {
              return Vec2{x, y};
            }),
            "x"_a, "y"_a)
+      .def(py::init(&vec2_from_array), "xy"_a, "From a numpy array of shape (2,).")
       .def(py::init(&vec2_from_sequence), "xy"_a, "From a sequence of two numbers.")
       .def_readwrite("x", &Vec2::x)
       .def_readwrite("y", &Vec2::y)
@@ -217,6 +351,7 @@ PYBIND11_MODULE(landsite, m) {
       .def("__repr__", &repr_vec2);
   py::implicitly_convertible<py::tuple, Vec2>();
   py::implicitly_convertible<py::list, Vec2>();
+  py::implicitly_convertible<py::array, Vec2>();
 
   py::class_<Box2>(m, "Box2", "Axis-aligned box; empty when min > max in either axis.")
       .def(py::init<>(), "The empty box.")
@@ -493,7 +628,41 @@ PYBIND11_MODULE(landsite, m) {
           },
           "target"_a, "settings"_a = SolveSettings{},
           "The safe pose closest to target by settings.method. The pose (if any) has passed "
-          "verify; clearance comes from it. Runs without the GIL.");
+          "verify; clearance comes from it. Runs without the GIL.")
+      .def(
+          "solve_many",
+          [](PyPlanner& p, const py::object& targets, const SolveSettings& settings_in,
+             int threads) {
+            if (threads < 1) throw py::value_error("solve_many: threads must be at least 1");
+            if (settings_in.alternatives > 0) {
+              throw py::value_error(
+                  "solve_many: alternatives are not returned as columns; use solve() for them");
+            }
+            const std::vector<Vec2> points = targets_from_array(targets);
+            const SolveSettings copy = settings_in;  // copied with the GIL held
+            std::vector<SolvedRow> rows;
+            {
+              py::gil_scoped_release release;
+              const std::lock_guard<std::mutex> lock(p.mutex);
+              rows = solve_all(p, points, copy, threads);
+            }
+            return columns_of(rows);
+          },
+          "targets"_a, "settings"_a = SolveSettings{}, "threads"_a = 1,
+          "Solves each row of targets (an (N, 2) array or a list of (x, y)) and returns a "
+          "SolveManyResult of numpy arrays of length N: status (uint8, the Status values), x, y, "
+          "theta (nan without a pose), offset (inf without a pose), bound (nan without one), "
+          "clearance. Every pose has passed verify. Runs without the GIL, on `threads` planners "
+          "(this one and threads - 1 copies of its scenario, kept for later calls).");
+
+  m.attr("SolveManyResult") =
+      py::module_::import("collections")
+          .attr("namedtuple")("SolveManyResult", py::make_tuple("status", "x", "y", "theta",
+                                                                "offset", "bound", "clearance"));
+  m.attr("SolveManyResult").attr("__module__") = "landsite";
+  m.attr("SolveManyResult").attr("__doc__") =
+      "The columns of Planner.solve_many, numpy arrays of length N: status (uint8: "
+      "landsite.Status(value)), x, y, theta, offset, bound, clearance.";
 
   // ---- verify ----------------------------------------------------------------------------
   py::class_<Overlap>(m, "Overlap", "One lander piece overlapping one hazard.")
