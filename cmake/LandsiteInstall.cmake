@@ -108,8 +108,10 @@ install(FILES ${PROJECT_BINARY_DIR}/landsite-config.cmake
               ${PROJECT_BINARY_DIR}/landsite-config-version.cmake
         DESTINATION ${landsite_cmake_dir})
 
-# pkg-config: the static libraries in link order, then what they need. The prefix is found from
-# the .pc file's own place (${pcfiledir}), so the tree can be installed under any --prefix.
+# pkg-config: the static libraries in link order, then the shared libraries they need ({fmt},
+# cairo; Eigen, Boost and nlohmann_json are header-only and used inside the libraries only).
+# The prefix is found from the .pc file's own place (${pcfiledir}), so the tree can be
+# installed under any --prefix.
 set(landsite_pc_dir ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
 file(RELATIVE_PATH landsite_pc_to_prefix /prefix/${landsite_pc_dir} /prefix)
 string(REGEX REPLACE "/$" "" landsite_pc_to_prefix "${landsite_pc_to_prefix}")
