@@ -29,6 +29,8 @@ add_subdirectory(apps/landsite)
 set(landsite_solver_targets landsite_solve landsite_exact landsite_miqp landsite_circle)
 landsite_check_layer(landsite_io FORBIDS ${landsite_solver_targets})
 landsite_check_layer(landsite_render FORBIDS ${landsite_solver_targets})
+# install() rules and the CMake package (docs/install.md).
+include(LandsiteInstall)
 
 if(LANDSITE_BUILD_TESTS)
   enable_testing()
