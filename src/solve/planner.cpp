@@ -10,19 +10,30 @@
 #include "exact/sweep_solver.hpp"
 #include "landsite/solve.hpp"
 #include "miqp/miqp_solver.hpp"
+#include "solve/local_frame.hpp"
 
 namespace landsite {
 
 struct Planner::Impl {
   explicit Impl(Scenario s)
-      : scenario(std::move(s)),
+      : map(std::move(s)),
+        frame(map),
+        scenario(frame.to_local(map)),
         index(scenario.hazards),
         sweep(scenario, index),
         exact(scenario, index),
         circle(scenario, index),
         miqp(scenario, index) {}
 
-  Scenario scenario;
+  SolveResult solve(Vec2 target, const SolveSettings& settings);
+
+  Scenario map;  // as given
+  // Every method solves the map moved to its region's centre (local_frame.hpp); only the
+  // answer goes back to map coordinates.
+  LocalFrame frame;
+  Scenario scenario;  // the map in the local frame
+  // The scenario that the last solve verified its poses against (the grown one with --margin).
+  const Scenario* verified = nullptr;
   HazardIndex index;
   SweepSolver sweep;
   ExactSolver exact;
@@ -39,32 +50,40 @@ Planner::~Planner() = default;
 Planner::Planner(Planner&&) noexcept = default;
 Planner& Planner::operator=(Planner&&) noexcept = default;
 
-const Scenario& Planner::scenario() const noexcept { return impl_->scenario; }
+const Scenario& Planner::scenario() const noexcept { return impl_->map; }
 
 SolveResult Planner::solve(Vec2 target, const SolveSettings& settings) {
+  SolveResult local = impl_->solve(impl_->frame.to_local(target), settings);
+  return impl_->frame.to_map(std::move(local), *impl_->verified, target, settings);
+}
+
+// In the local frame.
+SolveResult Planner::Impl::solve(Vec2 target, const SolveSettings& settings) {
+  verified = &scenario;
   if (settings.margin > 0.0) {
     // Safety margin: every method solves, and verifies against, the hazards grown by it
     // (grow_hazards: the grown polygons contain hazard (+) disc(margin)).
-    if (!impl_->grown || impl_->grown_margin != settings.margin) {
-      impl_->grown = std::make_unique<Planner>(grow_hazards(impl_->scenario, settings.margin));
-      impl_->grown_margin = settings.margin;
+    if (!grown || grown_margin != settings.margin) {
+      grown = std::make_unique<Planner>(grow_hazards(scenario, settings.margin));
+      grown_margin = settings.margin;
     }
     SolveSettings inner = settings;
     inner.margin = 0.0;
-    SolveResult result = impl_->grown->solve(target, inner);
+    SolveResult result = grown->solve(target, inner);
+    verified = &grown->scenario();
     result.set_counter("margin", settings.margin);
     return result;
   }
   switch (settings.method) {
     case Method::kExact:
-      return impl_->exact.solve(target, settings);
+      return exact.solve(target, settings);
     case Method::kSweep:
-      return impl_->sweep.solve(target, settings);
+      return sweep.solve(target, settings);
     case Method::kCircle:
-      return impl_->circle.solve(target, settings);
+      return circle.solve(target, settings);
     case Method::kFine:
     case Method::kCoarse:
-      return impl_->miqp.solve(target, settings);
+      return miqp.solve(target, settings);
     default:
       break;
   }

@@ -64,7 +64,8 @@ TEST(Verify, TouchingIsSafe) {
   t.hazards.push_back(poly({{x, 9}, {x + 2, 9}, {x + 2, 11}, {x, 11}}));
   const VerifyReport rt = verify(t, Pose2{{10, 10}, kPi / 4});
   EXPECT_TRUE(rt.safe);
-  EXPECT_EQ(rt.clearance, 0.0);  // within the tolerance: reported as contact
+  // Contact up to rounding (either side of it: an overlap within the tolerance is reported as 0).
+  EXPECT_NEAR(rt.clearance, 0.0, 1e-12);
   // A little further in is an overlap; a little further out is a gap.
   const VerifyReport in = verify(t, Pose2{{10.001, 10}, kPi / 4});
   EXPECT_FALSE(in.safe);
