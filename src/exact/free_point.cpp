@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "exact/polygon_offset.hpp"
 #include "landsite/scenario.hpp"
 
 namespace landsite {
@@ -35,6 +36,58 @@ void add_edge(const FreePointQuery& q, Vec2 a, Vec2 b, std::uint32_t owner,
   const double da = weighted_offset(q.weights, a, q.target);
   if (da < q.limit) ws.candidates.push_back({da, a});
   ws.edges.push_back({a, b, box, owner});
+}
+
+void add_crossing(const FreePointQuery& q, const FreePointWorkspace::Edge& e,
+                  const FreePointWorkspace::Edge& f, FreePointWorkspace& ws) {
+  if (!e.box.intersects(f.box)) return;
+  if (const auto x = segment_intersection(e.a, e.b, f.a, f.b)) {
+    const double d = weighted_offset(q.weights, *x, q.target);
+    if (d < q.limit) ws.candidates.push_back({d, *x});
+  }
+}
+
+// Above this many edge pairs of two groups, their crossings are found by a sweep over x.
+constexpr std::size_t kSweepPairs = 1024;
+
+// The crossings of the edges near_a with the edges near_b by a sweep over x: an edge is
+// compared only with the other group's edges whose x range contains its left end. The
+// boundary of a convex obstacle has at most two edges over any x (its upper and lower chains,
+// plus vertical edges), so the work is linear in the edges rather than their product; every
+// pair whose boxes meet is still compared (one of the two starts inside the other's x range).
+void cross_by_sweep(const FreePointQuery& q, FreePointWorkspace& ws) {
+  const auto left = [&](std::uint32_t i) { return ws.edges[i].box.min.x; };
+  const auto by_left = [&](std::uint32_t i, std::uint32_t j) {
+    return left(i) < left(j) || (left(i) == left(j) && i < j);
+  };
+  std::sort(ws.near_a.begin(), ws.near_a.end(), by_left);
+  std::sort(ws.near_b.begin(), ws.near_b.end(), by_left);
+  ws.active_a.clear();
+  ws.active_b.clear();
+  const auto prune = [&](std::vector<std::uint32_t>& active, double x) {
+    std::erase_if(active, [&](std::uint32_t i) { return ws.edges[i].box.max.x < x; });
+  };
+  std::size_t ia = 0;
+  std::size_t ib = 0;
+  while (ia < ws.near_a.size() || ib < ws.near_b.size()) {
+    const bool from_a =
+        ib == ws.near_b.size() || (ia < ws.near_a.size() && !by_left(ws.near_b[ib], ws.near_a[ia]));
+    const std::uint32_t e = from_a ? ws.near_a[ia++] : ws.near_b[ib++];
+    const double x = left(e);
+    std::vector<std::uint32_t>& own = from_a ? ws.active_a : ws.active_b;
+    std::vector<std::uint32_t>& other = from_a ? ws.active_b : ws.active_a;
+    prune(other, x);
+    for (std::uint32_t f : other) {
+      // The pair in the order of the direct loop (edge of group a first).
+      if (from_a) {
+        add_crossing(q, ws.edges[e], ws.edges[f], ws);
+      } else {
+        add_crossing(q, ws.edges[f], ws.edges[e], ws);
+      }
+    }
+    prune(own, x);
+    own.push_back(e);
+  }
 }
 
 // Edges of one obstacle meet only at its vertices (already candidates), the region's own edges
@@ -78,16 +131,13 @@ void add_crossings(const FreePointQuery& q, FreePointWorkspace& ws) {
       for (std::uint32_t j = h.begin; j < h.end; ++j) {
         if (ws.edges[j].box.intersects(g.box)) ws.near_b.push_back(j);
       }
+      if (ws.near_a.size() * ws.near_b.size() > kSweepPairs) {
+        cross_by_sweep(q, ws);
+        continue;
+      }
       for (std::uint32_t i : ws.near_a) {
         const auto& e = ws.edges[i];
-        for (std::uint32_t j : ws.near_b) {
-          const auto& f = ws.edges[j];
-          if (!e.box.intersects(f.box)) continue;
-          if (const auto x = segment_intersection(e.a, e.b, f.a, f.b)) {
-            const double d = weighted_offset(q.weights, *x, q.target);
-            if (d < q.limit) ws.candidates.push_back({d, *x});
-          }
-        }
+        for (std::uint32_t j : ws.near_b) add_crossing(q, e, ws.edges[j], ws);
       }
     }
   }
@@ -113,9 +163,55 @@ Vec2 weighted_projection(Vec2 weights, Vec2 a, Vec2 b, Vec2 target) noexcept {
 
 namespace {
 
-bool inside(const ObstacleSet& obstacles, std::size_t i, const FreePointQuery& q, Vec2 p) noexcept {
+// p strictly inside the CCW convex polygon `c`: a binary search over the fan of triangles from
+// c[0], then the one edge that closes p's triangle.
+bool strictly_inside_convex(std::span<const Vec2> c, Vec2 p) noexcept {
+  const std::size_t m = c.size();
+  if (m < 3) return false;
+  const Vec2 o = c[0];
+  if (!(cross(c[1] - o, p - o) > 0.0) || !(cross(c[m - 1] - o, p - o) < 0.0)) return false;
+  std::size_t lo = 1;  // cross(c[lo] - o, p - o) > 0 >= ... until hi
+  std::size_t hi = m - 1;
+  while (hi - lo > 1) {
+    const std::size_t mid = (lo + hi) / 2;
+    if (cross(c[mid] - o, p - o) >= 0.0) {
+      lo = mid;
+    } else {
+      hi = mid;
+    }
+  }
+  return cross(c[hi] - c[lo], p - c[lo]) > 0.0;
+}
+
+// Obstacle i eroded by inside_tol (docs/certificate.md section 6): a point deeper than
+// inside_tol in the obstacle is exactly a point of the erosion's interior. Built once per
+// query and obstacle.
+std::span<const Vec2> core_of(const ObstacleSet& obstacles, std::size_t i, const FreePointQuery& q,
+                              FreePointWorkspace& ws) {
+  if (ws.core_begin[i] < 0) {
+    const auto v = obstacles.vertices(i);
+    const std::size_t start = ws.core.size();
+    ws.core.resize(start + 2 * v.size());
+    if (ws.core_scratch.size() < 2 * v.size()) ws.core_scratch.resize(2 * v.size());
+    // Merging vertices closer than 1e-3 inside_tol shrinks the erosion by at most that: a
+    // point counted free may be deeper than inside_tol by 1e-13 D_sr, far inside verify's tol.
+    const std::size_t n = erode_convex(v, obstacles.normals(i), q.inside_tol, 1e-3 * q.inside_tol,
+                                       {ws.core.data() + start, 2 * v.size()},
+                                       {ws.core_scratch.data(), 2 * v.size()});
+    ws.core.resize(start + n);
+    ws.core_begin[i] = static_cast<std::int64_t>(start);
+    ws.core_size[i] = static_cast<std::uint32_t>(n);
+  }
+  return {ws.core.data() + ws.core_begin[i], ws.core_size[i]};
+}
+
+bool inside(const ObstacleSet& obstacles, std::size_t i, const FreePointQuery& q, Vec2 p,
+            FreePointWorkspace* ws) {
   // Deeper than inside_tol inside the obstacle implies as deep inside its box.
   if (!obstacles.box(i).inflated(-q.inside_tol).contains(p)) return false;
+  if (ws != nullptr && obstacles.vertices(i).size() > kBinarySearchVertices) {
+    return strictly_inside_convex(core_of(obstacles, i, q, *ws), p);
+  }
   return max_edge_distance(obstacles.vertices(i), obstacles.normals(i), p) < -q.inside_tol;
 }
 
@@ -123,11 +219,11 @@ bool inside(const ObstacleSet& obstacles, std::size_t i, const FreePointQuery& q
 // order of distance and the nearest ones mostly lie inside the same few obstacles around the
 // target, so a blocked candidate usually costs one test instead of one per obstacle.
 bool is_free_hinted(const ObstacleSet& obstacles, const FreePointQuery& q, Vec2 p,
-                    std::size_t& hint) noexcept {
+                    std::size_t& hint, FreePointWorkspace* ws) {
   if (!q.region.contains(p, q.inside_tol)) return false;
-  if (hint < obstacles.size() && inside(obstacles, hint, q, p)) return false;
+  if (hint < obstacles.size() && inside(obstacles, hint, q, p, ws)) return false;
   for (std::size_t i = 0; i < obstacles.size(); ++i) {
-    if (i != hint && inside(obstacles, i, q, p)) {
+    if (i != hint && inside(obstacles, i, q, p, ws)) {
       hint = i;
       return false;
     }
@@ -139,12 +235,18 @@ bool is_free_hinted(const ObstacleSet& obstacles, const FreePointQuery& q, Vec2 
 
 bool is_free(const ObstacleSet& obstacles, const FreePointQuery& q, Vec2 p) noexcept {
   std::size_t hint = obstacles.size();
-  return is_free_hinted(obstacles, q, p, hint);
+  return is_free_hinted(obstacles, q, p, hint, nullptr);
 }
 
 std::optional<FreePoint> nearest_free_point(const ObstacleSet& obstacles, const FreePointQuery& q,
                                             FreePointWorkspace& ws) {
-  if (q.limit > 0.0 && is_free(obstacles, q, q.target)) return FreePoint{q.target, 0.0};
+  ws.core.clear();
+  ws.core_begin.assign(obstacles.size(), -1);
+  ws.core_size.resize(obstacles.size());
+  std::size_t target_hint = obstacles.size();
+  if (q.limit > 0.0 && is_free_hinted(obstacles, q, q.target, target_hint, &ws)) {
+    return FreePoint{q.target, 0.0};
+  }
   ws.candidates.clear();
   ws.edges.clear();
   for (std::size_t i = 0; i < obstacles.size(); ++i) {
@@ -169,7 +271,7 @@ std::optional<FreePoint> nearest_free_point(const ObstacleSet& obstacles, const 
   while (begin != end) {
     std::pop_heap(begin, end, farther);
     --end;
-    if (!is_free_hinted(obstacles, q, end->p, hint)) continue;
+    if (!is_free_hinted(obstacles, q, end->p, hint, &ws)) continue;
     // Clamping moves the point by at most inside_tol (it passed the region test with it).
     const Vec2 p = clamp_to(q.region, end->p);
     return FreePoint{p, weighted_offset(q.weights, p, q.target)};

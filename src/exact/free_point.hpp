@@ -56,9 +56,20 @@ class FreePointWorkspace {
   std::vector<Candidate> candidates;
   std::vector<Edge> edges;
   std::vector<Group> groups;
-  std::vector<std::uint32_t> order;           // groups by the left side of their box
-  std::vector<std::uint32_t> near_a, near_b;  // edges of two groups that meet the other's box
+  std::vector<std::uint32_t> order;               // groups by the left side of their box
+  std::vector<std::uint32_t> near_a, near_b;      // edges of two groups that meet the other's box
+  std::vector<std::uint32_t> active_a, active_b;  // the sweep over x of large groups
+  // Large obstacles eroded by inside_tol, built when a candidate first falls in their box, so
+  // that the depth test costs a binary search instead of one test per edge.
+  std::vector<std::int64_t> core_begin;  // per obstacle: -1 not built, else start in core
+  std::vector<std::uint32_t> core_size;
+  std::vector<Vec2> core;
+  std::vector<Vec2> core_scratch;
 };
+
+/// Obstacles with more vertices are tested against their erosion by inside_tol with a binary
+/// search (O(log n)); smaller ones edge by edge.
+inline constexpr std::size_t kBinarySearchVertices = 32;
 
 /// W-distance from `target` to a box (0 inside).
 double weighted_distance_to_box(Vec2 weights, Vec2 target, const Box2& box) noexcept;

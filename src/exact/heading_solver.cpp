@@ -22,12 +22,17 @@ HeadingSolver::HeadingSolver(const Scenario& scenario, const HazardIndex& index)
   piece_box_.resize(scenario.lander.size());
   near_.reserve(scenario.hazards.size());
   // Per hazard vertex, its room to the edges that do not meet it (the interval bound uses it
-  // to skip most membership tests).
+  // to skip most membership tests). Quadratic in the vertices: a larger hazard gets room 0,
+  // and its kind-2 points are then left out (relax_obstacle).
   gap_begin_.reserve(scenario.hazards.size() + 1);
   for (const ConvexPolygon& hz : scenario.hazards) {
     gap_begin_.push_back(vertex_gap_.size());
     const auto v = hz.vertices();
     const auto nrm = hz.normals();
+    if (v.size() > kMaxTestedVertices) {
+      vertex_gap_.insert(vertex_gap_.end(), v.size(), 0.0);
+      continue;
+    }
     for (std::size_t j = 0; j < v.size(); ++j) {
       double room = kInf;
       for (std::size_t e = 0; e < v.size(); ++e) {
@@ -213,7 +218,9 @@ void HeadingSolver::relax_obstacle(std::span<const Vec2> exact, std::span<const 
       // the move plus the largest shift, |a| chord + extra + slack (the support of K_a is at
       // most |a| chord); otherwise test them one by one.
       bool inside = std::sqrt(dot(d, d)) + ra * chord + extra + slack <= gap[hj];
-      if (!inside) {
+      // Testing every edge of a large hazard for every point would cost the square of its
+      // vertices: such a point is left out instead (the hull only shrinks).
+      if (!inside && nh <= kMaxTestedVertices) {
         const Vec2 p = hv[hj] + d;
         inside = true;
         for (std::size_t e = 0; e < nh && inside; ++e) {
@@ -262,14 +269,18 @@ void HeadingSolver::relax_obstacle(std::span<const Vec2> exact, std::span<const 
   }
 }
 
-std::optional<FreePoint> HeadingSolver::free_point(const ObstacleSet& obstacles, bool bound,
+std::optional<FreePoint> HeadingSolver::free_point(const ObstacleSet& obstacles, bool /*bound*/,
                                                    Vec2 target, double limit) {
   const double tol = scenario_.tolerance();
   FreePointQuery q;
   q.target = target;
   q.weights = scenario_.weights;
-  // verify accepts F up to tol outside the region: the bound must cover those poses too.
-  q.region = bound ? scenario_.region.inflated(tol) : scenario_.region;
+  // The bound and the exact solve count the same points as free: the region and the
+  // obstacles with the same tolerance (docs/certificate.md section 4, "Termination"). Were
+  // the bound's free set larger at zero width (as when it also admitted verify's whole
+  // tolerance), poses in the difference would keep every bound finite while the exact solve
+  // never finds them, and intervals would split without end.
+  q.region = scenario_.region;
   q.limit = limit;
   // A tenth of verify's tolerance: a point accepted here is deeper than verify allows by no
   // more than rounding (~1e-15 D_sr) plus the region clamp (also <= this), so verify passes it.
@@ -282,8 +293,7 @@ std::optional<FreePoint> HeadingSolver::solve_within(double theta_rad, double ha
                                                      Vec2 target, double limit, bool use_index) {
   build_obstacles(theta_rad, reach_box(target, limit), target, limit, use_index, obstacles_);
   if (half_width < 0.0) return free_point(obstacles_, false, target, limit);
-  // verify accepts overlaps up to tol deep: eroding by tol more covers those poses too.
-  erode_obstacles(obstacles_, half_width, scenario_.tolerance() + bound_slack_, eroded_);
+  erode_obstacles(obstacles_, half_width, bound_slack_, eroded_);
   return free_point(eroded_, true, target, limit);
 }
 
@@ -323,7 +333,7 @@ void HeadingSolver::prepare(double theta_rad, Vec2 target, double limit, bool us
 }
 
 std::optional<FreePoint> HeadingSolver::prepared_bound(double half_width, double limit) {
-  erode_obstacles(obstacles_, std::abs(half_width), scenario_.tolerance() + bound_slack_, eroded_);
+  erode_obstacles(obstacles_, std::abs(half_width), bound_slack_, eroded_);
   return free_point(eroded_, true, prepared_target_, limit);
 }
 

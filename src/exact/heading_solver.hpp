@@ -36,11 +36,11 @@ class HeadingSolver {
                                  bool use_index = true);
 
   /// A lower bound for the heading interval [theta_m - half_width, theta_m + half_width]: the
-  /// point nearest to `target` that lies in the region (grown by tol) and outside every
-  /// relaxed obstacle (a convex subset of C_hk(theta) for every theta of the interval, eroded
-  /// by tol = scenario.tolerance() more: verify accepts overlaps up to that depth, so the bound
-  /// covers every pose verify would accept). No pose whose F is W-closer to the target than the
-  /// returned distance is safe at any heading of the interval. nullopt: no such point with
+  /// point nearest to `target` that lies in the region and outside every relaxed obstacle (a
+  /// convex subset of C_hk(theta) for every theta of the interval), free by the same test as
+  /// solve() so that the two meet as the interval shrinks (docs/certificate.md section 4). No
+  /// pose whose F is W-closer to the target than the returned distance is safe at any heading
+  /// of the interval. nullopt: no such point with
   /// W-distance < limit (with limit = kInf: none in the region, a proof that the interval holds
   /// no safe pose). Keep-outs are honoured (eroded by tol only).
   std::optional<FreePoint> interval_bound(double theta_m, double half_width, Vec2 target,
@@ -79,6 +79,10 @@ class HeadingSolver {
 
   /// Largest vertex radius of lander piece h about F (the r_h of the interval bound).
   [[nodiscard]] double piece_radius(std::size_t h) const noexcept { return piece_radius_[h]; }
+
+  /// Hazards with more vertices skip the per-point membership test of the interval bound's
+  /// per-vertex erosion (kind 2, docs/certificate.md section 3), which is quadratic in them.
+  static constexpr std::size_t kMaxTestedVertices = 64;
 
   /// Tags of keep-out obstacles start here (hazard tags are below piece_count * hazard_count).
   static constexpr std::uint32_t kKeepOutTag = 0xF0000000u;

@@ -1,0 +1,98 @@
+// Every run ends, and ends with a proof (docs/certificate.md section 4, "Termination"): the
+// degenerate map whose only poses touch a hazard that covers the region, and a sweep over a
+// 10,000-vertex hazard. Each solve has a generous time limit only so that a regression
+// fails instead of hanging; the assertions require the proven answer, never one cut by it.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+#include "landsite/io.hpp"
+#include "landsite/solve.hpp"
+#include "landsite/verify.hpp"
+
+namespace landsite {
+namespace {
+
+Scenario example(const std::string& name) {
+  const char* dir = std::getenv("LANDSITE_SOURCE_DIR");
+  auto loaded = load_scenario(std::string(dir ? dir : ".") + "/examples/" + name + ".json");
+  EXPECT_TRUE(loaded.has_value());
+  return std::move(loaded->scenario);
+}
+
+ConvexPolygon regular_polygon(Vec2 centre, double radius, int sides) {
+  std::vector<Vec2> pts;
+  for (int i = 0; i < sides; ++i) {
+    pts.push_back(centre + rotate(Vec2{radius, 0.0}, 2.0 * kPi * i / sides));
+  }
+  return *ConvexPolygon::from_points(pts);
+}
+
+SolveSettings with_limit(Method method, double seconds = 60.0) {
+  SolveSettings s;
+  s.method = method;
+  s.time_limit_s = seconds;
+  return s;
+}
+
+void expect_verified(const Planner& planner, const SolveResult& r) {
+  ASSERT_TRUE(r.pose.has_value());
+  const VerifyReport check = verify(planner.scenario(), *r.pose);
+  EXPECT_TRUE(check.safe && check.in_region);
+}
+
+// The grid map plus a hazard equal to the region, a triangular lander whose F is a vertex: a
+// pose exists only with F on the region's boundary and the triangle outside it.
+Scenario covered_grid() {
+  Scenario s = example("grid_map");
+  s.hazards.push_back(
+      *ConvexPolygon::from_points(std::vector<Vec2>{{0, 0}, {10, 0}, {10, 10}, {0, 10}}));
+  s.lander = {*ConvexPolygon::from_points(std::vector<Vec2>{{0, 0}, {0.5, 0}, {0, 0.5}})};
+  return s;
+}
+
+TEST(Termination, HazardCoveringTheRegionWithATinyMargin) {
+  Planner planner(covered_grid());
+  const Vec2 target{4.610834817992432, 3.782008522947693};
+  for (const double margin : {1e-9, 1e-10, 1e-8, 1e-6, 1e-2}) {
+    SCOPED_TRACE("margin " + std::to_string(margin));
+    SolveSettings s = with_limit(Method::kExact);
+    s.margin = margin;
+    const SolveResult r = planner.solve(target, s);
+    // Proven either way: the grown hazard may leave the boundary touching within the solver's
+    // tolerance (a pose) or cover it (no pose); never a search cut by the limit.
+    ASSERT_TRUE(r.status == Status::kOptimal || r.status == Status::kInfeasible)
+        << to_string(r.status);
+    if (margin >= 1e-8) {
+      EXPECT_EQ(r.status, Status::kInfeasible);
+    }
+    if (r.status == Status::kOptimal) {
+      ASSERT_TRUE(r.pose.has_value());
+      EXPECT_LE(r.bound, r.offset);
+    }
+  }
+  // Without a margin the boundary poses are safe: a proven optimum.
+  const SolveResult r = planner.solve(target, with_limit(Method::kExact));
+  ASSERT_EQ(r.status, Status::kOptimal);
+  expect_verified(planner, r);
+}
+
+// The sweep over a 10,000-vertex hazard completes every heading (the certified search on it
+// does not yet end within a test's budget: docs/scale.md).
+TEST(Termination, SweepOverATenThousandVertexHazard) {
+  Scenario s = example("paper_map");
+  s.hazards.push_back(regular_polygon({5.945, 7.852}, 0.614, 10000));
+  Planner planner(s);
+  SolveSettings sweep = with_limit(Method::kSweep);
+  sweep.headings = 8;
+  const SolveResult swept = planner.solve(*s.target, sweep);
+  ASSERT_EQ(swept.counter("headings").value_or(0), 8);
+  expect_verified(planner, swept);
+}
+
+}  // namespace
+}  // namespace landsite
