@@ -13,12 +13,15 @@
 #include "landsite/options.hpp"
 #include "landsite/solve.hpp"
 #include "miqp/miqp_solver.hpp"
+#include "solve/local_frame.hpp"
 
 namespace landsite {
 
 struct Planner::Impl {
   Impl(Scenario s, const PlannerOptions& o)
-      : scenario(std::move(s)),
+      : map(std::move(s)),
+        frame(map),
+        scenario(frame.to_local(map)),
         options(o),
         index(scenario.hazards,
               o.scan_every_hazard ? HazardIndex::Mode::kScan : HazardIndex::Mode::kTree),
@@ -44,11 +47,19 @@ struct Planner::Impl {
     return SolveResult{};  // unreachable: every enumerator has a case
   }
 
+  // A solve in the local frame.
+  SolveResult solve(Vec2 target, const SolveSettings& settings);
   void add_alternatives(Vec2 target, const SolveSettings& settings, const Deadline& deadline,
                         SolveResult& result);
 
-  Scenario scenario;
+  Scenario map;  // as given
+  // Every method solves the map moved to its region's centre (local_frame.hpp); only the
+  // answer goes back to map coordinates.
+  LocalFrame frame;
+  Scenario scenario;  // the map in the local frame
   PlannerOptions options;
+  // The scenario that the last solve verified its poses against (the grown one with --margin).
+  const Scenario* verified = nullptr;
   HazardIndex index;
   SweepSolver sweep;
   ExactSolver exact;
@@ -84,18 +95,13 @@ void Planner::Impl::add_alternatives(Vec2 target, const SolveSettings& settings,
     const SolveResult alt = dispatch(target, settings, SolveContext{deadline, keep_outs});
     alternative_nodes += alt.counter("nodes").value_or(0.0);
     result.time_limit_reached = result.time_limit_reached || alt.time_limit_reached;
-    fprintf(stderr, "DEBUG alt %d status %d pose %d\n", k, (int)alt.status,
-            (int)alt.pose.has_value());
     if (!alt.pose) break;
     const Pose2 p = *alt.pose;
     bool separated = true;
     for (const KeepOut& ko : keep_outs) {
       separated = separated && norm(p.t - ko.centre) >= separation - tol;
     }
-    if (!separated) {
-      fprintf(stderr, "DEBUG not separated %g %g\n", p.t.x, p.t.y);
-      break;
-    }
+    if (!separated) break;
     result.alternatives.push_back(Alternative{p, alt.offset, alt.clearance});
     keep_outs.push_back(keep_out_about(p.t, separation));
   }
@@ -108,17 +114,23 @@ Planner::~Planner() = default;
 Planner::Planner(Planner&&) noexcept = default;
 Planner& Planner::operator=(Planner&&) noexcept = default;
 
-const Scenario& Planner::scenario() const noexcept { return impl_->scenario; }
+const Scenario& Planner::scenario() const noexcept { return impl_->map; }
 
 SolveResult Planner::solve(Vec2 target, const SolveSettings& settings) {
+  return impl_->frame.to_map(impl_->solve(impl_->frame.to_local(target), settings),
+                             *impl_->verified, target, settings);
+}
+
+// In the local frame.
+SolveResult Planner::Impl::solve(Vec2 target, const SolveSettings& settings) {
   const auto start = std::chrono::steady_clock::now();
+  verified = &scenario;
   if (settings.margin > 0.0) {
     // Safety margin: every method solves, and verifies against, the hazards grown by it
     // (grow_hazards: the grown polygons contain hazard (+) disc(margin)).
-    if (!impl_->grown || impl_->grown_margin != settings.margin) {
-      impl_->grown =
-          std::make_unique<Planner>(grow_hazards(impl_->scenario, settings.margin), impl_->options);
-      impl_->grown_margin = settings.margin;
+    if (!grown || grown_margin != settings.margin) {
+      grown = std::make_unique<Planner>(grow_hazards(scenario, settings.margin), options);
+      grown_margin = settings.margin;
     }
     SolveSettings inner = settings;
     inner.margin = 0.0;
@@ -126,16 +138,17 @@ SolveResult Planner::solve(Vec2 target, const SolveSettings& settings) {
     const double spent =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     inner.time_limit_s = std::max(settings.time_limit_or_default() - spent, 0.0);
-    SolveResult result = impl_->grown->solve(target, inner);
+    SolveResult result = grown->solve(target, inner);
+    verified = &grown->scenario();
     result.set_counter("margin", settings.margin);
     result.time_ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     return result;
   }
   const Deadline deadline = Deadline::after(settings.time_limit_or_default(), start);
-  SolveResult result = impl_->dispatch(target, settings, SolveContext{deadline, {}});
+  SolveResult result = dispatch(target, settings, SolveContext{deadline, {}});
   if (result.pose && settings.alternatives > 0) {
-    impl_->add_alternatives(target, settings, deadline, result);
+    add_alternatives(target, settings, deadline, result);
   }
   result.time_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
