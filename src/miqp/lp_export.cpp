@@ -32,6 +32,24 @@ void term(std::string& out, bool& first, double coef, const std::string& name) {
 
 }  // namespace
 
+std::string lp_comment_text(std::string_view text) {
+  std::string out;
+  out.reserve(text.size());
+  for (const char ch : text) {
+    const auto byte = static_cast<unsigned char>(ch);
+    if (byte == '\\') {
+      out += "\\\\";
+    } else if (byte >= 0x20 && byte < 0x7f) {
+      out += ch;
+    } else {
+      char buf[8];
+      std::snprintf(buf, sizeof buf, "\\x%02x", byte);
+      out += buf;
+    }
+  }
+  return out;
+}
+
 std::string to_cplex_lp(const MiqpInstance& inst, std::string_view title) {
   const MiqpMatrices mat = assemble_matrices(inst);
   const auto n_rows = static_cast<Eigen::Index>(inst.rows.size());
@@ -72,7 +90,7 @@ std::string to_cplex_lp(const MiqpInstance& inst, std::string_view title) {
   std::string out;
   out.reserve(static_cast<std::size_t>(120 * mat.constraints() + 1024));
   out += "\\ landsite: the MIQP of Nelson & Schaub, Eq. 13\n";
-  out += "\\ " + std::string(title) + "\n";
+  out += "\\ " + lp_comment_text(title) + "\n";
   out += "\\ search set: ";
   out += inst.search_set == SearchSet::kCoarse ? "coarse (+/- the S axes)" : "fine (face normals)";
   out += inst.vertex_form ? ", vertex form" : ", paper form";

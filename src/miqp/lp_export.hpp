@@ -20,7 +20,15 @@
 
 namespace landsite {
 
-/// The LP text of Eq. 13 for `instance`; `title` goes into the header comment.
+/// The LP text of Eq. 13 for `instance`; `title` (free text: a scenario name, a path) goes into
+/// the header comment through lp_comment_text.
 std::string to_cplex_lp(const MiqpInstance& instance, std::string_view title);
+
+/// `text` made safe for one LP comment line: a comment runs from `\` to the end of the line, so
+/// a line break in a scenario name would end it and let the rest be read as LP sections
+/// (`Subject To` ... `End`). Printable ASCII stays, `\` becomes `\\`, every other byte (line
+/// breaks, control characters, bytes of UTF-8 sequences, which not every LP reader accepts)
+/// becomes `\xNN`.
+std::string lp_comment_text(std::string_view text);
 
 }  // namespace landsite

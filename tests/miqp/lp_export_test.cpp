@@ -202,6 +202,31 @@ TEST(LpExport, CoarseFileHasThePaperSizesAndTheMatrices) {
   check_against_matrices(inst, f);
 }
 
+TEST(LpExport, FreeTextInTheTitleCannotEndTheComment) {
+  const Scenario s = test::example("paper_map");
+  const MiqpGeometry g = preprocess(s);
+  std::vector<std::uint32_t> hz{0, 1};
+  MiqpInstance inst;
+  build_instance(g, options_for(s, SearchSet::kCoarse, 0.0), hz, inst);
+  const std::string evil = "map\nSubject To\n bad: x >= 1\r\nEnd\n\\ \x01\xc3\xa9";
+  const std::string text = to_cplex_lp(inst, evil);
+  // One comment line holds the whole title, escaped; the file parses as without it.
+  const std::string title =
+      "\\ map\\x0aSubject To\\x0a bad: x >= 1\\x0d\\x0aEnd\\x0a\\\\ "
+      "\\x01\\xc3\\xa9\n";
+  EXPECT_NE(text.find("\n" + title), std::string::npos) << text.substr(0, 400);
+  // The sections appear once each, where the writer put them.
+  EXPECT_EQ(text.find("\nSubject To\n"), text.rfind("\nSubject To\n"));
+  EXPECT_EQ(text.find("\nEnd\n"), text.size() - 5);
+  const LpFile f = parse_lp(text);
+  EXPECT_EQ(f.rows.count("bad"), 0u);
+  check_against_matrices(inst, f);
+  for (const char ch : text) {
+    const auto byte = static_cast<unsigned char>(ch);
+    EXPECT_TRUE(byte == '\n' || (byte >= 0x20 && byte < 0x7f)) << int{byte};
+  }
+}
+
 TEST(LpExport, FineAndVertexFormsMatchTheMatrices) {
   std::mt19937 rng(3);
   for (int trial = 0; trial < 6; ++trial) {
