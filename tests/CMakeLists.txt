@@ -6,6 +6,7 @@ function(landsite_add_test name)
   landsite_configure_target(${name})
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
                        PROPERTIES ENVIRONMENT "LANDSITE_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+  landsite_sanitizer_environment(${name})
 endfunction()
 
 file(GLOB suite_lists RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} CONFIGURE_DEPENDS */CMakeLists.txt)

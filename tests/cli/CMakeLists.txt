@@ -1,8 +1,21 @@
 # The command line through the real executable: every bad input, and the main jobs end to end.
-landsite_add_test(cli_tests process.cpp bad_input_test.cpp end_to_end_test.cpp)
+landsite_add_test(cli_tests process.cpp bad_input_test.cpp end_to_end_test.cpp sanitizer_test.cpp)
 target_link_libraries(cli_tests PRIVATE landsite_io landsite_core nlohmann_json::nlohmann_json
                                         fmt::fmt Boost::headers PkgConfig::CAIRO)
 target_compile_definitions(cli_tests PRIVATE LANDSITE_EXE="$<TARGET_FILE:landsite>"
                                              LANDSITE_SOURCE_ROOT="${PROJECT_SOURCE_DIR}")
 # The tests run the executable: build it first.
 add_dependencies(cli_tests landsite)
+
+# A sanitizer report exits LANDSITE_SANITIZER_EXIT_CODE: checked on a program with deliberate
+# defects, built with the same sanitizer flags (sanitizer_test.cpp).
+add_executable(sanitizer_probe sanitizer_probe.cpp)
+landsite_configure_target(sanitizer_probe)
+add_dependencies(cli_tests sanitizer_probe)
+string(FIND "${LANDSITE_SANITIZE}" "address" landsite_asan_at)
+string(FIND "${LANDSITE_SANITIZE}" "undefined" landsite_ubsan_at)
+target_compile_definitions(
+  cli_tests PRIVATE LANDSITE_SANITIZER_PROBE="$<TARGET_FILE:sanitizer_probe>"
+                    LANDSITE_SANITIZER_EXIT_CODE=${LANDSITE_SANITIZER_EXIT_CODE}
+                    LANDSITE_SANITIZE_ADDRESS=$<IF:$<EQUAL:${landsite_asan_at},-1>,0,1>
+                    LANDSITE_SANITIZE_UNDEFINED=$<IF:$<EQUAL:${landsite_ubsan_at},-1>,0,1>)

@@ -1,6 +1,7 @@
 #include "cli/process.hpp"
 
 #include <fcntl.h>
+#include <gtest/gtest.h>
 #include <poll.h>
 #include <signal.h>
 #include <spawn.h>
@@ -96,7 +97,15 @@ ProcessResult run_process(const std::string& program, const std::vector<std::str
 std::string landsite_exe() { return LANDSITE_EXE; }
 
 ProcessResult run_landsite(const std::vector<std::string>& args, const std::filesystem::path& cwd) {
-  return run_process(landsite_exe(), args, cwd);
+  ProcessResult r = run_process(landsite_exe(), args, cwd);
+  // In a sanitizer build a report exits with this code (cmake/LandsiteOptions.cmake), which no
+  // landsite outcome uses: name it, so that it is not read as a wrong exit code.
+  if (r.exit_code == kSanitizerExitCode) {
+    std::string command = "landsite";
+    for (const std::string& a : args) command += " " + a;
+    ADD_FAILURE() << command << ": stopped by a sanitizer report:\n" << r.err;
+  }
+  return r;
 }
 
 std::filesystem::path source_dir() {

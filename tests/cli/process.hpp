@@ -25,7 +25,12 @@ ProcessResult run_process(const std::string& program, const std::vector<std::str
 /// The `landsite` executable under test ($<TARGET_FILE:landsite>).
 std::string landsite_exe();
 
-/// run_process(landsite_exe(), args, cwd).
+/// The exit code of a sanitizer report in the tests' environment (ASAN_OPTIONS, UBSAN_OPTIONS
+/// set by cmake/LandsiteOptions.cmake); landsite itself exits 0, 1 or 2 (FORMATS.md).
+inline constexpr int kSanitizerExitCode = LANDSITE_SANITIZER_EXIT_CODE;
+
+/// run_process(landsite_exe(), args, cwd); a sanitizer report (kSanitizerExitCode) is also a
+/// test failure that shows the report.
 ProcessResult run_landsite(const std::vector<std::string>& args,
                            const std::filesystem::path& cwd = {});
 
