@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 #include "geometry/assert.hpp"
@@ -15,6 +16,12 @@ Unexpected invalid(std::string detail) {
   return make_error(ErrorCode::kInvalid, "", std::move(detail));
 }
 
+std::string short_number(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3g", v);
+  return buf;
+}
+
 // Length scale of a point set: the larger bounding-box side. Comparisons inside from_points are
 // relative to it (1e-12 of the polygon's size is ~10^4 ulps: rounding of the user's decimal
 // coordinates stays below it, a real feature of the polygon does not).
@@ -24,6 +31,15 @@ double scale_of(std::span<const Vec2> pts) {
   return std::max(box.max.x - box.min.x, box.max.y - box.min.y);
 }
 
+// Said of a polygon whose coordinates are so large that a double stores them coarsely (a unit
+// step is lost beyond 2^53 ~ 9e15); empty otherwise.
+std::string precision_note(double magnitude) {
+  if (!(magnitude >= 0x1p53)) return {};
+  return "; coordinates as large as " + short_number(magnitude) +
+         " are astronomically large for a map: a double holds them only to the nearest " +
+         short_number(std::ldexp(magnitude, -52)) + " (use a local origin)";
+}
+
 // Largest coordinate magnitude of a point set. A coordinate carries a rounding error relative to
 // its own magnitude (1.1e-16 of it), not to the polygon's size: a small polygon far from the
 // origin has much coarser vertices than the same polygon near it.
@@ -31,6 +47,16 @@ double magnitude_of(std::span<const Vec2> pts) {
   double m = 0.0;
   for (Vec2 p : pts) m = std::max({m, std::abs(p.x), std::abs(p.y)});
   return m;
+}
+
+// Why vertices that the user gave apart came out as one point, for the messages below: the
+// merge distance is relative to the polygon's extent, so one far-away vertex swallows the
+// others; and a coordinate of huge magnitude is stored only to the nearest double, so vertices
+// that differ by less than its spacing are the same number.
+std::string merge_note(double eps_len, double scale, double magnitude) {
+  std::string note = " (vertices closer than " + short_number(eps_len) + ", 1e-12 of the " +
+                     "polygon's extent " + short_number(scale) + ", count as one point";
+  return note + precision_note(magnitude) + ")";
 }
 
 bool proper_crossing(Vec2 a, Vec2 b, Vec2 c, Vec2 d, double eps_area) {
@@ -77,13 +103,14 @@ Expected<ConvexPolygon> ConvexPolygon::from_points(std::span<const Vec2> pts) {
     index.pop_back();
   }
   if (v.size() < 3) {
-    return invalid("has " + std::to_string(v.size()) + " distinct vertices, needs at least 3");
+    return invalid("has " + std::to_string(v.size()) + " distinct vertices, needs at least 3" +
+                   merge_note(eps_len, scale, magnitude_of(pts)));
   }
   for (std::size_t i = 0; i < v.size(); ++i) {
     for (std::size_t j = i + 1; j < v.size(); ++j) {
       if (norm(v[i] - v[j]) <= eps_len) {
         return invalid("vertices " + std::to_string(index[i]) + " and " + std::to_string(index[j]) +
-                       " are the same point");
+                       " are the same point" + merge_note(eps_len, scale, magnitude_of(pts)));
       }
     }
   }
@@ -98,7 +125,10 @@ Expected<ConvexPolygon> ConvexPolygon::from_points(std::span<const Vec2> pts) {
     }
   }
   const double area2 = signed_area2(v);
-  if (std::abs(area2) <= eps_area) return invalid("has zero area (its vertices are collinear)");
+  if (std::abs(area2) <= eps_area) {
+    return invalid("has zero area (its vertices are collinear" + precision_note(magnitude_of(pts)) +
+                   ")");
+  }
   if (area2 < 0.0) {
     std::reverse(v.begin(), v.end());
     std::reverse(index.begin(), index.end());
@@ -126,7 +156,10 @@ Expected<ConvexPolygon> ConvexPolygon::from_points(std::span<const Vec2> pts) {
   if (total_turn > 3.0 * kPi) {
     return invalid("is self-intersecting (its boundary winds around more than once)");
   }
-  if (kept.size() < 3) return invalid("has zero area (its vertices are collinear)");
+  if (kept.size() < 3) {
+    return invalid("has zero area (its vertices are collinear" + precision_note(magnitude_of(pts)) +
+                   ")");
+  }
   ConvexPolygon poly;
   poly.vertices_ = std::move(kept);
   poly.finish();

@@ -426,6 +426,12 @@ Expected<LoadedScenario> parse_scenario(std::string_view text, const LoadOptions
       if (builder.error()) return Unexpected{*builder.error()};
       return make_error(ErrorCode::kParse, "", "malformed JSON");
     }
+    // nlohmann's lexer takes a NUL byte for the end of the input: a value parsed in full may
+    // still be followed by one (and anything after it), which JSON text never contains.
+    if (const std::size_t nul = text.find('\0'); nul != std::string_view::npos) {
+      return make_error(ErrorCode::kParse, line_and_column(text, nul + 1),
+                        "malformed JSON: unexpected NUL byte after the end of the JSON value");
+    }
     return from_dom(root, options);
   } catch (const std::exception& e) {
     return make_error(ErrorCode::kParse, "", std::string("cannot be parsed: ") + e.what());

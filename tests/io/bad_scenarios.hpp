@@ -96,6 +96,10 @@ inline std::vector<BadScenario> bad_scenarios() {
   }
   out.push_back({"nul_byte_inside", valid.substr(0, 20) + std::string(1, '\0') + valid.substr(20),
                  ErrorCode::kParse, "line ", "malformed JSON"});
+  out.push_back({"nul_byte_after_the_value", valid + std::string(1, '\0') + "}x", ErrorCode::kParse,
+                 "line ", "NUL byte after the end of the JSON value"});
+  out.push_back({"nul_byte_at_the_end", valid + std::string(1, '\0'), ErrorCode::kParse, "line ",
+                 "NUL byte after the end of the JSON value"});
   out.push_back({"invalid_utf8_in_string", with([](ScenarioParts& p) { p.name = "\"a\xff\xfe\""; }),
                  ErrorCode::kParse, "line ", "malformed JSON"});
   out.push_back({"duplicate_key", with([](ScenarioParts& p) {
@@ -192,6 +196,19 @@ inline std::vector<BadScenario> bad_scenarios() {
                    p.hazards = R"([[[2, 2], [3, 4], [4, 2]], [[2, 2], [4, 2], [2, 2]]])";
                  }),
                  ErrorCode::kInvalid, "hazards[1]", "distinct vertices"});
+  // A vertex so far away that the others merge, and vertices that differ below a double's
+  // spacing at their magnitude: the reason says why, not only how many were left.
+  out.push_back({"one_vertex_at_1e75",
+                 with([](ScenarioParts& p) { p.hazards = R"([[[2, 2], [2.5, 2], [1e75, 3]]])"; }),
+                 ErrorCode::kInvalid, "hazards[0]",
+                 "2 distinct vertices, needs at least 3 (vertices closer than 1e+63, 1e-12 of the "
+                 "polygon's extent 1e+75, count as one point; coordinates as large as 1e+75 are "
+                 "astronomically large for a map"});
+  out.push_back({"vertices_apart_below_a_doubles_spacing", with([](ScenarioParts& p) {
+                   p.hazards = R"([[[1e20, 2], [100000000000000000001, 2], [1e20, 3]]])";
+                 }),
+                 ErrorCode::kInvalid, "hazards[0]",
+                 "a double holds them only to the nearest 2.22e+04"});
   out.push_back({"collinear_zero_area",
                  with([](ScenarioParts& p) { p.hazards = R"([[[2, 2], [3, 3], [4, 4]]])"; }),
                  ErrorCode::kInvalid, "hazards[0]", "zero area"});
