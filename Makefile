@@ -1,11 +1,17 @@
 # Two commands do all the set-up on a fresh Debian 12 machine (as root):
 #   make run    install dependencies, build (Release), solve the bundled example
-#   make test   install dependencies, build (Release), run every test
+#   make test   install dependencies, build (Release), run every test and each fuzz harness
+#               for a few seconds
+#   make fuzz   run each libFuzzer harness (tests/fuzz/) for FUZZ_SECONDS
 BUILD ?= build
 JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?=
+# The libFuzzer harnesses: a clang build of their targets only, in a folder of their own.
+FUZZ_BUILD ?= build-fuzz
+FUZZ_SECONDS ?= 60
+FUZZ_SMOKE_SECONDS ?= 5
 
-.PHONY: all deps configure build run test bench format check-format clean
+.PHONY: all deps configure build run test bench format check-format clean fuzz-build fuzz
 
 all: build
 
@@ -21,9 +27,18 @@ build: configure
 run: build
 	$(BUILD)/apps/landsite/landsite solve examples/paper_map.json --svg landing.svg
 
-test: build
+test: build fuzz-build
 	./scripts/check-format
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
+	./scripts/run-fuzzers $(FUZZ_BUILD) $(FUZZ_SMOKE_SECONDS)
+
+fuzz-build: deps
+	cmake -S . -B $(FUZZ_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
+	      -DLANDSITE_FUZZ=ON -DLANDSITE_BUILD_TESTS=OFF -DLANDSITE_BUILD_BENCH=OFF $(CMAKE_FLAGS)
+	cmake --build $(FUZZ_BUILD) -j $(JOBS) --target landsite_fuzzers
+
+fuzz: fuzz-build
+	./scripts/run-fuzzers $(FUZZ_BUILD) $(FUZZ_SECONDS)
 
 bench: build
 	$(BUILD)/bench/landsite_bench
@@ -35,4 +50,4 @@ check-format:
 	./scripts/check-format
 
 clean:
-	rm -rf $(BUILD)
+	rm -rf $(BUILD) $(FUZZ_BUILD)
