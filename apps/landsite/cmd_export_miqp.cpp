@@ -6,7 +6,9 @@
 #include <fmt/core.h>
 
 #include <memory>
+#include <span>
 #include <string>
+#include <vector>
 
 #include "cli_common.hpp"
 #include "commands.hpp"
@@ -27,6 +29,7 @@ struct ExportOptions {
   std::string axes = "paper";
   std::string constraint_form = "paper";
   double reference_angle_deg = 0.0;
+  bool all_hazards = false;
   SolveSettings settings;
 };
 
@@ -64,20 +67,27 @@ int run_export(ExportOptions& o) {
   }
   const HazardIndex index(scenario->hazards);
   const MiqpSolver solver(*scenario, index);
+  // Hazards farther than the lander's radius from the region cannot touch it (docs/miqp.md
+  // "Export"); --all-hazards keeps every one, the faithful size.
+  const std::vector<std::uint32_t> near = solver.hazards_within_reach();
+  const std::span<const std::uint32_t> hazards =
+      o.all_hazards ? solver.all_hazards() : std::span<const std::uint32_t>(near);
   MiqpInstance instance;
-  solver.build(*target, o.settings, o.reference_angle_deg * kPi / 180.0, instance);
+  solver.build(*target, o.settings, o.reference_angle_deg * kPi / 180.0, hazards, instance);
   const std::string title =
-      fmt::format("scenario {} ({}), target ({:.17g}, {:.17g})", o.scenario_path,
-                  scenario->name.empty() ? "unnamed" : scenario->name, target->x, target->y);
+      fmt::format("scenario {} ({}), target ({:.17g}, {:.17g}); {} of {} hazards{}",
+                  o.scenario_path, scenario->name.empty() ? "unnamed" : scenario->name, target->x,
+                  target->y, hazards.size(), scenario->hazards.size(),
+                  o.all_hazards ? "" : " (those within the lander's radius of the region)");
   const std::string text = to_cplex_lp(instance, title);
   // FORMATS.md: nothing is written unless the command succeeds in full (atomic write).
   if (auto err = write_file_atomically(o.output, text)) {
     report_error(o.output, *err);
     return kExitBadInput;
   }
-  fmt::print("{}: {} variables ({} binary), {} rows of Eq. 10c, {} of Eq. 10d\n", o.output,
-             3 + instance.binaries.size(), instance.binaries.size(), instance.rows.size(),
-             instance.pairs.size());
+  fmt::print("{}: {} variables ({} binary), {} rows of Eq. 10c, {} of Eq. 10d; {} of {} hazards\n",
+             o.output, 3 + instance.binaries.size(), instance.binaries.size(), instance.rows.size(),
+             instance.pairs.size(), hazards.size(), scenario->hazards.size());
   return kExitOk;
 }
 
@@ -104,6 +114,8 @@ void register_export_miqp(CLI::App& root, int& exit_code) {
       ->capture_default_str();
   cmd->add_option("--constraint-form", o->constraint_form, "paper or vertex")
       ->capture_default_str();
+  cmd->add_flag("--all-hazards", o->all_hazards,
+                "write every hazard, also those that cannot touch the lander in the region");
   cmd->callback([o, &exit_code] { exit_code = run_export(*o); });
 }
 

@@ -37,6 +37,7 @@ std::optional<circle::FreeCentre> CircleSolver::nearest_centre(
   // more than this plus the region clamp (also <= this), and the footprint lies inside the
   // circle, so verify (tolerance 1e-9 D_sr) passes the pose.
   q.inside_tol = 0.1 * scenario_.tolerance();
+  q.deadline = deadline;
   for (;;) {
     const bool covers_region = radius > cover;
     q.limit = covers_region ? cover * (1.0 + 1e-9) + scenario_.tolerance() : radius;
@@ -48,6 +49,10 @@ std::optional<circle::FreeCentre> CircleSolver::nearest_centre(
     ++stats_.rounds;
     stats_.hazards = ws_.live.size();
     stats_.candidates = ws_.candidates.size();
+    if (ws_.timed_out) {
+      stats_.timed_out = true;
+      return std::nullopt;
+    }
     if (found || covers_region) return found;
     if (std::chrono::steady_clock::now() > deadline) {
       stats_.timed_out = true;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <chrono>
 #include <cmath>
 
 namespace landsite::circle {
@@ -53,10 +54,18 @@ void add_arc(const CentreQuery& q, const Arc& arc, std::uint32_t owner, CentreWo
       {arc.centre + arc.n0 * q.radius, arc.centre + arc.n1 * q.radius, arc, box, owner, true});
 }
 
-void add_crossings(const CentreQuery& q, CentreWorkspace& ws) {
+bool past(const CentreQuery& q) noexcept {
+  return q.deadline != std::chrono::steady_clock::time_point::max() &&
+         std::chrono::steady_clock::now() > q.deadline;
+}
+
+// False when the deadline passed first (the candidates are then incomplete).
+bool add_crossings(const CentreQuery& q, CentreWorkspace& ws) {
   const std::size_t n = ws.pieces.size();
   std::array<Vec2, 2> xs;
   for (std::size_t i = 0; i < n; ++i) {
+    // One clock read per row of the pair loop: a row costs at most n box tests.
+    if (past(q)) return false;
     const Piece& e = ws.pieces[i];
     for (std::size_t j = i + 1; j < n; ++j) {
       const Piece& f = ws.pieces[j];
@@ -76,6 +85,7 @@ void add_crossings(const CentreQuery& q, CentreWorkspace& ws) {
       for (std::size_t k = 0; k < count; ++k) add_candidate(q, xs[k], ws);
     }
   }
+  return true;
 }
 
 }  // namespace
@@ -122,6 +132,7 @@ std::optional<FreeCentre> nearest_free_centre(std::span<const ConvexPolygon> haz
   ws.live.clear();
   ws.pieces.clear();
   ws.candidates.clear();
+  ws.timed_out = false;
   // Only hazards whose grown box comes within the limit can block a centre of interest.
   for (std::uint32_t k : near) {
     const Box2 grown = hazards[k].bbox().inflated(q.radius);
@@ -146,11 +157,20 @@ std::optional<FreeCentre> nearest_free_centre(std::span<const ConvexPolygon> haz
   for (int j = 0; j < 4; ++j) {
     add_segment(q, corners[j], corners[(j + 1) % 4], CentreWorkspace::kRegionOwner, ws);
   }
-  add_crossings(q, ws);
+  if (!add_crossings(q, ws)) {
+    ws.timed_out = true;
+    return std::nullopt;
+  }
 
   std::sort(ws.candidates.begin(), ws.candidates.end(),
             [](const auto& a, const auto& b) { return a.distance < b.distance; });
+  std::size_t tested = 0;
   for (const auto& c : ws.candidates) {
+    // A test costs up to one distance per live hazard: read the clock every 16.
+    if ((++tested & 15) == 0 && past(q)) {
+      ws.timed_out = true;
+      return std::nullopt;
+    }
     if (!centre_is_free(hazards, ws.live, q, c.p)) continue;
     // Clamping moves the point by at most inside_tol (it passed the region test with it).
     const Vec2 p = clamp_to(q.region, c.p);

@@ -18,6 +18,7 @@
 // generate all of those within the limit, sort them by distance and return the first that is
 // free: no free point is closer, because the closest one is among the candidates.
 
+#include <chrono>
 #include <cstdint>
 #include <optional>
 #include <span>
@@ -38,6 +39,10 @@ struct CentreQuery {
   /// A centre counts as blocked only when its disc overlaps a hazard deeper than this (a
   /// length): touching is free.
   double inside_tol = 0.0;
+  /// The query gives up (nullopt, CentreWorkspace::timed_out) once this passes; checked often
+  /// enough inside the quadratic crossing loop and the candidate tests that a time limit is met
+  /// within a fraction of a millisecond (docs: README "--time-limit").
+  std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max();
 };
 
 /// A free centre and its W-distance to the target.
@@ -71,6 +76,7 @@ class CentreWorkspace {
   std::vector<std::uint32_t> live;  ///< hazards within reach of the limit
   std::vector<Piece> pieces;
   std::vector<Candidate> candidates;
+  bool timed_out = false;  ///< the last query stopped at its deadline
 };
 
 /// W-distance from `target` to a box (0 inside).
@@ -89,7 +95,8 @@ bool centre_is_free(std::span<const ConvexPolygon> hazards, std::span<const std:
 
 /// The nearest free centre with W-distance < q.limit, considering the hazards `hazards[i]`,
 /// i in `near` (the caller guarantees that every hazard able to block a centre within the limit
-/// is listed; others cost little), or nullopt when there is none.
+/// is listed; others cost little), or nullopt when there is none or the deadline passed first
+/// (then ws.timed_out).
 std::optional<FreeCentre> nearest_free_centre(std::span<const ConvexPolygon> hazards,
                                               std::span<const std::uint32_t> near,
                                               const CentreQuery& q, CentreWorkspace& ws);

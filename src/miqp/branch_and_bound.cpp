@@ -136,7 +136,9 @@ BnbResult BranchAndBound::run(const MiqpInstance& inst, const BnbSettings& setti
   bool exhausted = false;
   while (!stack_.empty()) {
     if (static_cast<double>(lambda) > budget) break;  // line 4
-    if (timed && (lambda & 31) == 0 && std::chrono::steady_clock::now() > settings.deadline) {
+    // Every node: one node QP can take tens of microseconds on a large map, so reading the
+    // clock (tens of nanoseconds) only every few nodes let --time-limit overshoot.
+    if (timed && std::chrono::steady_clock::now() > settings.deadline) {
       break;
     }
     ++lambda;                         // line 5

@@ -50,7 +50,7 @@ MiqpGeometry preprocess(const Scenario& scenario) {
   return g;
 }
 
-void build_instance(const MiqpGeometry& geometry, const FormulationOptions& options,
+bool build_instance(const MiqpGeometry& geometry, const FormulationOptions& options,
                     std::span<const std::uint32_t> hazards, MiqpInstance& out) {
   out.rows.clear();
   out.binaries.clear();
@@ -96,7 +96,13 @@ void build_instance(const MiqpGeometry& geometry, const FormulationOptions& opti
   for (std::uint32_t h = 0; h < geometry.pieces.size(); ++h) {
     const PieceGeometry& piece = geometry.pieces[h];
     const Vec2 centroid_s = p_alpha(piece.centroid);
+    const bool timed = options.deadline != std::chrono::steady_clock::time_point::max();
     for (std::uint32_t k : hazards) {
+      // One clock read per 64 pairs (a pair costs well under a microsecond).
+      if (timed && (out.pairs.size() & 63) == 0 &&
+          std::chrono::steady_clock::now() > options.deadline) {
+        return false;
+      }
       const HazardGeometry& hazard = geometry.hazards[k];
       const auto pair_index = static_cast<std::uint32_t>(out.pairs.size());
       MiqpPair pair;
@@ -165,6 +171,10 @@ void build_instance(const MiqpGeometry& geometry, const FormulationOptions& opti
                 });
     }
   }
+  if (options.deadline != std::chrono::steady_clock::time_point::max() &&
+      std::chrono::steady_clock::now() > options.deadline) {
+    return false;
+  }
   // Alg. 2 line 20: the depth order, Gamma descending: the hazard farthest from L first.
   for (std::uint32_t p = 0; p < out.pairs.size(); ++p) out.levels.push_back(p);
   const auto& pairs = out.pairs;
@@ -172,6 +182,7 @@ void build_instance(const MiqpGeometry& geometry, const FormulationOptions& opti
     return pairs[i].big_gamma != pairs[j].big_gamma ? pairs[i].big_gamma > pairs[j].big_gamma
                                                     : i < j;
   });
+  return true;
 }
 
 MiqpMatrices assemble_matrices(const MiqpInstance& inst) {

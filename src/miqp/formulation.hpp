@@ -44,6 +44,7 @@
 #include <Eigen/Dense>
 #include <Eigen/Sparse>
 #include <array>
+#include <chrono>
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -106,6 +107,9 @@ struct FormulationOptions {
   Box2 position_box;                                 ///< Eq. 10a: bounds on F (surface frame)
   Vec2 target;                                       ///< L
   Vec2 weights{1.0, 1.0};                            ///< qx, qy
+  /// build_instance stops, leaving the instance incomplete, once this passes: on a map of
+  /// thousands of hazards the faithful instance alone takes longer than a short --time-limit.
+  std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max();
 };
 
 /// One row of Eq. 10c: l <= a . (F_x, F_y, theta) - big_m eps_binary <= u.
@@ -167,7 +171,8 @@ struct MiqpInstance {
 
 /// Alg. 2: assembles the rows and orderings for the pairs (every lander piece) x `hazards`
 /// into `out`, reusing its capacity (no allocation once `out` has held an instance this large).
-void build_instance(const MiqpGeometry& geometry, const FormulationOptions& options,
+/// False when options.deadline passed first: `out` is then incomplete and must not be solved.
+bool build_instance(const MiqpGeometry& geometry, const FormulationOptions& options,
                     std::span<const std::uint32_t> hazards, MiqpInstance& out);
 
 /// Eq. 13 as matrices: z = (F_x, F_y, theta, eps_0, ..., eps_{B-1}).

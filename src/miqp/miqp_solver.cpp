@@ -69,9 +69,15 @@ FormulationOptions MiqpSolver::formulation_options(Vec2 target, const SolveSetti
 }
 
 void MiqpSolver::build(Vec2 target, const SolveSettings& settings, double theta_ref_rad,
-                       MiqpInstance& out) const {
+                       std::span<const std::uint32_t> hazards, MiqpInstance& out) const {
   build_instance(geometry_, formulation_options(target, settings, theta_ref_rad, scenario_.region),
-                 all_hazards_, out);
+                 hazards, out);
+}
+
+std::vector<std::uint32_t> MiqpSolver::hazards_within_reach(bool use_index) const {
+  std::vector<std::uint32_t> out;
+  index_.query(scenario_.region.inflated(scenario_.lander_radius()), out, use_index);
+  return out;
 }
 
 BnbSettings MiqpSolver::bnb_settings(const SolveSettings& settings) const {
@@ -97,8 +103,13 @@ void MiqpSolver::solve_angles(Vec2 target, const SolveSettings& settings, const 
   for (int j = 0; j < n; ++j) {
     if (j > 0 && Clock::now() > bnb.deadline) break;
     const double theta_ref = reference_angle(settings, j);
-    build_instance(geometry_, formulation_options(target, settings, theta_ref, box), hazards,
-                   instance_);
+    FormulationOptions options = formulation_options(target, settings, theta_ref, box);
+    options.deadline = bnb.deadline;
+    // The time limit: the instance (O(pairs)) can outlast a short limit on a large map, and so
+    // can the branch and bound's set-up, which an expired deadline skips.
+    if (!build_instance(geometry_, options, hazards, instance_) || Clock::now() > bnb.deadline) {
+      break;
+    }
     const BnbResult r = bnb_.run(instance_, bnb);
     totals.nodes += r.nodes;
     totals.qp_solves += r.qp_solves;
@@ -179,7 +190,10 @@ SolveResult MiqpSolver::solve(Vec2 target, const SolveSettings& settings) {
       }
       continue;
     }
-    // Repair: the exact nearest safe F at this heading, if closer than what we hold.
+    // Repair: the exact nearest safe F at this heading, if closer than what we hold; not once
+    // the time limit has passed (a repair is an exact solve at one heading, which can take
+    // longer than the whole limit: verifying the remaining candidates is cheap, repairing not).
+    if (Clock::now() > bnb.deadline) continue;
     const auto fixed = heading_.solve(heading, target, best_offset, settings.use_index);
     if (fixed && accept_if_verified(result, scenario_, Pose2{fixed->p, heading})) {
       best_offset = result.offset;

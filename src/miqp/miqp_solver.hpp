@@ -44,10 +44,18 @@ class MiqpSolver {
                                                        double theta_ref_rad,
                                                        const Box2& position_box) const;
 
-  /// The whole-region instance (every pair, as in the faithful mode) at one reference angle:
-  /// what `landsite export-miqp` writes.
+  /// The whole-region instance at one reference angle over `hazards` (indices into the
+  /// scenario's hazards): what `landsite export-miqp` writes.
   void build(Vec2 target, const SolveSettings& settings, double theta_ref_rad,
-             MiqpInstance& out) const;
+             std::span<const std::uint32_t> hazards, MiqpInstance& out) const;
+
+  /// Every hazard, ascending (the faithful mode's pairs).
+  [[nodiscard]] std::span<const std::uint32_t> all_hazards() const noexcept { return all_hazards_; }
+
+  /// The hazards that can touch the lander for F anywhere in the region, at any heading: those
+  /// whose bounding box meets the region grown by the lander's radius (docs/miqp.md "Export":
+  /// any other lies farther than that radius from every F). Ascending.
+  [[nodiscard]] std::vector<std::uint32_t> hazards_within_reach(bool use_index = true) const;
 
   /// Alg. 3's settings for this scenario: the budget of `settings`, and node QP tolerances
   /// relative to the scenario's scale (no deadline).

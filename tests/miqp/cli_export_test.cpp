@@ -89,6 +89,61 @@ TEST_F(ExportMiqp, FineVertexFormAndTheScenarioTarget) {
   EXPECT_NE(text.find("_v4_lo: "), std::string::npos);  // the feet have 5 vertices
 }
 
+// A 10 x 10 region, a unit-square lander (radius 0.707), one hazard inside, one 0.5 beyond the
+// right edge (within reach) and two far outside.
+const char* const kReachMap = R"({
+  "name": "reach\nSubject To\n bad: x >= 1\nEnd",
+  "region": {"min": [0, 0], "max": [10, 10]},
+  "lander": [[[-0.5, -0.5], [0.5, -0.5], [0.5, 0.5], [-0.5, 0.5]]],
+  "hazards": [[[2, 2], [4, 2], [3, 4]],
+              [[10.5, 5], [12, 4], [12, 6]],
+              [[100, 100], [101, 100], [100, 101]],
+              [[-50, 3], [-49, 3], [-50, 4]]],
+  "target": [5, 5]
+})";
+
+void write(const fs::path& p, const std::string& text) { std::ofstream(p) << text; }
+
+TEST_F(ExportMiqp, KeepsOnlyTheHazardsWithinReachUnlessAllHazards) {
+  const fs::path map = dir_ / "reach.json";
+  write(map, kReachMap);
+  const fs::path lp = dir_ / "reach.lp";
+  CliRun r = landsite("export-miqp " + map.string() + " --method coarse -o " + lp.string());
+  ASSERT_EQ(r.code, 0) << r.out;
+  // 4 binaries per (piece, hazard) in coarse: 2 hazards kept of 4.
+  EXPECT_NE(r.out.find("11 variables (8 binary), 8 rows of Eq. 10c, 2 of Eq. 10d; 2 of 4 hazards"),
+            std::string::npos)
+      << r.out;
+  std::string text = read(lp);
+  EXPECT_NE(text.find(" pick_h0_k1_hi: "), std::string::npos);
+  EXPECT_EQ(text.find("_k2_"), std::string::npos);
+  EXPECT_EQ(text.find("_k3_"), std::string::npos);
+  EXPECT_NE(text.find("2 of 4 hazards (those within the lander's radius of the region)"),
+            std::string::npos);
+
+  r = landsite("export-miqp " + map.string() + " --method coarse --all-hazards -o " + lp.string());
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("19 variables (16 binary), 16 rows of Eq. 10c, 4 of Eq. 10d; 4 of 4"),
+            std::string::npos)
+      << r.out;
+  text = read(lp);
+  EXPECT_NE(text.find(" pick_h0_k3_hi: "), std::string::npos);
+}
+
+TEST_F(ExportMiqp, ANameWithLineBreaksStaysInItsComment) {
+  const fs::path map = dir_ / "reach.json";
+  write(map, kReachMap);
+  const fs::path lp = dir_ / "name.lp";
+  const CliRun r = landsite("export-miqp " + map.string() + " -o " + lp.string());
+  ASSERT_EQ(r.code, 0) << r.out;
+  const std::string text = read(lp);
+  EXPECT_NE(text.find("(reach\\x0aSubject To\\x0a bad: x >= 1\\x0aEnd)"), std::string::npos)
+      << text.substr(0, 600);
+  EXPECT_EQ(text.find("\n bad:"), std::string::npos);
+  EXPECT_EQ(text.find("\nSubject To\n"), text.rfind("\nSubject To\n"));
+  EXPECT_EQ(text.find("\nEnd\n"), text.size() - 5);
+}
+
 TEST_F(ExportMiqp, BadInputExitsTwoAndWritesNothing) {
   const fs::path lp = dir_ / "never.lp";
   const std::string map = example("paper_map");
