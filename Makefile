@@ -3,6 +3,7 @@
 #   make test   install dependencies, build (Release), run every test and each fuzz harness
 #               for a few seconds
 #   make fuzz   run each libFuzzer harness (tests/fuzz/) for FUZZ_SECONDS
+#   make test-sanitize   the test suite again in an AddressSanitizer + UBSan build
 BUILD ?= build
 JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?=
@@ -10,8 +11,13 @@ CMAKE_FLAGS ?=
 FUZZ_BUILD ?= build-fuzz
 FUZZ_SECONDS ?= 60
 FUZZ_SMOKE_SECONDS ?= 5
+# The suite under AddressSanitizer + UBSan (.ci/run runs it after `make test`). Release: the
+# sanitizers' reports name functions (symbol table); SAN_CTEST_FLAGS, e.g. -E SUITE, leaves out
+# suites too slow under the sanitizers.
+SAN_BUILD ?= build-sanitize
+SAN_CTEST_FLAGS ?=
 
-.PHONY: all deps configure build run test bench format check-format clean fuzz-build fuzz
+.PHONY: all deps configure build run test bench format check-format clean fuzz-build fuzz test-sanitize
 
 all: build
 
@@ -40,6 +46,12 @@ fuzz-build: deps
 fuzz: fuzz-build
 	./scripts/run-fuzzers $(FUZZ_BUILD) $(FUZZ_SECONDS)
 
+test-sanitize: deps
+	cmake -S . -B $(SAN_BUILD) -DCMAKE_BUILD_TYPE=Release \
+	      -DLANDSITE_SANITIZE=address,undefined -DLANDSITE_BUILD_BENCH=OFF $(CMAKE_FLAGS)
+	cmake --build $(SAN_BUILD) -j $(JOBS)
+	cd $(SAN_BUILD) && ctest --output-on-failure -j $(JOBS) --timeout 900 $(SAN_CTEST_FLAGS)
+
 bench: build
 	$(BUILD)/bench/landsite_bench
 
@@ -50,4 +62,4 @@ check-format:
 	./scripts/check-format
 
 clean:
-	rm -rf $(BUILD) $(FUZZ_BUILD)
+	rm -rf $(BUILD) $(FUZZ_BUILD) $(SAN_BUILD)
