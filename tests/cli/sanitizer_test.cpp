@@ -16,7 +16,12 @@ namespace {
 void expect_sanitizer_exit(const std::string& mode) {
   const ProcessResult r = run_process(LANDSITE_SANITIZER_PROBE, {mode});
   EXPECT_EQ(r.exit_code, kSanitizerExitCode) << mode << "\n" << r.err;
-  EXPECT_NE(r.err.find("Sanitizer"), std::string::npos) << mode << "\n" << r.err;
+  // AddressSanitizer and LeakSanitizer name themselves; UBSan (which also sees some heap
+  // misuse first, through its object-size check) reports a "runtime error".
+  EXPECT_TRUE(r.err.find("Sanitizer") != std::string::npos ||
+              r.err.find("runtime error") != std::string::npos)
+      << mode << "\n"
+      << r.err;
 }
 
 TEST(SanitizerExitCode, AddressAndLeakReportsExitWithTheirOwnCode) {
