@@ -36,7 +36,7 @@ run: build
 test: build fuzz-build
 	./scripts/check-format
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
-	./scripts/run-fuzzers $(FUZZ_BUILD) $(FUZZ_SMOKE_SECONDS)
+	FUZZ_SEED=1 ./scripts/run-fuzzers $(FUZZ_BUILD) $(FUZZ_SMOKE_SECONDS)
 
 fuzz-build: deps
 	cmake -S . -B $(FUZZ_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
