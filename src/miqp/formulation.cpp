@@ -61,7 +61,7 @@ MiqpGeometry preprocess(const Scenario& scenario) {
   return g;
 }
 
-void build_instance(const MiqpGeometry& geometry, const FormulationOptions& options,
+bool build_instance(const MiqpGeometry& geometry, const FormulationOptions& options,
                     std::span<const std::uint32_t> hazards, MiqpInstance& out,
                     const KeepOutPairs& keep_outs) {
   out.rows.clear();
@@ -105,13 +105,20 @@ void build_instance(const MiqpGeometry& geometry, const FormulationOptions& opti
     out.rows.push_back(row);
   };
 
-  // Every piece of `g` with every hazard of `which`; pieces are numbered from piece_base.
+  const bool timed = options.deadline != std::chrono::steady_clock::time_point::max();
+  // Every piece of `g` with every hazard of `which`; pieces are numbered from piece_base. False
+  // when the deadline passed first.
   const auto add_pairs = [&](const MiqpGeometry& g, std::span<const std::uint32_t> which,
                              std::uint32_t piece_base, bool keep_out) {
     for (std::uint32_t h = 0; h < g.pieces.size(); ++h) {
       const PieceGeometry& piece = g.pieces[h];
       const Vec2 centroid_s = p_alpha(piece.centroid);
       for (std::uint32_t k : which) {
+        // One clock read per 64 pairs (a pair costs well under a microsecond).
+        if (timed && (out.pairs.size() & 63) == 0 &&
+            std::chrono::steady_clock::now() > options.deadline) {
+          return false;
+        }
         const HazardGeometry& hazard = g.hazards[k];
         const auto pair_index = static_cast<std::uint32_t>(out.pairs.size());
         MiqpPair pair;
@@ -183,15 +190,18 @@ void build_instance(const MiqpGeometry& geometry, const FormulationOptions& opti
                   });
       }
     }
+    return true;
   };
-  add_pairs(geometry, hazards, 0, false);
+  if (!add_pairs(geometry, hazards, 0, false)) return false;
   // Keep-outs: the point F outside each keep-out polygon, the same disjunction over the
   // polygon's search directions as a lander piece against a hazard (exact for a point: it has
   // no extent and does not turn). Their pieces are numbered after the lander's.
-  if (keep_outs.geometry != nullptr) {
-    add_pairs(*keep_outs.geometry, keep_outs.hazards,
-              static_cast<std::uint32_t>(geometry.pieces.size()), true);
+  if (keep_outs.geometry != nullptr &&
+      !add_pairs(*keep_outs.geometry, keep_outs.hazards,
+                 static_cast<std::uint32_t>(geometry.pieces.size()), true)) {
+    return false;
   }
+  if (timed && std::chrono::steady_clock::now() > options.deadline) return false;
   // Alg. 2 line 20: the depth order, Gamma descending: the hazard farthest from L first.
   for (std::uint32_t p = 0; p < out.pairs.size(); ++p) out.levels.push_back(p);
   const auto& pairs = out.pairs;
@@ -199,6 +209,7 @@ void build_instance(const MiqpGeometry& geometry, const FormulationOptions& opti
     return pairs[i].big_gamma != pairs[j].big_gamma ? pairs[i].big_gamma > pairs[j].big_gamma
                                                     : i < j;
   });
+  return true;
 }
 
 MiqpMatrices assemble_matrices(const MiqpInstance& inst) {

@@ -63,7 +63,7 @@ TEST_P(FarFromOrigin, MovedMapHasTheMovedOptimum) {
   SolveSettings sweep;
   sweep.method = Method::kSweep;
   sweep.headings = 72;
-  const double gap = exact.tolerance * base.d_sr();
+  const double gap = exact.tolerance_or_default() * base.d_sr();
   // The moved map's vertices differ from the unmoved ones by their rounding (half an ulp of
   // 1e9 is 6e-8): the two optima may differ by about as much.
   const double rounding = 4.0 * std::abs(shift) * 0x1p-52;
