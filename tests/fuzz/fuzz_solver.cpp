@@ -92,7 +92,7 @@ void check_result(const Scenario& s, Vec2 target, const SolveSettings& settings,
   }
   if (r.status == Status::kOptimal && r.method == Method::kExact) {
     FUZZ_CHECK(r.bound <= r.offset + tol);
-    FUZZ_CHECK(r.offset <= r.bound + settings.tolerance * s.d_sr() + tol);
+    FUZZ_CHECK(r.offset <= r.bound + settings.tolerance_or_default() * s.d_sr() + tol);
   }
 }
 
@@ -113,17 +113,17 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   constexpr double kMargins[] = {0.0, 0.0, 1e-9, 1e-3, 0.1};
   settings.margin = kMargins[in.ConsumeIntegralInRange(0, 4)];
   settings.headings = 36;
-  settings.miqp.reference_angles = 6;
+  settings.miqp_settings().reference_angles = 6;
   // Every run ends: a degenerate map found by the fuzzer must not stall it.
   settings.time_limit_s = 2.0;
 
   Planner planner(s);
-  const SolveResult r = planner.solve(target, settings);
+  // Each method gets the options it honours (the option layer refuses the others).
+  const SolveResult r = planner.solve(target, settings_for(settings, settings.method));
   fuzz::check_result(s, target, settings, r);
   if (settings.method == Method::kExact &&
       (r.status == Status::kOptimal || r.status == Status::kInfeasible)) {
-    SolveSettings sweep = settings;
-    sweep.method = Method::kSweep;
+    const SolveSettings sweep = settings_for(settings, Method::kSweep);
     const SolveResult w = planner.solve(target, sweep);
     fuzz::check_result(s, target, sweep, w);
     if (r.status == Status::kInfeasible) FUZZ_CHECK(!w.pose.has_value());
