@@ -1,6 +1,6 @@
 # Files of the public contract (JSON, CSV, records) and pictures (Cairo), in two targets so that
 # only the picture code links Cairo.
-add_library(landsite_io STATIC files.cpp scenario_json.cpp targets.cpp records.cpp)
+add_library(landsite_io STATIC files.cpp json_reader.cpp scenario_json.cpp targets.cpp records.cpp)
 target_include_directories(landsite_io PUBLIC ${PROJECT_SOURCE_DIR}/include
                                        PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(landsite_io PUBLIC landsite_solve PRIVATE nlohmann_json::nlohmann_json fmt::fmt)

@@ -9,6 +9,7 @@
 #include <string>
 #include <system_error>
 
+#include "io/json_reader.hpp"
 #include "landsite/io.hpp"
 
 namespace landsite {
@@ -19,24 +20,8 @@ namespace {
 constexpr double kMaxCoordinate = 1e75;
 constexpr std::size_t kMaxShown = 40;
 
-// Printable ASCII as is, every other byte as \xNN, cut at kMaxShown characters: messages quote
-// the input, which may be binary junk.
-std::string printable(std::string_view s) {
-  std::string out;
-  for (const char ch : s) {
-    if (out.size() >= kMaxShown) {
-      out += "...";
-      break;
-    }
-    const auto byte = static_cast<unsigned char>(ch);
-    if (byte >= 0x20 && byte < 0x7f) {
-      out += ch;
-    } else {
-      out += fmt::format("\\x{:02x}", byte);
-    }
-  }
-  return out;
-}
+// Messages quote the input, which may be binary junk: cut at kMaxShown, bytes as \xNN.
+std::string printable(std::string_view s) { return json::printable(s, kMaxShown); }
 
 std::string_view trim(std::string_view s) {
   const std::size_t first = s.find_first_not_of(" \t\r");
