@@ -1,0 +1,251 @@
+// The convex decomposition (shape.hpp) against independent code: Boost.Geometry checks that the
+// pieces lie in the shape, do not overlap and add up to its area (so their union is the shape);
+// CGAL's optimal convex partition gives the optimum piece count on shapes without holes.
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Partition_traits_2.h>
+#include <CGAL/partition_2.h>
+#include <gtest/gtest.h>
+
+#include <boost/geometry.hpp>
+#include <boost/geometry/geometries/point_xy.hpp>
+#include <boost/geometry/geometries/polygon.hpp>
+#include <list>
+#include <random>
+
+#include "geometry/shape_support.hpp"
+#include "landsite/shape.hpp"
+
+namespace landsite {
+namespace {
+
+namespace bg = boost::geometry;
+using BgPoint = bg::model::d2::point_xy<double>;
+using BgPolygon = bg::model::polygon<BgPoint>;  // clockwise outer, closed
+using BgMulti = bg::model::multi_polygon<BgPolygon>;
+
+std::vector<BgPoint> bg_ring(std::vector<Vec2> ring, bool outer) {
+  // Boost's default polygon: outer ring clockwise, holes counter-clockwise, closed.
+  if ((signed_area2(ring) > 0.0) == outer) std::reverse(ring.begin(), ring.end());
+  std::vector<BgPoint> out;
+  for (Vec2 p : ring) out.emplace_back(p.x, p.y);
+  out.push_back(out.front());
+  return out;
+}
+
+BgPolygon to_bg(const Shape& s) {
+  BgPolygon p;
+  for (const BgPoint& q : bg_ring(s.outer, true)) p.outer().push_back(q);
+  for (const std::vector<Vec2>& hole : s.holes) {
+    p.inners().emplace_back();
+    for (const BgPoint& q : bg_ring(hole, false)) p.inners().back().push_back(q);
+  }
+  return p;
+}
+
+BgPolygon to_bg(const ConvexPolygon& c) {
+  return to_bg(Shape{{c.vertices().begin(), c.vertices().end()}, {}});
+}
+
+// The union of the pieces (by Boost.Geometry) is the shape, and their areas add up to the
+// shape's: so they cover it exactly and overlap in a set of zero area at most.
+BgMulti union_of(const std::vector<BgPolygon>& polys, std::size_t lo, std::size_t hi) {
+  if (hi - lo == 1) return BgMulti{polys[lo]};
+  const std::size_t mid = lo + (hi - lo) / 2;
+  BgMulti out;
+  bg::union_(union_of(polys, lo, mid), union_of(polys, mid, hi), out);
+  return out;
+}
+
+void expect_exact_cover(const Shape& shape, const std::vector<ConvexPolygon>& pieces) {
+  const BgPolygon whole = to_bg(shape);
+  std::string why;
+  ASSERT_TRUE(bg::is_valid(whole, why)) << why;
+  ASSERT_FALSE(pieces.empty());
+  const double area = bg::area(whole);
+  const double eps = 1e-9 * area;
+  double sum = 0.0;
+  std::vector<BgPolygon> bg_pieces;
+  for (const ConvexPolygon& c : pieces) {
+    ASSERT_GT(c.area(), 0.0);
+    bg_pieces.push_back(to_bg(c));
+    sum += c.area();
+  }
+  EXPECT_NEAR(sum, area, eps) << "the pieces' areas do not add up to the shape's";
+  const BgMulti cover = union_of(bg_pieces, 0, bg_pieces.size());
+  BgMulti difference;
+  bg::sym_difference(cover, whole, difference);
+  EXPECT_LE(bg::area(difference), eps) << "the union of the pieces is not the shape";
+}
+
+std::vector<ConvexPolygon> pieces_of(const Shape& s) {
+  Expected<std::vector<ConvexPolygon>> p = decompose(s);
+  EXPECT_TRUE(p) << p.error().message();
+  return p ? std::move(*p) : std::vector<ConvexPolygon>{};
+}
+
+std::size_t reflex_count(std::vector<Vec2> ring, bool outer) {
+  if ((signed_area2(ring) > 0.0) != outer) std::reverse(ring.begin(), ring.end());
+  std::size_t r = 0;
+  const std::size_t n = ring.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    if (cross(ring[i] - ring[(i + n - 1) % n], ring[(i + 1) % n] - ring[i]) < 0.0) ++r;
+  }
+  return r;
+}
+
+// The Hertel-Mehlhorn bound: at most 2r - h + 1 pieces.
+void expect_piece_bound(const Shape& s, std::size_t pieces) {
+  std::size_t r = reflex_count(s.outer, true);
+  for (const std::vector<Vec2>& hole : s.holes) r += reflex_count(hole, false);
+  EXPECT_LE(pieces + s.holes.size(), 2 * r + 1);
+}
+
+using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Traits = CGAL::Partition_traits_2<K>;
+
+std::size_t optimal_piece_count(std::vector<Vec2> ring) {
+  if (signed_area2(ring) < 0.0) std::reverse(ring.begin(), ring.end());
+  std::vector<Traits::Point_2> pts;
+  for (Vec2 p : ring) pts.emplace_back(p.x, p.y);
+  std::list<Traits::Polygon_2> parts;
+  CGAL::optimal_convex_partition_2(pts.begin(), pts.end(), std::back_inserter(parts));
+  return parts.size();
+}
+
+TEST(Decompose, ConvexShapeIsItsOwnSinglePiece) {
+  const Shape s{{{0, 0}, {0, 2}, {3, 2}, {3, 0}}, {}};  // clockwise
+  const std::vector<ConvexPolygon> p = pieces_of(s);
+  ASSERT_EQ(p.size(), 1u);
+  EXPECT_EQ(p[0].size(), 4u);
+  EXPECT_DOUBLE_EQ(p[0].area(), 6.0);
+}
+
+TEST(Decompose, LShapeIsTwoPieces) {
+  const Shape s{{{0, 0}, {2, 0}, {2, 1}, {1, 1}, {1, 2}, {0, 2}}, {}};
+  const std::vector<ConvexPolygon> p = pieces_of(s);
+  expect_exact_cover(s, p);
+  EXPECT_EQ(p.size(), 2u);
+}
+
+TEST(Decompose, SquareWithAHoleLeavesTheHoleOpen) {
+  const Shape s{{{0, 0}, {4, 0}, {4, 4}, {0, 4}}, {{{1, 1}, {3, 1}, {3, 3}, {1, 3}}}};
+  const std::vector<ConvexPolygon> p = pieces_of(s);
+  expect_exact_cover(s, p);
+  for (const ConvexPolygon& c : p) EXPECT_FALSE(contains(c, {2, 2}, 0.0));
+  expect_piece_bound(s, p.size());
+}
+
+TEST(Decompose, RandomSimplePolygonsAreCoveredExactlyWithinTheBound) {
+  std::mt19937 rng(20261215);
+  for (int trial = 0; trial < 60; ++trial) {
+    const std::size_t n = 5 + trial % 40;
+    const Shape s{testing::random_star(rng, n, {0, 0}, 1.0, 10.0), {}};
+    const std::vector<ConvexPolygon> p = pieces_of(s);
+    expect_exact_cover(s, p);
+    expect_piece_bound(s, p.size());
+  }
+}
+
+TEST(Decompose, PieceCountIsWithinFourTimesTheOptimumOfCgal) {
+  std::mt19937 rng(7);
+  std::size_t ours = 0;
+  std::size_t optimum = 0;
+  for (int trial = 0; trial < 25; ++trial) {
+    const Shape s{testing::random_star(rng, 8 + trial % 8, {0, 0}, 1.0, 5.0), {}};
+    const std::size_t opt = optimal_piece_count(s.outer);
+    const std::size_t got = pieces_of(s).size();
+    EXPECT_LE(got, 4 * opt);
+    EXPECT_GE(got, opt);
+    ours += got;
+    optimum += opt;
+  }
+  RecordProperty("pieces_over_optimum", std::to_string(double(ours) / double(optimum)));
+}
+
+TEST(Decompose, RectilinearShapesAgainstTheOptimum) {
+  // Staircases and combs: the optimum (CGAL) and ours; Hertel-Mehlhorn on these is at most
+  // twice it, and on the staircase and the comb it reaches it.
+  for (int steps = 2; steps <= 6; ++steps) {
+    const Shape s{testing::staircase(steps), {}};
+    const std::vector<ConvexPolygon> p = pieces_of(s);
+    expect_exact_cover(s, p);
+    const std::size_t opt = optimal_piece_count(s.outer);
+    EXPECT_LE(p.size(), 2 * opt) << steps << " steps";
+  }
+  const Shape c{testing::comb(4, 1.0, 1.0, 3.0), {}};
+  const std::vector<ConvexPolygon> p = pieces_of(c);
+  expect_exact_cover(c, p);
+  const std::size_t opt = optimal_piece_count(c.outer);
+  EXPECT_LE(p.size(), 2 * opt);
+}
+
+TEST(Decompose, SpiralsAndCombs) {
+  for (int turns : {4, 9, 17}) {
+    const Shape s{testing::spiral(turns, 1.0), {}};
+    ASSERT_TRUE(clean_shape(s)) << clean_shape(s).error().message();
+    const std::vector<ConvexPolygon> p = pieces_of(s);
+    expect_exact_cover(s, p);
+    expect_piece_bound(s, p.size());
+  }
+  const Shape c{testing::comb(30, 0.5, 0.25, 4.0), {}};
+  const std::vector<ConvexPolygon> p = pieces_of(c);
+  expect_exact_cover(c, p);
+  EXPECT_LE(p.size(), 2u * 30u);
+}
+
+TEST(Decompose, ManyHoles) {
+  const Shape s = testing::holes_grid(7, 14.0, 1.0);
+  const std::vector<ConvexPolygon> p = pieces_of(s);
+  expect_exact_cover(s, p);
+  expect_piece_bound(s, p.size());
+  std::mt19937 rng(11);
+  Shape stars{testing::random_star(rng, 30, {0, 0}, 40.0, 50.0), {}};
+  for (int i = -1; i <= 1; ++i) {
+    for (int j = -1; j <= 1; ++j) {
+      stars.holes.push_back(testing::random_star(rng, 9, {12.0 * i, 12.0 * j}, 2.0, 5.0));
+    }
+  }
+  const std::vector<ConvexPolygon> q = pieces_of(stars);
+  expect_exact_cover(stars, q);
+}
+
+TEST(Decompose, CollinearRunsAreKeptExact) {
+  // A square whose edges carry many collinear vertices, with a notch.
+  Shape s;
+  for (int i = 0; i < 10; ++i) s.outer.push_back({double(i), 0});
+  for (int i = 0; i < 10; ++i) s.outer.push_back({10, double(i)});
+  s.outer.push_back({10, 10});
+  s.outer.push_back({6, 10});
+  s.outer.push_back({5, 5});
+  s.outer.push_back({4, 10});
+  for (int i = 3; i >= 1; --i) s.outer.push_back({double(i), 10});
+  for (int i = 10; i >= 1; --i) s.outer.push_back({0, double(i)});
+  const std::vector<ConvexPolygon> p = pieces_of(s);
+  expect_exact_cover(s, p);
+  // One reflex vertex: the Hertel-Mehlhorn bound 2r + 1, whatever the collinear vertices.
+  EXPECT_LE(p.size(), 3u);
+}
+
+TEST(Decompose, NearTouchingHolesStaySeparate) {
+  const double gap = 1e-6;
+  const Shape s{{{0, 0}, {10, 0}, {10, 10}, {0, 10}},
+                {{{1, 1}, {5, 1}, {5, 9}, {1, 9}}, {{5 + gap, 1}, {9, 1}, {9, 9}, {5 + gap, 9}}}};
+  const std::vector<ConvexPolygon> p = pieces_of(s);
+  expect_exact_cover(s, p);
+  // The sliver between the holes is covered: a point inside it lies in some piece.
+  bool covered = false;
+  for (const ConvexPolygon& c : p) covered = covered || contains(c, {5 + 0.5 * gap, 5}, 0.0);
+  EXPECT_TRUE(covered);
+}
+
+TEST(Decompose, TenThousandVertexOutline) {
+  std::mt19937 rng(3);
+  const Shape s{testing::random_star(rng, 10000, {0, 0}, 90.0, 100.0), {}};
+  const std::vector<ConvexPolygon> p = pieces_of(s);
+  expect_piece_bound(s, p.size());
+  expect_exact_cover(s, p);
+}
+
+}  // namespace
+}  // namespace landsite

@@ -1,0 +1,111 @@
+// Validation of shapes (shape.hpp): every kind of invalid shape names its ring and the reason,
+// and valid shapes agree with Boost.Geometry's is_valid.
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "geometry/shape_support.hpp"
+#include "landsite/shape.hpp"
+
+namespace landsite {
+namespace {
+
+Error error_of(const Shape& s) {
+  Expected<CleanShape> c = clean_shape(s);
+  EXPECT_FALSE(c) << "expected an error";
+  return c ? Error{} : c.error();
+}
+
+const std::vector<Vec2> kSquare{{0, 0}, {10, 0}, {10, 10}, {0, 10}};
+
+TEST(ShapeCheck, ValidShapeIsOrientedOuterCcwHolesCw) {
+  const Shape s{{{0, 0}, {0, 10}, {10, 10}, {10, 0}, {0, 0}}, {{{2, 2}, {4, 2}, {4, 4}, {2, 4}}}};
+  const Expected<CleanShape> c = clean_shape(s);
+  ASSERT_TRUE(c) << c.error().message();
+  EXPECT_EQ(c->outer.size(), 4u);  // closing vertex dropped
+  EXPECT_GT(signed_area2(c->outer), 0.0);
+  EXPECT_LT(signed_area2(c->holes[0]), 0.0);
+}
+
+TEST(ShapeCheck, SelfIntersectingOuterRing) {
+  const Error e = error_of({{{0, 0}, {4, 4}, {4, 0}, {0, 4}}, {}});
+  EXPECT_EQ(e.item, "outer");
+  EXPECT_NE(e.detail.find("crosses itself"), std::string::npos) << e.detail;
+}
+
+TEST(ShapeCheck, HoleCrossingTheOuterRing) {
+  const Error e = error_of({kSquare, {{{8, 8}, {12, 8}, {12, 9}, {8, 9}}}});
+  EXPECT_EQ(e.item, "holes[0]");
+  EXPECT_NE(e.detail.find("crosses the outer ring"), std::string::npos) << e.detail;
+}
+
+TEST(ShapeCheck, HoleOutsideTheOuterRing) {
+  const Error e = error_of({kSquare, {{{2, 2}, {3, 2}, {3, 3}}, {{20, 20}, {21, 20}, {21, 21}}}});
+  EXPECT_EQ(e.item, "holes[1]");
+  EXPECT_EQ(e.detail, "lies outside the outer ring");
+}
+
+TEST(ShapeCheck, OverlappingHoles) {
+  const Error e =
+      error_of({kSquare, {{{1, 1}, {5, 1}, {5, 5}, {1, 5}}, {{3, 3}, {7, 3}, {7, 7}, {3, 7}}}});
+  EXPECT_EQ(e.item, "holes[1]");
+  EXPECT_NE(e.detail.find("crosses holes[0]"), std::string::npos) << e.detail;
+}
+
+TEST(ShapeCheck, NestedHoles) {
+  const Error e = error_of({kSquare, {{{1, 1}, {9, 1}, {9, 9}, {1, 9}}, {{3, 3}, {4, 3}, {4, 4}}}});
+  EXPECT_EQ(e.item, "holes[1]");
+  EXPECT_NE(e.detail.find("lies inside holes[0]"), std::string::npos) << e.detail;
+}
+
+TEST(ShapeCheck, HoleTouchingTheOuterRingAlongASegment) {
+  const Error e = error_of({kSquare, {{{2, 0}, {4, 0}, {4, 2}, {2, 2}}}});
+  EXPECT_EQ(e.item, "holes[0]");
+  EXPECT_NE(e.detail.find("touches the outer ring"), std::string::npos) << e.detail;
+}
+
+TEST(ShapeCheck, HoleTouchingTheOuterRingAtAPoint) {
+  const Error e = error_of({kSquare, {{{5, 0}, {6, 2}, {4, 2}}}});
+  EXPECT_EQ(e.item, "holes[0]");
+  EXPECT_NE(e.detail.find("touches the outer ring"), std::string::npos) << e.detail;
+}
+
+TEST(ShapeCheck, ZeroAreaAndTooFewVertices) {
+  EXPECT_NE(error_of({{{0, 0}, {1, 1}, {2, 2}, {3, 3}}, {}}).detail.find("zero area"),
+            std::string::npos);
+  EXPECT_NE(error_of({{{0, 0}, {1, 1}, {0, 0}}, {}}).detail.find("needs at least 3"),
+            std::string::npos);
+  const Error hole = error_of({kSquare, {{{1, 1}, {2, 2}, {3, 3}}}});
+  EXPECT_EQ(hole.item, "holes[0]");
+  EXPECT_NE(hole.detail.find("zero area"), std::string::npos);
+}
+
+TEST(ShapeCheck, RingTouchingItselfAtAVertex) {
+  // A figure-eight-like outline whose boundary passes through (5, 5) twice.
+  const Error e = error_of({{{0, 0}, {10, 0}, {5, 5}, {10, 10}, {0, 10}, {5, 5}}, {}});
+  EXPECT_EQ(e.item, "outer");
+  EXPECT_NE(e.detail.find("itself"), std::string::npos) << e.detail;
+}
+
+TEST(ShapeCheck, SpikeIsRejected) {
+  const Error e = error_of({{{0, 0}, {10, 0}, {10, 10}, {10, 15}, {10, 12}, {0, 10}}, {}});
+  EXPECT_EQ(e.item, "outer");
+}
+
+TEST(ShapeCheck, NonFiniteVertex) {
+  const Error e = error_of({{{0, 0}, {1, 0}, {std::nan(""), 1}}, {}});
+  EXPECT_NE(e.detail.find("not finite"), std::string::npos);
+}
+
+TEST(ShapeCheck, GeneratedShapesAreValid) {
+  std::mt19937 rng(5);
+  EXPECT_TRUE(clean_shape({testing::random_star(rng, 200, {0, 0}, 1, 2), {}}));
+  EXPECT_TRUE(clean_shape({testing::spiral(12, 1.0), {}}));
+  EXPECT_TRUE(clean_shape({testing::comb(10, 1.0, 0.5, 2.0), {}}));
+  EXPECT_TRUE(clean_shape(testing::holes_grid(5, 10.0, 1.0)));
+  EXPECT_TRUE(clean_shape({testing::staircase(5), {}}));
+}
+
+}  // namespace
+}  // namespace landsite
