@@ -3,6 +3,7 @@
 /// Files of the public contract (FORMATS.md): scenario JSON, targets CSV, result records.
 
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -13,10 +14,29 @@
 
 namespace landsite {
 
+/// One polygon of a GIS layer: its shape and the feature it came from ("feature 12"), for
+/// messages.
+struct LayerShape {
+  Shape shape;
+  std::string feature;
+};
+
+/// Reads the polygons of a GIS vector layer (`layer` empty: the file's first layer). The GIS
+/// library (landsite/gis.hpp, GDAL) provides one; errors name the feature, the caller the file.
+using LayerReader = std::function<Expected<std::vector<LayerShape>>(
+    const std::filesystem::path& path, const std::string& layer)>;
+
 /// Options of the scenario loader.
 struct LoadOptions {
-  /// Reserved for non-convex decomposition; with false a non-convex polygon is an error.
-  bool decompose_nonconvex = false;
+  /// Hazards and lander pieces of any shape are decomposed into convex pieces (docs/shapes.md);
+  /// with false only convex polygons without holes are accepted, each kept as given.
+  bool decompose_nonconvex = true;
+  /// Folder that relative paths of hazards entries {"file": ...} are taken from; load_scenario
+  /// sets it to the scenario file's folder when empty.
+  std::filesystem::path base_dir;
+  /// Reads hazards entries {"file": ..., "layer": ...}; unset (a loader without GIS), such an
+  /// entry is an error that says so.
+  LayerReader read_layer;
 };
 
 /// A parsed scenario and the warnings it raised (unknown keys, ...).
@@ -41,6 +61,23 @@ Expected<std::vector<Vec2>> load_targets(const std::filesystem::path& path);
 
 /// One result record as a single-line JSON object (FORMATS.md "Result record").
 std::string result_to_json(const SolveResult& result, const Scenario& scenario);
+
+/// A result as a GeoJSON FeatureCollection (FORMATS.md "GeoJSON"): the target and F as Points,
+/// every placed footprint piece (the alternatives' too) as Polygons, the record's fields as the
+/// properties of F; coordinates in the scenario's units.
+std::string result_to_geojson(const SolveResult& result, const Scenario& scenario);
+
+/// A scenario as GeoJSON layers (property "layer": region, hazard, lander at the origin,
+/// target), hazards as given with their convex piece counts ("pieces").
+std::string scenario_to_geojson(const Scenario& scenario);
+
+/// The other way: a FeatureCollection with those layers back into a scenario (features without
+/// a layer are hazards; F and footprint layers are ignored with a warning).
+Expected<LoadedScenario> parse_scenario_geojson(std::string_view text,
+                                                const LoadOptions& options = {});
+
+/// A scenario file's text, with the shapes as given (FORMATS.md "Scenario file").
+std::string scenario_to_json_text(const Scenario& scenario);
 
 /// Reads a whole file; kIo error naming the reason (missing, a directory, unreadable).
 Expected<std::string> read_file(const std::filesystem::path& path);

@@ -27,6 +27,9 @@ struct RenderOptions {
   double circle_radius = 0.0;    ///< 0: the lander's enclosing radius
   std::string title;             ///< default: the scenario's name
   int width_px = 800;            ///< picture width; height follows the region's aspect
+  /// Also draw the convex pieces that hazards and lander were decomposed into (docs/shapes.md);
+  /// by default only the outlines as given.
+  bool show_pieces = false;
 };
 
 /// Writes an SVG, PNG or PDF picture, chosen by the file's extension (.svg, .png, .pdf);

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "landsite/geometry.hpp"
+#include "landsite/shape.hpp"
 
 namespace landsite {
 
@@ -21,6 +22,26 @@ struct Scenario {
   std::vector<ConvexPolygon> hazards;  ///< surface frame S
   std::optional<Vec2> target;          ///< L, surface frame S
   Vec2 weights{1.0, 1.0};              ///< diagonal of Q for x and y (paper Eq. 1)
+
+  /// The hazards and lander pieces as the user gave them (any simple polygon, with holes;
+  /// docs/shapes.md). The solvers see only their convex pieces above; records and pictures
+  /// speak of these. Empty when every piece is its own shape (a scenario built from convex
+  /// pieces in code).
+  std::vector<Shape> hazard_shapes;
+  std::vector<Shape> lander_shapes;
+  /// hazards[i] is a piece of hazard_shapes[hazard_shape_of[i]]; likewise for the lander.
+  std::vector<std::size_t> hazard_shape_of;
+  std::vector<std::size_t> lander_shape_of;
+
+  /// The user's index of the hazard that piece `piece` of `hazards` belongs to (the piece's own
+  /// index when no shapes are kept).
+  [[nodiscard]] std::size_t hazard_of_piece(std::size_t piece) const noexcept {
+    return piece < hazard_shape_of.size() ? hazard_shape_of[piece] : piece;
+  }
+  /// The same for lander pieces.
+  [[nodiscard]] std::size_t lander_shape_of_piece(std::size_t piece) const noexcept {
+    return piece < lander_shape_of.size() ? lander_shape_of[piece] : piece;
+  }
 
   /// D_sr: the region's longest side (FORMATS.md, "Conventions").
   [[nodiscard]] double d_sr() const noexcept;
@@ -36,7 +57,8 @@ struct Scenario {
 double weighted_offset(Vec2 weights, Vec2 f, Vec2 l) noexcept;
 
 /// Validates a scenario assembled in code (the loader calls it too): region, weights, lander
-/// non-empty. Returns the first violation, or nothing.
+/// non-empty, the piece-to-shape maps (empty, or one entry per piece naming a kept shape).
+/// Returns the first violation, or nothing.
 std::optional<Error> validate(const Scenario& s);
 
 }  // namespace landsite

@@ -37,6 +37,18 @@ std::optional<Error> validate(const Scenario& s) {
   if (!finite(s.weights) || !(s.weights.x > 0.0) || !(s.weights.y > 0.0)) {
     return Error{ErrorCode::kInvalid, "weights", "both weights must be finite and > 0"};
   }
+  const auto bad_map = [](const std::vector<std::size_t>& map, std::size_t pieces,
+                          std::size_t shapes) {
+    if (map.empty()) return shapes != 0;
+    if (map.size() != pieces) return true;
+    return std::any_of(map.begin(), map.end(), [shapes](std::size_t k) { return k >= shapes; });
+  };
+  if (bad_map(s.hazard_shape_of, s.hazards.size(), s.hazard_shapes.size())) {
+    return Error{ErrorCode::kInvalid, "hazards", "every piece must map to one kept shape"};
+  }
+  if (bad_map(s.lander_shape_of, s.lander.size(), s.lander_shapes.size())) {
+    return Error{ErrorCode::kInvalid, "lander", "every piece must map to one kept shape"};
+  }
   if (s.target && !finite(*s.target)) {
     return Error{ErrorCode::kInvalid, "target", "must be two finite numbers"};
   }

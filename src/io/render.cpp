@@ -141,6 +141,47 @@ void draw_scale_bar_and_legend(cairo_t* cr, const PictureLayout& layout,
   }
 }
 
+Shape placed_shape(const Shape& shape, const Pose2& pose) {
+  Shape out = shape;
+  for (Vec2& p : out.outer) p = pose.apply(p);
+  for (std::vector<Vec2>& hole : out.holes) {
+    for (Vec2& p : hole) p = pose.apply(p);
+  }
+  return out;
+}
+
+// A shape as the user gave it: the outer ring and its holes as one even-odd path, so that a
+// hole stays open (docs/shapes.md).
+void shape_path(cairo_t* cr, const PictureLayout& layout, const Shape& shape) {
+  polygon_path(cr, layout, shape.outer);
+  for (const std::vector<Vec2>& hole : shape.holes) polygon_path(cr, layout, hole);
+  cairo_set_fill_rule(cr, CAIRO_FILL_RULE_EVEN_ODD);
+}
+
+// The hazards' original outlines (the convex pieces when none are kept), and on request the
+// edges of the convex pieces the solvers see, thin.
+void draw_hazards(cairo_t* cr, const Scenario& scenario, const RenderOptions& options,
+                  const PictureLayout& layout, double line) {
+  if (scenario.hazard_shapes.empty()) {
+    for (const ConvexPolygon& hazard : scenario.hazards) {
+      polygon_path(cr, layout, hazard.vertices());
+      fill_and_outline(cr, kHazardFill, kHazardEdge, line);
+    }
+  } else {
+    for (const Shape& shape : scenario.hazard_shapes) {
+      shape_path(cr, layout, shape);
+      fill_and_outline(cr, kHazardFill, kHazardEdge, line);
+    }
+  }
+  if (!options.show_pieces) return;
+  for (const ConvexPolygon& piece : scenario.hazards) {
+    polygon_path(cr, layout, piece.vertices());
+    set_colour(cr, kHazardEdge);
+    cairo_set_line_width(cr, 0.4 * line);
+    cairo_stroke(cr);
+  }
+}
+
 void draw(cairo_t* cr, const Scenario& scenario, const RenderOptions& options,
           const PictureLayout& layout) {
   const double line = std::max(1.0, layout.width_px / 800.0);
@@ -153,10 +194,7 @@ void draw(cairo_t* cr, const Scenario& scenario, const RenderOptions& options,
   cairo_rectangle(cr, layout.plot_origin_px.x, layout.plot_origin_px.y, layout.plot_size_px.x,
                   layout.plot_size_px.y);
   cairo_clip(cr);
-  for (const ConvexPolygon& hazard : scenario.hazards) {
-    polygon_path(cr, layout, hazard.vertices());
-    fill_and_outline(cr, kHazardFill, kHazardEdge, line);
-  }
+  draw_hazards(cr, scenario, options, layout, line);
   const Box2& r = scenario.region;
   const Vec2 region_corners[4] = {r.min, {r.max.x, r.min.y}, r.max, {r.min.x, r.max.y}};
   polygon_path(cr, layout, region_corners);
@@ -169,9 +207,16 @@ void draw(cairo_t* cr, const Scenario& scenario, const RenderOptions& options,
     // Every piece placed with the true rotation: R(theta) p + t (FORMATS.md "Conventions").
     const Rgb fill = from_hex(drawn.rgb);
     const Rgb edge{0.6 * fill.r, 0.6 * fill.g, 0.6 * fill.b};
-    for (const ConvexPolygon& piece : scenario.lander) {
-      polygon_path(cr, layout, piece.transformed(drawn.pose).vertices());
-      fill_and_outline(cr, fill, edge, line);
+    if (scenario.lander_shapes.empty() || options.show_pieces) {
+      for (const ConvexPolygon& piece : scenario.lander) {
+        polygon_path(cr, layout, piece.transformed(drawn.pose).vertices());
+        fill_and_outline(cr, fill, edge, line);
+      }
+    } else {
+      for (const Shape& shape : scenario.lander_shapes) {
+        shape_path(cr, layout, placed_shape(shape, drawn.pose));
+        fill_and_outline(cr, fill, edge, line);
+      }
     }
     if (drawn.show_circle) {
       const Vec2 c = layout.to_pixel(drawn.pose.t);

@@ -1,7 +1,7 @@
 // Scenario files (FORMATS.md, "Scenario file"): the schema. The JSON reader (json_reader.hpp)
 // turns the text into a DOM whose errors name where they happened; here every key is checked
-// for presence and type, every polygon goes through ConvexPolygon::from_points, and the whole
-// scenario through validate().
+// for presence and type, every polygon goes through add_shape (a convex piece as given, or the
+// convex pieces of any simple polygon with holes), and the whole scenario through validate().
 
 #include <fmt/format.h>
 
@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "io/json_reader.hpp"
+#include "io/shape_input.hpp"
 #include "landsite/io.hpp"
 
 namespace landsite {
@@ -26,52 +27,113 @@ using json::Json;
 // so a map in any unit a user could mean (millimetres of a planet: 1e10) is far inside it.
 constexpr double kMaxCoordinate = 1e75;
 
-// Largest accepted vertex count of one polygon. Deliberate limit beyond FORMATS.md:
-// ConvexPolygon::from_points checks repeated vertices and self-intersections over all pairs,
-// O(n^2) (10^4 vertices take ~0.5 s on the reference machine, 10^6 would take hours), and a
-// convex hazard or lander piece with more than 10^4 vertices is not a real input.
-constexpr std::size_t kMaxVertices = 10000;
-
 Expected<Vec2> read_pair(const Json& j, const std::string& item) {
   return json::read_pair(j, item, kMaxCoordinate);
 }
 
-Expected<ConvexPolygon> read_polygon(const Json& j, const std::string& item,
-                                     const LoadOptions& options) {
+// `[[x, y], ...]`: one ring of vertices.
+Expected<std::vector<Vec2>> read_ring(const Json& j, const std::string& item) {
   if (!j.is_array()) return invalid(item, "must be a list of [x, y] vertices, " + got(j));
-  if (j.size() > kMaxVertices) {
-    return invalid(item,
-                   fmt::format("has {} vertices; at most {} are accepted", j.size(), kMaxVertices));
+  if (j.size() > kMaxShapeVertices) {
+    return invalid(
+        item, fmt::format("has {} vertices; at most {} are accepted", j.size(), kMaxShapeVertices));
   }
   std::vector<Vec2> points;
   points.reserve(j.size());
   for (std::size_t i = 0; i < j.size(); ++i) {
-    const Expected<Vec2> p = read_pair(j[i], fmt::format("{}[{}]", item, i));
+    const Expected<Vec2> p = read_pair(j[i], json::element_path(item, i));
     if (!p) return Unexpected{p.error()};
     points.push_back(*p);
   }
-  Expected<ConvexPolygon> poly = ConvexPolygon::from_points(points);
-  if (!poly) {
-    std::string detail = poly.error().detail;
-    if (options.decompose_nonconvex && detail.rfind("is not convex", 0) == 0) {
-      detail += "; decomposition of non-convex polygons is not available in this version";
-    }
-    return invalid(item, std::move(detail));
-  }
-  return poly;
+  return points;
 }
 
-Expected<std::vector<ConvexPolygon>> read_polygon_list(const Json& j, const std::string& item,
-                                                       const LoadOptions& options) {
-  if (!j.is_array()) return invalid(item, "must be a list of polygons, " + got(j));
-  std::vector<ConvexPolygon> out;
-  out.reserve(j.size());
-  for (std::size_t i = 0; i < j.size(); ++i) {
-    Expected<ConvexPolygon> poly = read_polygon(j[i], fmt::format("{}[{}]", item, i), options);
-    if (!poly) return Unexpected{poly.error()};
-    out.push_back(std::move(*poly));
+// {"file": PATH, "layer": NAME}: every polygon of a GIS layer (FORMATS.md "GIS layers"), the
+// path relative to the scenario's folder; each feature's errors name the entry and the feature.
+std::optional<Error> read_layer_entry(const Json& j, const std::string& item,
+                                      const LoadOptions& options, ShapeList& list,
+                                      std::vector<std::string>& warnings) {
+  json::warn_unknown(j, {"file", "layer"}, item, warnings);
+  Expected<std::string> file = json::read_string(j["file"], json::member_path(item, "file"));
+  if (!file) return file.error();
+  std::string layer;
+  if (const auto it = j.find("layer"); it != j.end()) {
+    Expected<std::string> name = json::read_string(*it, json::member_path(item, "layer"));
+    if (!name) return name.error();
+    layer = std::move(*name);
   }
-  return out;
+  if (!options.read_layer) {
+    return invalid(item,
+                   "GIS layers are read by the GIS library (landsite/gis.hpp), which this "
+                   "loader was not given")
+        .error;
+  }
+  const std::filesystem::path path = options.base_dir / std::filesystem::path(*file);
+  Expected<std::vector<LayerShape>> shapes = options.read_layer(path, layer);
+  if (!shapes) {
+    return Error{shapes.error().code, fmt::format("{} ({})", item, json::printable(path.string())),
+                 shapes.error().message()};
+  }
+  for (LayerShape& s : *shapes) {
+    const std::string where = fmt::format("{} ({} {})", item, json::printable(*file), s.feature);
+    if (std::optional<Error> e = add_shape(std::move(s.shape), where, false, options, list)) {
+      return e;
+    }
+  }
+  return std::nullopt;
+}
+
+// A polygon: a bare vertex list, or {"outer": ring, "holes": [ring, ...]} (FORMATS.md
+// "Scenario file", docs/shapes.md); appended to `list` as its convex pieces.
+std::optional<Error> read_shape(const Json& j, const std::string& item, const LoadOptions& options,
+                                ShapeList& list, std::vector<std::string>& warnings) {
+  if (j.is_array()) {
+    Expected<std::vector<Vec2>> outer = read_ring(j, item);
+    if (!outer) return outer.error();
+    return add_shape(Shape{std::move(*outer), {}}, item, /*plain=*/true, options, list);
+  }
+  if (!j.is_object()) {
+    return invalid(item, "must be a list of [x, y] vertices or {\"outer\": ..., \"holes\": ...}, " +
+                             got(j))
+        .error;
+  }
+  if (j.contains("file")) return read_layer_entry(j, item, options, list, warnings);
+  json::warn_unknown(j, {"outer", "holes"}, item, warnings);
+  const auto outer_it = j.find("outer");
+  if (outer_it == j.end()) {
+    return invalid(json::member_path(item, "outer"),
+                   "missing (required: a list of [x, y] vertices)")
+        .error;
+  }
+  Shape shape;
+  Expected<std::vector<Vec2>> outer = read_ring(*outer_it, json::member_path(item, "outer"));
+  if (!outer) return outer.error();
+  shape.outer = std::move(*outer);
+  if (const auto holes = j.find("holes"); holes != j.end()) {
+    const std::string holes_item = json::member_path(item, "holes");
+    if (!holes->is_array())
+      return invalid(holes_item, "must be a list of rings, " + got(*holes)).error;
+    for (std::size_t k = 0; k < holes->size(); ++k) {
+      Expected<std::vector<Vec2>> hole = read_ring((*holes)[k], json::element_path(holes_item, k));
+      if (!hole) return hole.error();
+      shape.holes.push_back(std::move(*hole));
+    }
+  }
+  return add_shape(std::move(shape), item, /*plain=*/false, options, list);
+}
+
+Expected<ShapeList> read_shape_list(const Json& j, const std::string& item,
+                                    const LoadOptions& options,
+                                    std::vector<std::string>& warnings) {
+  if (!j.is_array()) return invalid(item, "must be a list of polygons, " + got(j));
+  ShapeList list;
+  for (std::size_t i = 0; i < j.size(); ++i) {
+    if (std::optional<Error> e =
+            read_shape(j[i], json::element_path(item, i), options, list, warnings)) {
+      return Unexpected{std::move(*e)};
+    }
+  }
+  return list;
 }
 
 Expected<LoadedScenario> from_dom(const Json& root, const LoadOptions& options) {
@@ -124,18 +186,22 @@ Expected<LoadedScenario> from_dom(const Json& root, const LoadOptions& options) 
 
   const auto lander = root.find("lander");
   if (lander == root.end()) return invalid("lander", "missing (required: a list of polygons)");
-  Expected<std::vector<ConvexPolygon>> pieces = read_polygon_list(*lander, "lander", options);
+  Expected<ShapeList> pieces = read_shape_list(*lander, "lander", options, out.warnings);
   if (!pieces) return Unexpected{pieces.error()};
-  if (pieces->empty()) return invalid("lander", "is empty: needs at least one polygon");
-  s.lander = std::move(*pieces);
+  if (pieces->pieces.empty()) return invalid("lander", "is empty: needs at least one polygon");
+  s.lander = std::move(pieces->pieces);
+  s.lander_shapes = std::move(pieces->shapes);
+  s.lander_shape_of = std::move(pieces->shape_of);
 
   const auto hazards = root.find("hazards");
   if (hazards == root.end()) {
     return invalid("hazards", "missing (required: a list of polygons, which may be empty)");
   }
-  Expected<std::vector<ConvexPolygon>> obstacles = read_polygon_list(*hazards, "hazards", options);
+  Expected<ShapeList> obstacles = read_shape_list(*hazards, "hazards", options, out.warnings);
   if (!obstacles) return Unexpected{obstacles.error()};
-  s.hazards = std::move(*obstacles);
+  s.hazards = std::move(obstacles->pieces);
+  s.hazard_shapes = std::move(obstacles->shapes);
+  s.hazard_shape_of = std::move(obstacles->shape_of);
 
   if (const auto it = root.find("target"); it != root.end()) {
     const Expected<Vec2> target = read_pair(*it, "target");
@@ -173,7 +239,10 @@ Expected<LoadedScenario> load_scenario(const std::filesystem::path& path,
                                        const LoadOptions& options) {
   Expected<std::string> text = read_file(path);
   if (!text) return Unexpected{text.error()};
-  return parse_scenario(*text, options);
+  if (!options.base_dir.empty()) return parse_scenario(*text, options);
+  LoadOptions with_base = options;
+  with_base.base_dir = path.parent_path();
+  return parse_scenario(*text, with_base);
 }
 
 }  // namespace landsite

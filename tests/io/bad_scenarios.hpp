@@ -203,30 +203,71 @@ inline std::vector<BadScenario> bad_scenarios() {
                    p.hazards = R"([[[2, 2], [4, 2], [3, 4]], [[6, 6], [8, 8], [8, 6], [6, 8]]])";
                  }),
                  ErrorCode::kInvalid, "hazards[1]", "self-intersecting"});
-  out.push_back({"non_convex", with([](ScenarioParts& p) {
-                   p.hazards = R"([[[2, 2], [4, 2], [3, 4]], [[2, 2], [4, 2], [3, 4]],
-                                   [[2, 2], [4, 2], [3, 4]], [[6, 6], [8, 6], [7, 6.5], [8, 8],
-                                   [6, 8]]])";
+  // Shapes of any form (docs/shapes.md): the ring at fault is named.
+  const std::string three =
+      R"([[2, 2], [4, 2], [3, 4]], [[2, 2], [4, 2], [3, 4]], [[2, 2], [4, 2], [3, 4]])";
+  out.push_back({"hole_crosses_outer_ring", with([&three](ScenarioParts& p) {
+                   p.hazards = "[" + three + R"(, {"outer": [[5, 5], [9, 5], [9, 9], [5, 9]],
+                                   "holes": [[[8, 6], [10, 6], [10, 7], [8, 7]]]}])";
                  }),
-                 ErrorCode::kInvalid, "hazards[3]", "not convex"});
+                 ErrorCode::kInvalid, "hazards[3].holes[0]", "crosses the outer ring"});
+  out.push_back({"self_intersecting_outer_ring", with([](ScenarioParts& p) {
+                   p.hazards = R"([{"outer": [[5, 5], [9, 9], [9, 5], [5, 9]]}])";
+                 }),
+                 ErrorCode::kInvalid, "hazards[0].outer", "crosses itself"});
+  out.push_back({"non_convex_self_intersecting", with([](ScenarioParts& p) {
+                   p.hazards = R"([[[0, 0], [6, 0], [6, 6], [3, 1], [0, 6], [4, 3]]])";
+                 }),
+                 ErrorCode::kInvalid, "hazards[0]", "self-intersecting"});
+  out.push_back({"hole_outside_outer_ring", with([](ScenarioParts& p) {
+                   p.hazards = R"([{"outer": [[5, 5], [9, 5], [9, 9], [5, 9]],
+                                    "holes": [[[1, 1], [2, 1], [2, 2]]]}])";
+                 }),
+                 ErrorCode::kInvalid, "hazards[0].holes[0]", "lies outside the outer ring"});
+  out.push_back({"overlapping_holes", with([](ScenarioParts& p) {
+                   p.hazards = R"([{"outer": [[0, 0], [9, 0], [9, 9], [0, 9]],
+                                    "holes": [[[1, 1], [5, 1], [5, 5], [1, 5]],
+                                              [[3, 3], [7, 3], [7, 7], [3, 7]]]}])";
+                 }),
+                 ErrorCode::kInvalid, "hazards[0].holes[1]", "crosses holes[0]"});
+  out.push_back({"hole_touching_outer_ring_along_a_segment", with([](ScenarioParts& p) {
+                   p.hazards = R"([{"outer": [[0, 0], [9, 0], [9, 9], [0, 9]],
+                                    "holes": [[[2, 0], [4, 0], [4, 2], [2, 2]]]}])";
+                 }),
+                 ErrorCode::kInvalid, "hazards[0].holes[0]", "touches the outer ring"});
+  out.push_back({"zero_area_hole", with([](ScenarioParts& p) {
+                   p.hazards = R"([{"outer": [[0, 0], [9, 0], [9, 9], [0, 9]],
+                                    "holes": [[[1, 1], [2, 2], [3, 3]]]}])";
+                 }),
+                 ErrorCode::kInvalid, "hazards[0].holes[0]", "zero area"});
+  out.push_back({"zero_area_non_convex", with([](ScenarioParts& p) {
+                   p.hazards = R"([{"outer": [[1, 1], [2, 2], [3, 3], [4, 4]]}])";
+                 }),
+                 ErrorCode::kInvalid, "hazards[0].outer", "zero area"});
+  out.push_back({"shape_without_outer",
+                 with([](ScenarioParts& p) { p.hazards = R"([{"holes": []}])"; }),
+                 ErrorCode::kInvalid, "hazards[0].outer", "missing"});
+  out.push_back({"holes_not_a_list", with([](ScenarioParts& p) {
+                   p.hazards = R"([{"outer": [[0, 0], [9, 0], [9, 9]], "holes": 3}])";
+                 }),
+                 ErrorCode::kInvalid, "hazards[0].holes", "must be a list"});
+  out.push_back({"lander_hole_outside", with([](ScenarioParts& p) {
+                   p.lander = R"([{"outer": [[-1, -1], [1, -1], [1, 1], [-1, 1]],
+                                   "holes": [[[2, 2], [3, 2], [3, 3]]]}])";
+                 }),
+                 ErrorCode::kInvalid, "lander[0].holes[0]", "lies outside"});
   {
-    // A circle of 10001 vertices: valid geometry, but beyond the loader's vertex limit (the
-    // polygon checks are quadratic in the vertex count).
+    // A circle of 100001 vertices: valid geometry, but beyond the loader's vertex limit.
     std::string circle = "[[";
-    for (int i = 0; i < 10001; ++i) {
-      const double a = 2.0 * 3.14159265358979323846 * i / 10001;
+    for (int i = 0; i < 100001; ++i) {
+      const double a = 2.0 * 3.14159265358979323846 * i / 100001;
       circle += (i > 0 ? ", [" : "[") + std::to_string(5.0 + 2.0 * std::cos(a)) + ", " +
                 std::to_string(5.0 + 2.0 * std::sin(a)) + "]";
     }
     circle += "]]";
     out.push_back({"too_many_vertices", with([&circle](ScenarioParts& p) { p.hazards = circle; }),
-                   ErrorCode::kInvalid, "hazards[0]", "at most 10000"});
+                   ErrorCode::kInvalid, "hazards[0]", "at most 100000"});
   }
-  out.push_back({"lander_non_convex", with([](ScenarioParts& p) {
-                   p.lander = R"([[[-1, -1], [1, -1], [0, 0], [1, 1], [-1, 1]]])";
-                 }),
-                 ErrorCode::kInvalid, "lander[0]", "not convex"});
-
   // Region, weights, target, lander.
   out.push_back({"region_min_equals_max_x",
                  with([](ScenarioParts& p) { p.region = R"({"min": [3, 0], "max": [3, 10]})"; }),

@@ -125,13 +125,21 @@ TEST(ScenarioJson, LoadScenarioReportsFileErrorsAsIo) {
   EXPECT_NE(r.error().detail.find("no such file"), std::string::npos) << r.error().detail;
 }
 
-TEST(ScenarioJson, DecomposeOptionSaysDecompositionIsNotAvailable) {
+TEST(ScenarioJson, NonConvexPolygonIsDecomposedUnlessSwitchedOff) {
   testing::ScenarioParts p;
   p.hazards = "[[[6, 6], [8, 6], [7, 6.5], [8, 8], [6, 8]]]";
-  const Expected<LoadedScenario> r = parse_scenario(testing::compose(p), {true});
-  ASSERT_FALSE(r.has_value());
-  EXPECT_EQ(r.error().item, "hazards[0]");
-  EXPECT_NE(r.error().detail.find("not available"), std::string::npos) << r.error().detail;
+  const Expected<LoadedScenario> r = parse_scenario(testing::compose(p));
+  ASSERT_TRUE(r.has_value()) << r.error().message();
+  EXPECT_EQ(r->scenario.hazard_shapes.size(), 1u);
+  // One reflex vertex: two or three convex pieces (at most 2r + 1).
+  EXPECT_GE(r->scenario.hazards.size(), 2u);
+  EXPECT_LE(r->scenario.hazards.size(), 3u);
+  LoadOptions convex_only;
+  convex_only.decompose_nonconvex = false;
+  const Expected<LoadedScenario> off = parse_scenario(testing::compose(p), convex_only);
+  ASSERT_FALSE(off.has_value());
+  EXPECT_EQ(off.error().item, "hazards[0]");
+  EXPECT_NE(off.error().detail.find("not convex"), std::string::npos) << off.error().detail;
 }
 
 // ---- one test per bad input ----------------------------------------------------------------
