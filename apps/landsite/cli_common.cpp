@@ -6,6 +6,8 @@
 #include <cmath>
 #include <vector>
 
+#include "landsite/gis.hpp"
+
 namespace landsite::cli {
 namespace {
 
@@ -46,7 +48,8 @@ void report_usage(std::string_view message) {
 }
 
 std::optional<Scenario> load_scenario_or_report(const std::string& path) {
-  auto loaded = load_scenario(path);
+  // Hazards entries {"file": ...} read GIS layers (FORMATS.md "GIS layers").
+  auto loaded = load_scenario_with_gis(path);
   if (!loaded) {
     report_error(path, loaded.error());
     return std::nullopt;

@@ -18,10 +18,12 @@ struct RenderCommandOptions {
   std::string pose;
   std::string target;
   std::string output;
+  bool pieces = false;
 };
 
 int run_render(const RenderCommandOptions& o) {
   RenderOptions ro;
+  ro.show_pieces = o.pieces;
   if (!o.pose.empty()) {
     const auto pose = parse_pose(o.pose);
     if (!pose) {
@@ -59,6 +61,9 @@ void register_render(CLI::App& root, int& exit_code) {
   cmd->add_option("--target", o->target, "target X,Y (default: the scenario's)")
       ->check(non_empty("X,Y"));
   cmd->add_option("-o,--output", o->output, "output file: .svg, .png or .pdf")->required();
+  cmd->add_flag("--pieces", o->pieces,
+                "also draw the convex pieces that non-convex hazards and lander pieces were "
+                "decomposed into");
   cmd->callback([o, &exit_code] { exit_code = run_render(*o); });
 }
 

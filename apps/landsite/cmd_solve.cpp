@@ -10,6 +10,7 @@
 
 #include "cli_common.hpp"
 #include "commands.hpp"
+#include "landsite/gis.hpp"
 #include "landsite/io.hpp"
 #include "landsite/render.hpp"
 #include "landsite/solve.hpp"
@@ -23,6 +24,8 @@ struct SolveOptions {
   std::string targets_path;
   std::string method = "exact";
   std::string svg_path;
+  std::string geojson_path;
+  std::vector<std::string> hazard_files;
   bool json = false;
   SolveSettings settings;
   SolverOptionText solver_text;
@@ -97,14 +100,32 @@ std::optional<std::vector<Vec2>> collect_targets(const SolveOptions& o, const Sc
   return std::nullopt;
 }
 
+// A map whose shapes were decomposed (docs/shapes.md) says how many convex pieces the solver
+// saw: the count that drives solve time.
+void add_shape_counters(SolveResult& r, const Scenario& s) {
+  if (s.hazard_shapes.empty() || s.hazard_shapes.size() == s.hazards.size()) return;
+  r.set_counter("hazard_shapes", static_cast<double>(s.hazard_shapes.size()));
+  r.set_counter("hazard_pieces", static_cast<double>(s.hazards.size()));
+}
+
 int run_solve(SolveOptions& o) {
   if (!finish_settings(o)) return kExitBadInput;
-  const auto scenario = load_scenario_or_report(o.scenario_path);
+  auto scenario = load_scenario_or_report(o.scenario_path);
   if (!scenario) return kExitBadInput;
+  for (const std::string& file : o.hazard_files) {
+    if (auto err = add_gis_hazards(*scenario, file)) {
+      report_error(file, *err);
+      return kExitBadInput;
+    }
+  }
   const auto targets = collect_targets(o, *scenario);
   if (!targets) return kExitBadInput;
   if (!o.svg_path.empty() && targets->size() != 1) {
     report_usage("--svg draws one landing: use it with a single target");
+    return kExitBadInput;
+  }
+  if (!o.geojson_path.empty() && targets->size() != 1) {
+    report_usage("--geojson writes one landing: use it with a single target");
     return kExitBadInput;
   }
   Planner planner(*scenario);
@@ -112,6 +133,7 @@ int run_solve(SolveOptions& o) {
   std::optional<SolveResult> last;
   for (Vec2 target : *targets) {
     SolveResult r = planner.solve(target, o.settings);
+    add_shape_counters(r, planner.scenario());
     if (!r.pose) exit_code = kExitNoPose;
     if (o.json) {
       fmt::print("{}\n", result_to_json(r, planner.scenario()));
@@ -128,6 +150,13 @@ int run_solve(SolveOptions& o) {
     ro.poses.push_back({*last->pose, std::string(to_string(last->method)), true, 0x1f5fd6});
     if (auto err = render_to_file(planner.scenario(), ro, o.svg_path)) {
       report_error(o.svg_path, *err);
+      return kExitBadInput;
+    }
+  }
+  if (!o.geojson_path.empty() && exit_code == kExitOk) {
+    if (auto err =
+            write_file_atomically(o.geojson_path, result_to_geojson(*last, planner.scenario()))) {
+      report_error(o.geojson_path, *err);
       return kExitBadInput;
     }
   }
@@ -151,6 +180,13 @@ void register_solve(CLI::App& root, int& exit_code) {
       ->capture_default_str();
   cmd->add_flag("--json", o->json, "print result records as JSON (JSON Lines with --targets)");
   cmd->add_option("--svg", o->svg_path, "also draw the landing into this SVG/PNG/PDF file")
+      ->check(non_empty("a file name"));
+  cmd->add_option("--geojson", o->geojson_path,
+                  "also write the landing as GeoJSON (target, F, placed footprint pieces)")
+      ->check(non_empty("a file name"));
+  cmd->add_option("--hazards", o->hazard_files,
+                  "add the polygons of a GIS layer (GeoJSON, Shapefile, GeoPackage) as hazards; "
+                  "repeatable")
       ->check(non_empty("a file name"));
   cmd->add_option("--alternatives", o->settings.alternatives, "also report K ranked backups")
       ->check(CLI::Range(0, 1000));

@@ -21,35 +21,59 @@ struct VerifyOptions {
   bool json = false;
 };
 
-nlohmann::json report_json(const Pose2& pose, const VerifyReport& r) {
+// Records name the hazards and lander pieces as the user gave them; a shape decomposed into
+// convex pieces (docs/shapes.md) is one user index, and the convex piece is named beside it.
+nlohmann::json report_json(const Pose2& pose, const VerifyReport& r, const Scenario& s) {
   nlohmann::json j;
   j["pose"] = {{"x", pose.t.x}, {"y", pose.t.y}, {"theta", pose.theta}};
   j["safe"] = r.safe;
   j["in_region"] = r.in_region;
   if (std::isfinite(r.clearance)) {
     j["clearance"] = r.clearance;
-    j["nearest"] = {{"lander_piece", r.nearest_piece}, {"hazard", r.nearest_hazard}};
+    j["nearest"] = {{"lander_piece", s.lander_shape_of_piece(r.nearest_piece)},
+                    {"hazard", s.hazard_of_piece(r.nearest_hazard)},
+                    {"lander_convex_piece", r.nearest_piece},
+                    {"hazard_convex_piece", r.nearest_hazard}};
   } else {
     j["clearance"] = nullptr;  // no hazards at all
   }
   j["overlaps"] = nlohmann::json::array();
   for (const Overlap& o : r.overlaps) {
-    j["overlaps"].push_back(
-        {{"lander_piece", o.lander_piece}, {"hazard", o.hazard}, {"depth", o.depth}});
+    j["overlaps"].push_back({{"lander_piece", s.lander_shape_of_piece(o.lander_piece)},
+                             {"hazard", s.hazard_of_piece(o.hazard)},
+                             {"lander_convex_piece", o.lander_piece},
+                             {"hazard_convex_piece", o.hazard},
+                             {"depth", o.depth}});
   }
   return j;
 }
 
-std::string report_text(const Pose2& pose, const VerifyReport& r) {
+// "lander[0] ... hazards[3]", with " (convex piece 5)" when the shape was decomposed.
+std::string piece_name(const char* list, std::size_t user, std::size_t piece, bool decomposed) {
+  return decomposed ? fmt::format("{}[{}] (convex piece {})", list, user, piece)
+                    : fmt::format("{}[{}]", list, user);
+}
+
+std::string report_text(const Pose2& pose, const VerifyReport& r, const Scenario& sc) {
+  const bool hazards_split =
+      sc.hazards.size() != sc.hazard_shapes.size() && !sc.hazard_shapes.empty();
+  const bool lander_split =
+      sc.lander.size() != sc.lander_shapes.size() && !sc.lander_shapes.empty();
+  const auto lander = [&](std::size_t k) {
+    return piece_name("lander", sc.lander_shape_of_piece(k), k, lander_split);
+  };
+  const auto hazard = [&](std::size_t k) {
+    return piece_name("hazards", sc.hazard_of_piece(k), k, hazards_split);
+  };
   std::string s = fmt::format("pose x = {:g}, y = {:g}, theta = {:g} rad: {}", pose.t.x, pose.t.y,
                               pose.theta, r.safe ? "safe" : "OVERLAPS");
   if (!r.in_region) s += " (F is outside the region)";
   if (std::isfinite(r.clearance)) {
-    s += fmt::format("\n  clearance {:.6f} (lander[{}] to hazards[{}])", r.clearance,
-                     r.nearest_piece, r.nearest_hazard);
+    s += fmt::format("\n  clearance {:.6f} ({} to {})", r.clearance, lander(r.nearest_piece),
+                     hazard(r.nearest_hazard));
   }
   for (const Overlap& o : r.overlaps) {
-    s += fmt::format("\n  lander[{}] overlaps hazards[{}] by {:.6f}", o.lander_piece, o.hazard,
+    s += fmt::format("\n  {} overlaps {} by {:.6f}", lander(o.lander_piece), hazard(o.hazard),
                      o.depth);
   }
   return s;
@@ -65,9 +89,9 @@ int run_verify(const VerifyOptions& o) {
   if (!scenario) return kExitBadInput;
   const VerifyReport r = verify(*scenario, *pose);
   if (o.json) {
-    fmt::print("{}\n", report_json(*pose, r).dump());
+    fmt::print("{}\n", report_json(*pose, r, *scenario).dump());
   } else {
-    fmt::print("{}\n", report_text(*pose, r));
+    fmt::print("{}\n", report_text(*pose, r, *scenario));
   }
   return r.safe ? kExitOk : kExitNoPose;
 }

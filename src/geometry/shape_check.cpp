@@ -160,8 +160,10 @@ std::string contact_reason(const Edge& e, const Edge& f, Contact c, const Ring& 
         : (distance_to_segment(e.a, e.b, f.a) < distance_to_segment(e.a, e.b, f.b) ? f.a : f.b);
   const char* verb = c == Contact::kCross ? "crosses" : "touches";
   if (e.ring == f.ring) {
-    return fmt::format("{} itself near {} (its edges from vertex {} and from vertex {})", verb,
-                       at(where), er.index[e.i], fr.index[f.i]);
+    return fmt::format(
+        "is self-intersecting: {} itself near {} (its edges from vertex {} and "
+        "from vertex {})",
+        verb, at(where), er.index[e.i], fr.index[f.i]);
   }
   return fmt::format("{} {} near {}", verb, f.ring == 0 ? "the outer ring" : ring_name(f.ring),
                      at(where));

@@ -12,6 +12,27 @@ namespace {
 // validates in O(n log n) and returns the same single piece.
 constexpr std::size_t kMaxConvexFastPath = 10000;
 
+// Rings up to this size always try from_points first (its cost is negligible there), so that
+// their messages stay what they always were.
+constexpr std::size_t kSmallRing = 256;
+
+// True when some vertex clearly turns against the ring's orientation: then the ring is not
+// convex, and the quadratic checks of from_points would only be spent to say so.
+bool clearly_reflex(const std::vector<Vec2>& v) {
+  const std::size_t n = v.size();
+  if (n < 4) return false;
+  Box2 box;
+  for (Vec2 p : v) box.expand(p);
+  const double scale = std::max(box.size().x, box.size().y);
+  const double sign = signed_area2(v) >= 0.0 ? 1.0 : -1.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec2 a = v[(i + n - 1) % n];
+    const Vec2 b = v[(i + 1) % n];
+    if (sign * cross(v[i] - a, b - v[i]) < -1e-9 * scale * scale) return true;
+  }
+  return false;
+}
+
 std::string ring_item(const std::string& item, bool plain, const std::string& ring) {
   if (ring.empty() || (plain && ring == "outer")) return item;
   return item + "." + ring;
@@ -30,7 +51,9 @@ std::optional<Error> add_shape(Shape shape, const std::string& item, bool plain,
   }
   std::vector<ConvexPolygon> pieces;
   bool convex_done = false;
-  if (plain && shape.outer.size() <= kMaxConvexFastPath) {
+  if (plain && shape.outer.size() <= kMaxConvexFastPath &&
+      !(options.decompose_nonconvex && shape.outer.size() > kSmallRing &&
+        clearly_reflex(shape.outer))) {
     // A convex vertex list is its own piece, with the messages and the cost it always had.
     Expected<ConvexPolygon> poly = ConvexPolygon::from_points(shape.outer);
     if (poly) {
