@@ -8,6 +8,8 @@
 #include <system_error>
 #include <vector>
 
+#include "landsite/gis.hpp"
+
 namespace landsite::cli {
 namespace {
 
@@ -63,7 +65,8 @@ void report_usage(std::string_view message) {
 }
 
 std::optional<Scenario> load_scenario_or_report(const std::string& path) {
-  auto loaded = load_scenario(path);
+  // Hazards entries {"file": ...} read GIS layers (FORMATS.md "GIS layers").
+  auto loaded = load_scenario_with_gis(path);
   if (!loaded) {
     report_error(path, loaded.error());
     return std::nullopt;
