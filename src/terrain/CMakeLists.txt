@@ -1,0 +1,10 @@
+# From terrain to hazards (docs/terrain.md): hazard detection on height grids and conservative
+# vectorisation of hazard cells. Pure code (GEOS for the outward simplification); reading and
+# writing raster files is in landsite_raster (src/io).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(GEOS REQUIRED IMPORTED_TARGET geos)
+add_library(landsite_terrain STATIC grid.cpp detect.cpp trace.cpp simplify.cpp terrain_json.cpp)
+target_include_directories(landsite_terrain PUBLIC ${PROJECT_SOURCE_DIR}/include
+                                            PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(landsite_terrain PUBLIC landsite_geometry PRIVATE PkgConfig::GEOS fmt::fmt)
+landsite_configure_target(landsite_terrain)
