@@ -2,6 +2,8 @@
 // [--r-max R] [--vertices MIN,MAX] [--seed S] [--decimals D] [--target X,Y]
 // [--lander-from SCENARIO] [--name TEXT]`: writes a power-law boulder field as a scenario file
 // (FORMATS.md), atomically; OUTPUT "-" prints it instead.
+// `landsite generate --dem OUT.tif --size W,H --cell C [--seed S] [--boulder-alpha A]`: writes
+// synthetic small-body terrain as a GeoTIFF DEM instead (docs/terrain.md "Synthetic terrain").
 
 #include <fmt/core.h>
 
@@ -17,7 +19,9 @@
 #include "cli_common.hpp"
 #include "commands.hpp"
 #include "generate/boulder_field.hpp"
+#include "generate/terrain_dem.hpp"
 #include "landsite/io.hpp"
+#include "landsite/raster.hpp"
 
 namespace landsite::cli {
 namespace {
@@ -29,6 +33,9 @@ struct GenerateOptions {
   std::string target;
   std::string lander_from;
   BoulderFieldSettings settings;
+  std::string dem;  ///< --dem: write a DEM instead of a scenario
+  std::string size = "256,256";
+  DemSettings dem_settings;
 };
 
 // "a,b,c,..." -> exactly `count` finite numbers, or nothing.
@@ -58,7 +65,45 @@ std::string option_name(const std::string& item) {
   return item;
 }
 
+int run_generate_dem(GenerateOptions& o) {
+  DemSettings& s = o.dem_settings;
+  s.seed = o.settings.seed;
+  const auto size = numbers(o.size, 2);
+  const auto whole = [](double v) { return std::abs(v) <= 1e6 && v == std::round(v); };
+  if (!size || !whole((*size)[0]) || !whole((*size)[1])) {
+    report_usage(fmt::format("--size: '{}' is not two whole numbers W,H", o.size));
+    return kExitBadInput;
+  }
+  s.width = static_cast<int>((*size)[0]);
+  s.height = static_cast<int>((*size)[1]);
+  auto dem = generate_dem(s);
+  if (!dem) {
+    const Error& e = dem.error();
+    std::string option = e.item == "boulder_alpha" ? "boulder-alpha" : e.item;
+    report_usage(fmt::format("--{}: {}", option, e.detail));
+    return kExitBadInput;
+  }
+  if (auto err = write_dem_geotiff(o.dem, dem->grid)) {
+    report_error(o.dem, *err);
+    return kExitBadInput;
+  }
+  fmt::print("{}: {} x {} cells of {:g}, {} craters, {} boulders, seed {}\n", o.dem, s.width,
+             s.height, s.cell, dem->craters.size(), dem->boulders.size(), s.seed);
+  return kExitOk;
+}
+
 int run_generate(GenerateOptions& o) {
+  if (!o.dem.empty()) {
+    if (!o.output.empty()) {
+      report_usage("give either OUTPUT (a boulder-field scenario) or --dem (a DEM), not both");
+      return kExitBadInput;
+    }
+    return run_generate_dem(o);
+  }
+  if (o.output.empty()) {
+    report_usage("OUTPUT is required (or --dem FILE for a DEM)");
+    return kExitBadInput;
+  }
   BoulderFieldSettings& s = o.settings;
   const auto region = numbers(o.region, 4);
   if (!region) {
@@ -114,7 +159,7 @@ void register_generate(CLI::App& root, int& exit_code) {
   auto o = std::make_shared<GenerateOptions>();
   CLI::App* cmd = root.add_subcommand(
       "generate", "write a boulder-field scenario: power-law sizes N(>r) ~ r^-alpha");
-  cmd->add_option("output", o->output, "scenario JSON to write ('-': print it)")->required();
+  cmd->add_option("output", o->output, "scenario JSON to write ('-': print it)");
   cmd->add_option("--count", o->settings.count, "number of hazards")
       ->check(CLI::Range(0, 100000000))
       ->capture_default_str();
@@ -133,6 +178,14 @@ void register_generate(CLI::App& root, int& exit_code) {
   cmd->add_option("--lander-from", o->lander_from,
                   "take the lander from this scenario (default: the paper's four-legged one)");
   cmd->add_option("--name", o->settings.name, "the scenario's name");
+  cmd->add_option("--dem", o->dem, "write synthetic small-body terrain to this GeoTIFF instead")
+      ->check(non_empty("a file name"));
+  cmd->add_option("--size", o->size, "with --dem: cells W,H")->capture_default_str();
+  cmd->add_option("--cell", o->dem_settings.cell, "with --dem: cell side (metres)")
+      ->capture_default_str();
+  cmd->add_option("--boulder-alpha", o->dem_settings.boulder_alpha,
+                  "with --dem: boulder sizes N(>D) ~ D^-alpha (Bennu 2.9, Ryugu 2.65, Itokawa 3.1)")
+      ->capture_default_str();
   cmd->callback([o, &exit_code] { exit_code = run_generate(*o); });
 }
 

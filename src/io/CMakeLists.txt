@@ -11,3 +11,12 @@ target_include_directories(landsite_render PUBLIC ${PROJECT_SOURCE_DIR}/include
                                            PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(landsite_render PUBLIC landsite_core landsite_io PRIVATE PkgConfig::CAIRO fmt::fmt)
 landsite_configure_target(landsite_render)
+
+# Raster files through GDAL and the terrain chain (docs/terrain.md); only this target links GDAL.
+pkg_check_modules(GDAL REQUIRED IMPORTED_TARGET gdal)
+add_library(landsite_raster STATIC raster.cpp terrain_job.cpp)
+target_include_directories(landsite_raster PUBLIC ${PROJECT_SOURCE_DIR}/include
+                                           PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(landsite_raster PUBLIC landsite_terrain landsite_geometry
+                                      PRIVATE PkgConfig::GDAL fmt::fmt)
+landsite_configure_target(landsite_raster)

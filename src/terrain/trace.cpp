@@ -103,7 +103,7 @@ void split_at_repeated_corners(const std::vector<std::pair<int, int>>& walk, Emi
     return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(v.first)) << 32) |
            static_cast<std::uint32_t>(v.second);
   };
-  for (const auto v : walk) {
+  for (const auto& v : walk) {
     const auto it = position.find(key(v));
     if (it == position.end()) {
       position.emplace(key(v), stack.size());
@@ -185,7 +185,7 @@ std::vector<HazardPolygon> trace_hazard_cells(const HazardMask& mask, const Prog
       HazardPolygon& p = out[static_cast<std::size_t>(group)];
       split_at_repeated_corners(walk, [&](const std::vector<std::pair<int, int>>& loop) {
         ring.clear();
-        for (const auto [a, b] : loop) ring.push_back(l.corner(a, b));
+        for (const auto& [a, b] : loop) ring.push_back(l.corner(a, b));
         if (ring_area(ring) > 0.0) {
           p.outer = ring;
         } else {

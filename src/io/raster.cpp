@@ -1,0 +1,183 @@
+// Raster files through GDAL (docs/terrain.md "Input"): band 1 in map units, nodata as NaN, and
+// the refusals that keep slopes meaningful (no geotransform, rotated grids, degrees).
+
+#include "landsite/raster.hpp"
+
+#include <cpl_conv.h>
+#include <cpl_error.h>
+#include <cpl_string.h>
+#include <fmt/format.h>
+#include <gdal.h>
+#include <ogr_srs_api.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <mutex>
+
+namespace landsite {
+namespace {
+
+void register_drivers() {
+  static std::once_flag once;
+  std::call_once(once, [] { GDALAllRegister(); });
+}
+
+// GDAL's own messages are collected for our error instead of being printed.
+class QuietGdal {
+ public:
+  QuietGdal() {
+    register_drivers();
+    CPLPushErrorHandler(CPLQuietErrorHandler);
+    CPLErrorReset();
+  }
+  ~QuietGdal() { CPLPopErrorHandler(); }
+  QuietGdal(const QuietGdal&) = delete;
+  QuietGdal& operator=(const QuietGdal&) = delete;
+  static std::string last() {
+    const char* m = CPLGetLastErrorMsg();
+    return m && *m ? std::string(": ") + m : std::string();
+  }
+};
+
+struct Dataset {
+  GDALDatasetH h = nullptr;
+  ~Dataset() {
+    if (h) GDALClose(h);
+  }
+};
+
+Unexpected invalid(std::string detail) {
+  return make_error(ErrorCode::kInvalid, "", std::move(detail));
+}
+
+std::optional<Error> check_crs(GDALDatasetH ds) {
+  OGRSpatialReferenceH srs = GDALGetSpatialRef(ds);
+  if (srs && OSRIsGeographic(srs)) {
+    return Error{ErrorCode::kInvalid, "crs",
+                 "is geographic (degrees), so cell sizes are not lengths; reproject the raster "
+                 "to a metric map projection first (for example gdalwarp -t_srs with a local "
+                 "transverse Mercator or equirectangular projection)"};
+  }
+  return std::nullopt;
+}
+
+// A temporary name beside `path`, so that rename() is atomic.
+std::filesystem::path temporary_beside(const std::filesystem::path& path) {
+  const std::filesystem::path folder = path.has_parent_path() ? path.parent_path() : ".";
+  return folder / fmt::format(".{}.tmp-{}-{}", path.filename().string(), ::getpid(),
+                              std::chrono::steady_clock::now().time_since_epoch().count());
+}
+
+template <class Fill>
+std::optional<Error> write_geotiff(const std::filesystem::path& path, const GridGeometry& g,
+                                   GDALDataType type, std::optional<double> nodata, Fill&& fill) {
+  const auto fail = [](std::string detail) { return Error{ErrorCode::kIo, "", std::move(detail)}; };
+  if (path.empty() || !path.has_filename()) return fail("no file name given");
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) return fail("is a directory, not a file");
+  QuietGdal quiet;
+  GDALDriverH driver = GDALGetDriverByName("GTiff");
+  if (!driver) return fail("GDAL has no GeoTIFF driver");
+  const std::filesystem::path temp = temporary_beside(path);
+  char** options = nullptr;
+  options = CSLSetNameValue(options, "COMPRESS", "DEFLATE");
+  options = CSLSetNameValue(options, "PREDICTOR", type == GDT_Float32 ? "3" : "2");
+  options = CSLSetNameValue(options, "TILED", "YES");
+  Dataset ds{GDALCreate(driver, temp.c_str(), g.width, g.height, 1, type, options)};
+  CSLDestroy(options);
+  if (!ds.h) return fail("cannot be created" + QuietGdal::last());
+  double gt[6] = {g.x0, g.dx, 0.0, g.y0, 0.0, g.dy};
+  GDALSetGeoTransform(ds.h, gt);
+  OGRSpatialReferenceH srs = OSRNewSpatialReference(nullptr);
+  OSRSetLocalCS(srs, "landsite local metric frame");
+  OSRSetLinearUnits(srs, SRS_UL_METER, 1.0);
+  GDALSetSpatialRef(ds.h, srs);
+  OSRDestroySpatialReference(srs);
+  GDALRasterBandH band = GDALGetRasterBand(ds.h, 1);
+  if (nodata) GDALSetRasterNoDataValue(band, *nodata);
+  CPLErr err = CE_None;
+  std::vector<typename std::invoke_result_t<Fill, std::size_t>> row(
+      static_cast<std::size_t>(g.width));
+  for (int r = 0; r < g.height && err == CE_None; ++r) {
+    for (int c = 0; c < g.width; ++c) row[static_cast<std::size_t>(c)] = fill(g.index(c, r));
+    err = GDALRasterIO(band, GF_Write, 0, r, g.width, 1, row.data(), g.width, 1, type, 0, 0);
+  }
+  GDALClose(ds.h);
+  ds.h = nullptr;
+  if (err != CE_None || CPLGetLastErrorType() >= CE_Failure) {
+    std::filesystem::remove(temp, ec);
+    return fail("cannot be written" + QuietGdal::last());
+  }
+  std::filesystem::rename(temp, path, ec);
+  if (ec) {
+    std::filesystem::remove(temp, ec);
+    return fail("cannot be written: " + ec.message());
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
+Expected<ElevationGrid> read_raster(const std::filesystem::path& path) {
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) return make_error(ErrorCode::kIo, "", "no such file");
+  if (std::filesystem::is_directory(path, ec)) {
+    return make_error(ErrorCode::kIo, "", "is a directory, not a file");
+  }
+  QuietGdal quiet;
+  Dataset ds{GDALOpen(path.c_str(), GA_ReadOnly)};
+  if (!ds.h)
+    return make_error(ErrorCode::kParse, "", "is not a raster GDAL can read" + QuietGdal::last());
+  if (GDALGetRasterCount(ds.h) < 1) return invalid("has no raster band");
+  const int w = GDALGetRasterXSize(ds.h);
+  const int h = GDALGetRasterYSize(ds.h);
+  if (w < 2 || h < 2) {
+    return invalid(fmt::format("is {} x {} cells; at least 2 x 2 are needed", w, h));
+  }
+  double gt[6];
+  if (GDALGetGeoTransform(ds.h, gt) != CE_None) {
+    return make_error(ErrorCode::kInvalid, "geotransform",
+                      "missing: without it cell sizes are unknown; georeference the raster "
+                      "first (for example gdal_edit.py -a_ullr or -a_srs)");
+  }
+  if (gt[2] != 0.0 || gt[4] != 0.0) {
+    return make_error(ErrorCode::kInvalid, "geotransform",
+                      "is rotated or sheared; resample it to a north-up grid first (gdalwarp)");
+  }
+  if (!(gt[1] > 0.0) || gt[5] == 0.0 || !std::isfinite(gt[0]) || !std::isfinite(gt[3]) ||
+      !std::isfinite(gt[1]) || !std::isfinite(gt[5])) {
+    return make_error(ErrorCode::kInvalid, "geotransform",
+                      fmt::format("cell size {} x {} is not usable: columns must run east with a "
+                                  "positive width; resample it first (gdalwarp)",
+                                  gt[1], gt[5]));
+  }
+  if (auto err = check_crs(ds.h)) return Unexpected{*err};
+
+  ElevationGrid out{GridGeometry{w, h, gt[0], gt[3], gt[1], gt[5]}, {}};
+  out.heights.resize(out.geometry.cells());
+  GDALRasterBandH band = GDALGetRasterBand(ds.h, 1);
+  if (GDALRasterIO(band, GF_Read, 0, 0, w, h, out.heights.data(), w, h, GDT_Float64, 0, 0) !=
+      CE_None) {
+    return make_error(ErrorCode::kIo, "", "cannot be read" + QuietGdal::last());
+  }
+  int has_nodata = 0;
+  const double nodata = GDALGetRasterNoDataValue(band, &has_nodata);
+  for (double& z : out.heights) {
+    if (!std::isfinite(z) || (has_nodata && z == nodata)) z = std::nan("");
+  }
+  return out;
+}
+
+std::optional<Error> write_dem_geotiff(const std::filesystem::path& path,
+                                       const ElevationGrid& dem) {
+  return write_geotiff(path, dem.geometry, GDT_Float32, std::nan(""),
+                       [&](std::size_t k) { return static_cast<float>(dem.heights[k]); });
+}
+
+std::optional<Error> write_mask_geotiff(const std::filesystem::path& path, const HazardMask& mask) {
+  return write_geotiff(path, mask.geometry, GDT_Byte, std::nullopt,
+                       [&](std::size_t k) { return mask.hazard[k]; });
+}
+
+}  // namespace landsite
