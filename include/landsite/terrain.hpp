@@ -121,9 +121,10 @@ std::vector<HazardPolygon> trace_hazard_cells(const HazardMask& mask,
                                               const Progress& progress = {});
 
 /// Simplifies the polygons outward only (GEOS's polygon hull, docs/terrain.md
-/// "Vectorisation"): every result contains its input, holes only shrink and stay open, no two
-/// results overlap, vertices are a subset of the input's. `area_ratio` is the target added area
-/// as a fraction of the input area per polygon (0 keeps the input as it is); >= 0.
+/// "Vectorisation"): every result contains its input, holes only shrink and stay open, vertices
+/// are a subset of the input's. Each polygon is simplified on its own, so results of
+/// neighbouring polygons may overlap (harmless: hazards may overlap). `area_ratio` is the target
+/// added area as a fraction of the input area per polygon (0 keeps the input as it is); >= 0.
 Expected<std::vector<HazardPolygon>> simplify_outward(const std::vector<HazardPolygon>& polygons,
                                                       double area_ratio);
 

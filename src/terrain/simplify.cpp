@@ -2,7 +2,7 @@
 // GEOS's topology-preserving polygon hull (GEOSPolygonHullSimplifyMode, GEOS >= 3.11, a port of
 // JTS's PolygonHullSimplifier). An outer hull removes only concave corners of the outer rings
 // and convex corners of the holes, so each result contains its input, holes shrink but stay
-// open, results never overlap, and every vertex is an input vertex. Plain Douglas-Peucker
+// open, and every vertex is an input vertex. Plain Douglas-Peucker
 // would cut corners on both sides and lose hazard area, which is never acceptable here.
 
 #include <geos_c.h>
@@ -100,23 +100,25 @@ Expected<std::vector<HazardPolygon>> simplify_outward(const std::vector<HazardPo
   if (polygons.empty() || area_ratio == 0.0) return polygons;
   GeosContext geos;
   GEOSContextHandle_t ctx = geos.get();
-  std::vector<GEOSGeometry*> parts;
-  parts.reserve(polygons.size());
-  for (const HazardPolygon& p : polygons) parts.push_back(make_polygon(ctx, p));
-  Geometry all(GEOSGeom_createCollection_r(ctx, GEOS_MULTIPOLYGON, parts.data(),
-                                           static_cast<unsigned>(parts.size())),
-               GeometryDeleter{ctx});
-  Geometry hull(
-      GEOSPolygonHullSimplifyMode_r(ctx, all.get(), 1, GEOSHULL_PARAM_AREA_RATIO, area_ratio),
-      GeometryDeleter{ctx});
-  if (!all || !hull) {
-    return make_error(ErrorCode::kInvalid, "hazards", "polygon hull failed: " + geos.message());
-  }
+  // One polygon at a time: the hull of a whole multipolygon keeps the results apart but costs
+  // far more on maps of tens of thousands of polygons (docs/terrain.md "Measurements"); results
+  // that overlap are harmless, hazards may overlap.
   std::vector<HazardPolygon> out;
-  const int n = GEOSGetNumGeometries_r(ctx, hull.get());
-  out.reserve(static_cast<std::size_t>(n));
-  for (int k = 0; k < n; ++k)
-    out.push_back(read_polygon(ctx, GEOSGetGeometryN_r(ctx, hull.get(), k)));
+  out.reserve(polygons.size());
+  for (const HazardPolygon& p : polygons) {
+    Geometry poly(make_polygon(ctx, p), GeometryDeleter{ctx});
+    Geometry hull(poly ? GEOSPolygonHullSimplifyMode_r(ctx, poly.get(), 1,
+                                                       GEOSHULL_PARAM_AREA_RATIO, area_ratio)
+                       : nullptr,
+                  GeometryDeleter{ctx});
+    if (!hull) {
+      return make_error(ErrorCode::kInvalid, "hazards", "polygon hull failed: " + geos.message());
+    }
+    const int n = GEOSGetNumGeometries_r(ctx, hull.get());
+    for (int k = 0; k < n; ++k) {
+      out.push_back(read_polygon(ctx, GEOSGetGeometryN_r(ctx, hull.get(), k)));
+    }
+  }
   return out;
 }
 

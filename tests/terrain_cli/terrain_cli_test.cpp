@@ -97,7 +97,10 @@ BgMulti hazards_of(const nlohmann::json& scenario) {
       }
     }
     bg::correct(p);
-    m.push_back(p);
+    // Hazards may overlap, which a multipolygon may not: their union, one at a time.
+    BgMulti next;
+    bg::union_(m, p, next);
+    m = std::move(next);
   }
   return m;
 }
