@@ -27,9 +27,11 @@
 #include <utility>
 #include <vector>
 
+#include "generate/boulder_field.hpp"
 #include "landsite/expected.hpp"
 #include "landsite/geometry.hpp"
 #include "landsite/io.hpp"
+#include "landsite/raster.hpp"
 #include "landsite/render.hpp"
 #include "landsite/scenario.hpp"
 #include "landsite/solve.hpp"
@@ -561,4 +563,78 @@ PYBIND11_MODULE(landsite, m) {
       "scenario"_a, "options"_a, "path"_a,
       "Writes an SVG, PNG or PDF picture chosen by the extension, atomically. Raises OSError "
       "when the file cannot be written, landsite.Error for a bad request.");
+  // ---- terrain (docs/terrain.md) ----------------------------------------------------------
+  m.def(
+      "terrain",
+      [](const std::filesystem::path& input, const std::optional<std::filesystem::path>& output,
+         double max_slope, double max_roughness, std::optional<double> window, bool mask,
+         std::optional<double> threshold, std::optional<std::vector<ConvexPolygon>> lander,
+         std::optional<Vec2> target, double margin, double simplify,
+         const std::optional<std::filesystem::path>& hazard_raster, const std::string& name) {
+        TerrainJob job;
+        job.input = input;
+        job.mask = mask;
+        job.threshold = threshold;
+        job.detection.max_slope_deg = max_slope;
+        job.detection.max_roughness = max_roughness;
+        if (window) job.detection.window = *window;
+        if (window && !(*window > 0.0)) {
+          raise_error(Error{ErrorCode::kUsage, "window", "is not a positive length"});
+        }
+        job.lander = lander ? *lander : paper_lander();
+        job.target = target;
+        job.margin = margin;
+        job.simplify = simplify;
+        job.name = name;
+        auto result = [&] {
+          py::gil_scoped_release release;
+          return run_terrain(job);
+        }();
+        if (!result)
+          raise_error(result.error(),
+                      result.error().code == ErrorCode::kUsage ? std::string() : input.string());
+        const std::string text = terrain_scenario_to_json(result->scenario);
+        if (hazard_raster) {
+          if (auto err = write_mask_geotiff(*hazard_raster, result->decision)) {
+            raise_error(*err, hazard_raster->string());
+          }
+        }
+        if (output) {
+          if (auto err = write_file_atomically(*output, text)) raise_error(*err, output->string());
+        }
+        const TerrainReport& r = result->report;
+        py::dict counts;
+        counts["nodata"] = r.counts.nodata;
+        counts["no_plane"] = r.counts.no_plane;
+        counts["slope"] = r.counts.slope;
+        counts["roughness"] = r.counts.roughness;
+        py::dict seconds;
+        seconds["read"] = r.times.read;
+        seconds["detect"] = r.times.detect;
+        seconds["vectorise"] = r.times.vectorise;
+        seconds["simplify"] = r.times.simplify;
+        py::dict d;
+        d["scenario"] = text;
+        d["cells"] = r.grid.cells();
+        d["hazard_cells"] = r.hazard_cells;
+        d["window"] = r.window;
+        d["counts"] = counts;
+        d["hazard_cell_area"] = r.hazard_cell_area;
+        d["polygon_area"] = r.polygon_area;
+        d["added_pct"] = r.added_pct;
+        d["polygons"] = r.polygons;
+        d["holes"] = r.holes;
+        d["vertices"] = r.vertices;
+        d["seconds"] = seconds;
+        return d;
+      },
+      "input"_a, "output"_a = py::none(), "max_slope"_a = 10.0, "max_roughness"_a = 0.2,
+      "window"_a = py::none(), "mask"_a = false, "threshold"_a = py::none(),
+      "lander"_a = py::none(), "target"_a = py::none(), "margin"_a = 0.0, "simplify"_a = 0.05,
+      "hazard_raster"_a = py::none(), "name"_a = "",
+      "A DEM (or with mask=True a hazard raster) to a scenario, as `landsite terrain` does "
+      "(docs/terrain.md): returns a dict with the scenario JSON text ('scenario') and the report "
+      "(hazard cells, areas, added_pct, polygons, holes, vertices, counts per reason, seconds "
+      "per stage); writes `output` and `hazard_raster` when given. lander: list of "
+      "ConvexPolygon (default the four-legged one); window: default the lander's diameter.");
 }

@@ -546,5 +546,34 @@ class RenderTest(unittest.TestCase):
             self.assertFalse((pathlib.Path(tmp) / "landing.bmp").exists())
 
 
+class TerrainTest(unittest.TestCase):
+    """landsite.terrain: the bundled DEM to the same scenario text as `landsite terrain`."""
+
+    DEM = SOURCE_DIR / "examples" / "terrain_small.tif"
+
+    def test_report_and_scenario_match_the_command_line(self):
+        report = landsite.terrain(str(self.DEM), name="t")
+        self.assertGreater(report["hazard_cells"], 0)
+        self.assertLessEqual(report["added_pct"], 10.0)
+        self.assertGreaterEqual(report["polygon_area"], report["hazard_cell_area"])
+        scenario = json.loads(report["scenario"])
+        self.assertEqual(len(scenario["hazards"]), report["polygons"])
+        if CLI:
+            with tempfile.TemporaryDirectory() as tmp:
+                out = pathlib.Path(tmp) / "t.json"
+                subprocess.run([CLI, "terrain", str(self.DEM), "-o", str(out), "--name", "t"],
+                               check=True, capture_output=True)
+                self.assertEqual(out.read_text(), report["scenario"])
+
+    def test_bad_settings_raise(self):
+        with self.assertRaises(landsite.Error) as caught:
+            landsite.terrain(str(self.DEM), max_slope=-1.0)
+        self.assertEqual(caught.exception.item, "max_slope")
+        with self.assertRaises(landsite.Error):
+            landsite.terrain(str(self.DEM), window=1000.0)
+        with self.assertRaises(OSError):
+            landsite.terrain(str(SOURCE_DIR / "examples" / "missing.tif"))
+
+
 if __name__ == "__main__":
     unittest.main()
