@@ -294,5 +294,59 @@ TEST_F(TerrainCli, GenerateDemRefusesBadSizes) {
   EXPECT_TRUE(entries().empty());
 }
 
+// End to end through a stand-in for the non-convex loader: each written hazard replaced by the
+// convex hull of its outer ring (a superset, so still conservative), solved, and every returned
+// pose checked against every hazard cell of the written hazard raster with the true rotation.
+TEST_F(TerrainCli, SolvedPosesKeepTheLanderOffEveryHazardCell) {
+  const std::string dem = path("dem.tif");
+  ASSERT_EQ(
+      run_landsite({"generate", "--dem", dem, "--size", "200,160", "--cell", "0.25", "--seed", "2"})
+          .exit_code,
+      0);
+  const std::string sc = path("t.json");
+  const std::string hz = path("hz.tif");
+  ProcessResult r = run_landsite({"terrain", dem, "-o", sc, "--hazard-raster", hz});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::ifstream in(sc);
+  nlohmann::json j = nlohmann::json::parse(in);
+  nlohmann::json convex = nlohmann::json::array();
+  for (const auto& h : j["hazards"]) {
+    const auto outer = rings_of(nlohmann::json::array({h.is_object() ? h["outer"] : h}))[0];
+    nlohmann::json ring = nlohmann::json::array();
+    for (const Vec2 v : convex_hull(outer)) ring.push_back({v.x, v.y});
+    convex.push_back(ring);
+  }
+  j["hazards"] = convex;
+  const std::string hulls = put("hulls.json", j.dump());
+  const auto mask = read_raster(hz);
+  ASSERT_TRUE(mask);
+  const GridGeometry& g = mask->geometry;
+  std::vector<ConvexPolygon> lander;
+  for (const auto& piece : rings_of(j["lander"]))
+    lander.push_back(*ConvexPolygon::from_points(piece));
+  int poses = 0;
+  for (const std::string target : {"10,10", "25,20", "40,30", "12,30"}) {
+    r = run_landsite({"solve", hulls, "--target", target, "--json"});
+    if (r.exit_code != 0) continue;
+    const nlohmann::json rec = nlohmann::json::parse(r.out);
+    const Pose2 pose{{rec["pose"]["x"].get<double>(), rec["pose"]["y"].get<double>()},
+                     rec["pose"]["theta"].get<double>()};
+    ++poses;
+    for (const ConvexPolygon& piece : lander) {
+      const ConvexPolygon placed = piece.transformed(pose);
+      for (int row = 0; row < g.height; ++row) {
+        for (int col = 0; col < g.width; ++col) {
+          if (mask->heights[g.index(col, row)] == 0.0) continue;
+          const Box2 b = g.cell_box(col, row);
+          const auto cell = ConvexPolygon::from_points(
+              std::vector<Vec2>{b.min, {b.max.x, b.min.y}, b.max, {b.min.x, b.max.y}});
+          EXPECT_FALSE(overlaps(placed, *cell, 1e-9)) << target << " cell " << col << "," << row;
+        }
+      }
+    }
+  }
+  EXPECT_GT(poses, 0);
+}
+
 }  // namespace
 }  // namespace landsite::testing
