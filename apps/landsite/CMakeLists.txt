@@ -10,6 +10,7 @@ add_executable(landsite
   cmd_montecarlo.cpp
   cmd_experiment.cpp
   cmd_convert.cpp
+  cmd_terrain.cpp
 )
 target_include_directories(landsite PRIVATE ${PROJECT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(landsite PRIVATE
@@ -20,6 +21,7 @@ target_link_libraries(landsite PRIVATE
   landsite_solve
   landsite_miqp
   landsite_generate
+  landsite_raster
   CLI11::CLI11
   fmt::fmt
   nlohmann_json::nlohmann_json

@@ -18,3 +18,11 @@ target_include_directories(landsite_gis PUBLIC ${PROJECT_SOURCE_DIR}/include
                                         PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(landsite_gis PUBLIC landsite_io PRIVATE GDAL::GDAL nlohmann_json::nlohmann_json fmt::fmt)
 landsite_configure_target(landsite_gis)
+
+# Raster files through GDAL and the terrain chain (docs/terrain.md); only this target links GDAL.
+add_library(landsite_raster STATIC raster.cpp terrain_job.cpp)
+target_include_directories(landsite_raster PUBLIC ${PROJECT_SOURCE_DIR}/include
+                                           PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(landsite_raster PUBLIC landsite_terrain landsite_geometry
+                                      PRIVATE GDAL::GDAL fmt::fmt)
+landsite_configure_target(landsite_raster)
