@@ -9,6 +9,7 @@ add_executable(landsite
   cmd_export_miqp.cpp
   cmd_montecarlo.cpp
   cmd_experiment.cpp
+  cmd_serve.cpp
 )
 target_include_directories(landsite PRIVATE ${PROJECT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(landsite PRIVATE
@@ -17,6 +18,7 @@ target_link_libraries(landsite PRIVATE
   landsite_experiments
   landsite_solve
   landsite_generate
+  landsite_server
   CLI11::CLI11
   fmt::fmt
   nlohmann_json::nlohmann_json

@@ -5,11 +5,11 @@
 
 #include <cmath>
 #include <memory>
-#include <nlohmann/json.hpp>
 #include <string>
 
 #include "cli_common.hpp"
 #include "commands.hpp"
+#include "landsite/io.hpp"
 #include "landsite/verify.hpp"
 
 namespace landsite::cli {
@@ -20,25 +20,6 @@ struct VerifyOptions {
   std::string pose;
   bool json = false;
 };
-
-nlohmann::json report_json(const Pose2& pose, const VerifyReport& r) {
-  nlohmann::json j;
-  j["pose"] = {{"x", pose.t.x}, {"y", pose.t.y}, {"theta", pose.theta}};
-  j["safe"] = r.safe;
-  j["in_region"] = r.in_region;
-  if (std::isfinite(r.clearance)) {
-    j["clearance"] = r.clearance;
-    j["nearest"] = {{"lander_piece", r.nearest_piece}, {"hazard", r.nearest_hazard}};
-  } else {
-    j["clearance"] = nullptr;  // no hazards at all
-  }
-  j["overlaps"] = nlohmann::json::array();
-  for (const Overlap& o : r.overlaps) {
-    j["overlaps"].push_back(
-        {{"lander_piece", o.lander_piece}, {"hazard", o.hazard}, {"depth", o.depth}});
-  }
-  return j;
-}
 
 std::string report_text(const Pose2& pose, const VerifyReport& r) {
   std::string s = fmt::format("pose x = {:g}, y = {:g}, theta = {:g} rad: {}", pose.t.x, pose.t.y,
@@ -65,7 +46,7 @@ int run_verify(const VerifyOptions& o) {
   if (!scenario) return kExitBadInput;
   const VerifyReport r = verify(*scenario, *pose);
   if (o.json) {
-    fmt::print("{}\n", report_json(*pose, r).dump());
+    fmt::print("{}\n", verify_to_json(*pose, r));
   } else {
     fmt::print("{}\n", report_text(*pose, r));
   }

@@ -10,6 +10,7 @@
 #include "landsite/expected.hpp"
 #include "landsite/scenario.hpp"
 #include "landsite/solve.hpp"
+#include "landsite/verify.hpp"
 
 namespace landsite {
 
@@ -41,6 +42,10 @@ Expected<std::vector<Vec2>> load_targets(const std::filesystem::path& path);
 
 /// One result record as a single-line JSON object (FORMATS.md "Result record").
 std::string result_to_json(const SolveResult& result, const Scenario& scenario);
+
+/// The record of `landsite verify --json` for `report` at `pose`, one line (FORMATS.md
+/// "Verify record").
+std::string verify_to_json(const Pose2& pose, const VerifyReport& report);
 
 /// Reads a whole file; kIo error naming the reason (missing, a directory, unreadable).
 Expected<std::string> read_file(const std::filesystem::path& path);

@@ -76,3 +76,32 @@ std::string result_to_json(const SolveResult& result, const Scenario& /*scenario
 }
 
 }  // namespace landsite
+
+namespace landsite {
+
+std::string verify_to_json(const Pose2& pose, const VerifyReport& report) {
+  try {
+    // nlohmann::json (keys in alphabetical order): the order `landsite verify --json` has always
+    // printed.
+    nlohmann::json j;
+    j["pose"] = {{"x", pose.t.x}, {"y", pose.t.y}, {"theta", pose.theta}};
+    j["safe"] = report.safe;
+    j["in_region"] = report.in_region;
+    if (std::isfinite(report.clearance)) {
+      j["clearance"] = report.clearance;
+      j["nearest"] = {{"lander_piece", report.nearest_piece}, {"hazard", report.nearest_hazard}};
+    } else {
+      j["clearance"] = nullptr;  // no hazards at all
+    }
+    j["overlaps"] = nlohmann::json::array();
+    for (const Overlap& o : report.overlaps) {
+      j["overlaps"].push_back(
+          {{"lander_piece", o.lander_piece}, {"hazard", o.hazard}, {"depth", o.depth}});
+    }
+    return j.dump();
+  } catch (const std::exception&) {
+    return {};  // as result_to_json: only an allocation failure gets here
+  }
+}
+
+}  // namespace landsite

@@ -1,0 +1,272 @@
+// Request bodies of the server (FORMATS.md "Server API"). Solve options are looked up by their
+// command-line names in one table and parsed from text, so that a request and the command line
+// accept the same values.
+
+#include "server/request.hpp"
+
+#include <fmt/core.h>
+
+#include <charconv>
+#include <cmath>
+#include <nlohmann/json.hpp>
+#include <string>
+
+namespace landsite::server {
+namespace {
+
+using Json = nlohmann::json;
+
+Unexpected usage(std::string item, std::string detail) {
+  return make_error(ErrorCode::kUsage, std::move(item), std::move(detail));
+}
+
+// nlohmann's message without its "[json.exception.parse_error.101] " prefix.
+std::string reason(const Json::exception& e) {
+  std::string what = e.what();
+  const auto start = what.find("] ");
+  if (start != std::string::npos) what.erase(0, start + 2);
+  return what;
+}
+
+// The body as a JSON object; a parse error keeps nlohmann's position and reason.
+Expected<Json> parse_object(std::string_view body) {
+  Json j;
+  try {
+    j = Json::parse(body.begin(), body.end());
+  } catch (const Json::parse_error& e) {
+    return make_error(ErrorCode::kParse, "", "malformed JSON: " + reason(e));
+  } catch (const Json::out_of_range& e) {
+    // 1e999: nlohmann refuses a number beyond the doubles while parsing.
+    return make_error(ErrorCode::kParse, "", "not a finite number: " + reason(e));
+  }
+  if (!j.is_object()) {
+    return make_error(ErrorCode::kParse, "",
+                      std::string("expected a JSON object, got ") + j.type_name());
+  }
+  return j;
+}
+
+// A number of the body: finite (JSON has no infinity, but 1e999 reads as one).
+Expected<double> finite_number(const Json& j, const std::string& item) {
+  if (!j.is_number()) return usage(item, std::string("expected a number, got ") + j.type_name());
+  const double v = j.get<double>();
+  if (!std::isfinite(v)) return usage(item, "not a finite number");
+  return v;
+}
+
+// A list of exactly n finite numbers.
+Expected<std::vector<double>> finite_numbers(const Json& j, const std::string& item,
+                                             std::size_t n) {
+  if (!j.is_array() || j.size() != n) {
+    return usage(item, "expected an array of " + std::to_string(n) + " numbers");
+  }
+  std::vector<double> values;
+  for (std::size_t i = 0; i < n; ++i) {
+    auto v = finite_number(j[i], item + "[" + std::to_string(i) + "]");
+    if (!v) return Unexpected{v.error()};
+    values.push_back(*v);
+  }
+  return values;
+}
+
+// A solve option's JSON value as the text the command line would have been given.
+Expected<std::string> option_text(const Json& j, const std::string& item) {
+  if (j.is_boolean()) return std::string(j.get<bool>() ? "true" : "false");
+  if (j.is_string()) return j.get<std::string>();
+  if (j.is_number()) {
+    if (j.is_number_float() && !std::isfinite(j.get<double>())) {
+      return usage(item, "not a finite number");
+    }
+    return j.dump();  // integers as written, floats in their shortest round-trip form
+  }
+  return usage(item, std::string("expected a number, a string or a boolean, got ") + j.type_name());
+}
+
+// ---- The solve options by command-line name, parsed from text as the command line does. ----
+
+using Setter = std::optional<Error> (*)(SolveSettings&, std::string_view);
+struct RequestOption {
+  std::string_view name;
+  Setter set;
+};
+
+std::optional<double> to_double(std::string_view text) {
+  double v = 0.0;
+  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
+  if (text.empty() || ec != std::errc() || end != text.data() + text.size() || !std::isfinite(v)) {
+    return std::nullopt;
+  }
+  return v;
+}
+
+std::optional<int> to_int(std::string_view text) {
+  int v = 0;
+  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
+  if (text.empty() || ec != std::errc() || end != text.data() + text.size()) return std::nullopt;
+  return v;
+}
+
+enum class Range { kPositive, kNonNegative, kUnit, kAny };
+
+std::optional<Error> read_double(double& out, std::string_view text, Range range) {
+  const auto v = to_double(text);
+  const bool ok = v && (range == Range::kAny || (range == Range::kPositive && *v > 0.0) ||
+                        (range == Range::kNonNegative && *v >= 0.0) ||
+                        (range == Range::kUnit && *v >= 0.0 && *v <= 1.0));
+  if (!ok) {
+    const char* what = range == Range::kPositive      ? "a positive number"
+                       : range == Range::kNonNegative ? "a non-negative number"
+                       : range == Range::kUnit        ? "a number in [0, 1]"
+                                                      : "a finite number";
+    return Error{ErrorCode::kUsage, "", fmt::format("'{}' is not {}", text, what)};
+  }
+  out = *v;
+  return std::nullopt;
+}
+
+std::optional<Error> read_int(int& out, std::string_view text, int lo, int hi) {
+  const auto v = to_int(text);
+  if (!v || *v < lo || *v > hi) {
+    return Error{ErrorCode::kUsage, "",
+                 fmt::format("'{}' is not a whole number in [{}, {}]", text, lo, hi)};
+  }
+  out = *v;
+  return std::nullopt;
+}
+
+std::optional<Error> read_flag(bool& out, std::string_view text) {
+  if (text != "true" && text != "false") {
+    return Error{ErrorCode::kUsage, "", fmt::format("'{}' is not true or false", text)};
+  }
+  out = text == "true";
+  return std::nullopt;
+}
+
+std::optional<Error> read_choice(bool& out, std::string_view text, std::string_view off,
+                                 std::string_view on) {
+  if (text != off && text != on) {
+    return Error{ErrorCode::kUsage, "", fmt::format("'{}' is not {} or {}", text, off, on)};
+  }
+  out = text == on;
+  return std::nullopt;
+}
+
+// Every option of `landsite solve` that sets SolveSettings (cli_common.cpp, cmd_solve.cpp).
+constexpr RequestOption kOptions[] = {
+    {"time-limit",
+     [](SolveSettings& s, std::string_view t) {
+       return read_double(s.time_limit_s, t, Range::kPositive);
+     }},
+    {"tolerance", [](SolveSettings& s,
+                     std::string_view t) { return read_double(s.tolerance, t, Range::kPositive); }},
+    {"margin", [](SolveSettings& s,
+                  std::string_view t) { return read_double(s.margin, t, Range::kNonNegative); }},
+    {"footprint-radius",
+     [](SolveSettings& s, std::string_view t) {
+       return read_double(s.footprint_radius, t, Range::kPositive);
+     }},
+    {"headings",
+     [](SolveSettings& s, std::string_view t) { return read_int(s.headings, t, 1, 1000000); }},
+    {"alternatives",
+     [](SolveSettings& s, std::string_view t) { return read_int(s.alternatives, t, 0, 1000); }},
+    {"separation",
+     [](SolveSettings& s, std::string_view t) {
+       return read_double(s.separation, t, Range::kNonNegative);
+     }},
+    {"no-index",
+     [](SolveSettings& s, std::string_view t) {
+       bool no_index = false;
+       auto e = read_flag(no_index, t);
+       s.use_index = !no_index;
+       return e;
+     }},
+    {"reference-angles",
+     [](SolveSettings& s, std::string_view t) {
+       return read_int(s.miqp.reference_angles, t, 1, 3600);
+     }},
+    {"reference-angle",
+     [](SolveSettings& s, std::string_view t) {
+       double deg = 0.0;
+       auto e = read_double(deg, t, Range::kAny);
+       if (!e) s.miqp.reference_angle_deg = deg;
+       return e;
+     }},
+    {"iteration-factor",
+     [](SolveSettings& s, std::string_view t) {
+       return read_double(s.miqp.iteration_factor, t, Range::kPositive);
+     }},
+    {"zeta", [](SolveSettings& s,
+                std::string_view t) { return read_double(s.miqp.zeta, t, Range::kUnit); }},
+    {"tau", [](SolveSettings& s,
+               std::string_view t) { return read_double(s.miqp.tau, t, Range::kPositive); }},
+    {"big-m", [](SolveSettings& s,
+                 std::string_view t) { return read_double(s.miqp.big_m, t, Range::kPositive); }},
+    {"axes",
+     [](SolveSettings& s, std::string_view t) {
+       return read_choice(s.miqp.complete_axes, t, "paper", "complete");
+     }},
+    {"prune", [](SolveSettings& s, std::string_view t) { return read_flag(s.miqp.prune, t); }},
+    {"constraint-form",
+     [](SolveSettings& s, std::string_view t) {
+       return read_choice(s.miqp.vertex_form, t, "paper", "vertex");
+     }},
+};
+
+const RequestOption* find_option(std::string_view name) {
+  for (const RequestOption& o : kOptions) {
+    if (o.name == name) return &o;
+  }
+  return nullptr;
+}
+
+}  // namespace
+
+Expected<SolveRequest> parse_solve_request(std::string_view body, const SolveSettings& defaults) {
+  auto j = parse_object(body);
+  if (!j) return Unexpected{j.error()};
+  SolveRequest request;
+  request.settings = defaults;
+  for (const auto& [key, value] : j->items()) {
+    if (key == "target") {
+      auto xy = finite_numbers(value, key, 2);
+      if (!xy) return Unexpected{xy.error()};
+      request.target = Vec2{(*xy)[0], (*xy)[1]};
+    } else if (key == "method") {
+      if (!value.is_string()) {
+        return usage(key, std::string("expected a string, got ") + value.type_name());
+      }
+      const auto method = parse_method(value.get<std::string>());
+      if (!method) {
+        return usage(key, fmt::format("unknown method '{}' (sweep, exact, fine, coarse, circle)",
+                                      value.get<std::string>()));
+      }
+      request.settings.method = *method;
+    } else if (const RequestOption* option = find_option(key)) {
+      auto text = option_text(value, key);
+      if (!text) return Unexpected{text.error()};
+      if (auto error = option->set(request.settings, *text)) {
+        error->item = key;
+        return Unexpected{std::move(*error)};
+      }
+    } else {
+      return usage(key, "unknown field");
+    }
+  }
+  return request;
+}
+
+Expected<Pose2> parse_verify_request(std::string_view body) {
+  auto j = parse_object(body);
+  if (!j) return Unexpected{j.error()};
+  std::optional<Pose2> pose;
+  for (const auto& [key, value] : j->items()) {
+    if (key != "pose") return usage(key, "unknown field");
+    auto v = finite_numbers(value, key, 3);
+    if (!v) return Unexpected{v.error()};
+    pose = Pose2{{(*v)[0], (*v)[1]}, (*v)[2]};
+  }
+  if (!pose) return usage("pose", "missing");
+  return *pose;
+}
+
+}  // namespace landsite::server

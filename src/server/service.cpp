@@ -1,0 +1,172 @@
+// The server's answers (FORMATS.md "Server API"). The scenario and everything built from it
+// live in one immutable State behind a shared_ptr: a request copies the pointer under the mutex
+// and works on that State to the end, so that POST /api/scenario swaps the whole State at once
+// and no request ever sees half of one scenario and half of another.
+
+#include "server/service.hpp"
+
+#include <nlohmann/json.hpp>
+#include <utility>
+#include <vector>
+
+#include "generate/boulder_field.hpp"
+#include "landsite/io.hpp"
+#include "landsite/verify.hpp"
+#include "server/request.hpp"
+#include "server/web_assets.hpp"
+
+namespace landsite::server {
+namespace {
+
+// Planners of one scenario, lent to one request at a time (a Planner is not thread-safe). The
+// pool grows to the number of requests that ran at once, at most the server's worker threads,
+// so each worker ends up with its own Planner; they go with the scenario they were built for.
+class PlannerPool {
+ public:
+  explicit PlannerPool(const Scenario& scenario) : scenario_(scenario) {}
+
+  std::unique_ptr<Planner> acquire() {
+    {
+      std::lock_guard lock(mutex_);
+      if (!idle_.empty()) {
+        auto planner = std::move(idle_.back());
+        idle_.pop_back();
+        return planner;
+      }
+    }
+    return std::make_unique<Planner>(scenario_);  // set up outside the lock: it indexes
+  }
+
+  void release(std::unique_ptr<Planner> planner) {
+    std::lock_guard lock(mutex_);
+    idle_.push_back(std::move(planner));
+  }
+
+ private:
+  const Scenario& scenario_;
+  std::mutex mutex_;
+  std::vector<std::unique_ptr<Planner>> idle_;
+};
+
+Reply json_reply(std::string body) { return Reply{200, kJsonType, std::move(body)}; }
+
+Reply bad_request(const Error& error) { return error_reply(400, error.message()); }
+
+}  // namespace
+
+struct Service::State {
+  explicit State(Scenario s) : scenario(std::move(s)), json(scenario_to_json(scenario)) {}
+
+  Scenario scenario;
+  std::string json;  // GET /api/scenario, written once
+  mutable PlannerPool planners{scenario};
+};
+
+Reply error_reply(int status, std::string_view message) {
+  nlohmann::json j;
+  j["error"] = std::string(message);
+  return Reply{status, kJsonType, j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace)};
+}
+
+Service::Service(Scenario scenario, ServiceOptions options)
+    : options_(options), state_(std::make_shared<const State>(std::move(scenario))) {}
+
+Service::~Service() = default;
+
+std::shared_ptr<const Service::State> Service::current() const {
+  std::lock_guard lock(mutex_);
+  return state_;
+}
+
+Reply Service::get_scenario() const { return json_reply(current()->json); }
+
+Reply Service::get_methods() const {
+  nlohmann::json list = nlohmann::json::array();
+  for (Method m :
+       {Method::kExact, Method::kSweep, Method::kFine, Method::kCoarse, Method::kCircle}) {
+    list.push_back({{"name", std::string(to_string(m))}});
+  }
+  nlohmann::json j;
+  j["methods"] = std::move(list);
+  j["time_limit"] = options_.time_limit_s;
+  return json_reply(j.dump());
+}
+
+Reply Service::solve(std::string_view body) {
+  SolveSettings defaults;
+  defaults.time_limit_s = options_.time_limit_s;
+  auto request = parse_solve_request(body, defaults);
+  if (!request) return bad_request(request.error());
+  if (request->settings.time_limit_s > options_.time_limit_s) {
+    return bad_request(Error{
+        ErrorCode::kUsage, "time-limit",
+        "more than the server's limit of " + nlohmann::json(options_.time_limit_s).dump() + " s"});
+  }
+  const auto state = current();
+  const std::optional<Vec2> target = request->target ? request->target : state->scenario.target;
+  if (!target) {
+    return bad_request(Error{ErrorCode::kUsage, "target", "missing, and the scenario has none"});
+  }
+  std::unique_ptr<Planner> planner = state->planners.acquire();
+  const SolveResult result = planner->solve(*target, request->settings);
+  state->planners.release(std::move(planner));
+  std::string record = result_to_json(result, state->scenario);
+  if (record.empty()) return error_reply(500, "out of memory writing the record");
+  return json_reply(std::move(record));
+}
+
+Reply Service::verify(std::string_view body) const {
+  auto pose = parse_verify_request(body);
+  if (!pose) return bad_request(pose.error());
+  const auto state = current();
+  std::string record = verify_to_json(*pose, landsite::verify(state->scenario, *pose));
+  if (record.empty()) return error_reply(500, "out of memory writing the record");
+  return json_reply(std::move(record));
+}
+
+Reply Service::replace_scenario(std::string_view body) {
+  auto loaded = parse_scenario(body);
+  if (!loaded) return bad_request(loaded.error());
+  auto next = std::make_shared<const State>(std::move(loaded->scenario));
+  nlohmann::json j;
+  j["name"] = next->scenario.name;
+  j["hazards"] = next->scenario.hazards.size();
+  j["warnings"] = loaded->warnings;
+  {
+    std::lock_guard lock(mutex_);
+    state_ = std::move(next);
+  }
+  return json_reply(j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace));
+}
+
+Reply Service::handle(std::string_view method, std::string_view path, std::string_view body) {
+  if (body.size() > kMaxBodyBytes) {
+    return error_reply(413, "the body is larger than the limit of 32 MiB");
+  }
+  const bool get = method == "GET";
+  const bool post = method == "POST";
+  const auto only = [&](bool allowed, std::string_view verb) {
+    return allowed ? Reply{}
+                   : error_reply(405, std::string(path) + " takes " + std::string(verb) + ", not " +
+                                          std::string(method));
+  };
+  if (path == "/api/scenario") {
+    if (get) return get_scenario();
+    if (post) return replace_scenario(body);
+    return error_reply(405, "/api/scenario takes GET or POST, not " + std::string(method));
+  }
+  if (path == "/api/methods") return get ? get_methods() : only(false, "GET");
+  if (path == "/api/solve") return post ? solve(body) : only(false, "POST");
+  if (path == "/api/verify") return post ? verify(body) : only(false, "POST");
+  if (get && !path.starts_with("/api/")) {
+    const std::string_view file = path == "/" ? std::string_view("/index.html") : path;
+    for (const WebAsset& asset : web_assets()) {
+      if (asset.path == file) {
+        return Reply{200, std::string(asset.content_type), std::string(asset.bytes)};
+      }
+    }
+  }
+  return error_reply(404, "no such path: " + std::string(path));
+}
+
+}  // namespace landsite::server
