@@ -10,6 +10,8 @@ namespace landsite::server {
 
 namespace {
 
+constexpr std::size_t kWorkers = 16;
+
 // httplib listens with a backlog of 5 connections: with more clients connecting at once the
 // kernel drops their SYNs and each waits a second to try again. Linux lets a listening socket
 // be given a longer backlog by calling listen() once more.
@@ -48,6 +50,11 @@ HttpServer::HttpServer(Service& service) : impl_(std::make_unique<Impl>(service)
   http.Patch(".*", handler);
   http.Delete(".*", handler);
   http.set_payload_max_length(kMaxBodyBytes);
+  // A browser keeps its connections open, and an open connection holds a worker: a short
+  // keep-alive and twice httplib's default of 8 workers keep a few open pages from using them
+  // all up.
+  http.set_keep_alive_timeout(2);
+  http.new_task_queue = [] { return new httplib::ThreadPool(kWorkers); };
   // Statuses httplib sets itself (413 for a body over the limit, 400 for a request it cannot
   // parse) get a JSON body like every other error.
   http.set_error_handler([](const httplib::Request& req, httplib::Response& res) {

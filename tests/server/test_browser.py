@@ -62,7 +62,8 @@ class BrowserTest(unittest.TestCase):
         assert code == 0, f"landsite serve exited with {code}: {err}"
 
     def setUp(self):
-        self.server.post_json("/api/scenario", open(PAPER_MAP).read())
+        with open(PAPER_MAP) as f:
+            self.server.post_json("/api/scenario", f.read())
         self.browser.get(self.server.url)
         self.wait_for(lambda b: b.find_element(By.TAG_NAME, "body").get_attribute("data-ready"))
 
@@ -158,6 +159,16 @@ class BrowserTest(unittest.TestCase):
         self.assertLess(math.hypot(moved[0] - cx, moved[1] - cy), 0.5)
         report, _ = self.server.post_json("/api/verify", {"pose": moved})
         self.assertFalse(report["safe"])
+        # Turning it: the heading box sets theta, and verify answers for the turned pose.
+        self.browser.execute_script("""
+            const h = document.getElementById('heading');
+            h.value = '90';
+            h.dispatchEvent(new Event('change'));""")
+        self.wait_for(lambda b: abs(float(proposal.get_attribute("data-theta")) - math.pi / 2) < 1e-9)
+        turned = [float(proposal.get_attribute(f"data-{k}")) for k in ("x", "y", "theta")]
+        self.assertEqual(turned[:2], moved[:2])
+        expected = self.server.post_json("/api/verify", {"pose": turned})[0]["safe"]
+        self.wait_for(lambda b: status.get_attribute("data-safe") == str(expected).lower())
 
     def test_compare_draws_every_method_and_the_picture_downloads(self):
         self.browser.find_element(By.CSS_SELECTOR, "#method option[value=compare]").click()
@@ -179,6 +190,15 @@ class BrowserTest(unittest.TestCase):
         self.assertIn("<svg", svg["text"])
         self.assertIn('id="hazards"', svg["text"])
         self.assertEqual(svg["text"].count('class="result"'), len(drawn))
+        # The record download: one line per method, each a record of that method.
+        saved = self.browser.execute_script("""
+            let saved = null;
+            window.download = (name, type, text) => { saved = {name, type, text}; };
+            document.getElementById('download-record').click();
+            return saved;""")
+        self.assertEqual(saved["name"], "record.json")
+        lines = [json.loads(line) for line in saved["text"].splitlines() if line]
+        self.assertEqual([r["method"] for r in lines], [m["name"] for m in methods])
 
     def test_a_map_of_12000_hazards_stays_usable(self):
         with tempfile.TemporaryDirectory() as folder:
