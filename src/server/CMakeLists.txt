@@ -1,6 +1,6 @@
 # `landsite serve`: the request handling (Service, testable without sockets), its HTTP binding
 # (cpp-httplib) and the page of web/, compiled in.
-pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
+pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET GLOBAL cpp-httplib)  # GLOBAL: tests link it too
 
 file(GLOB landsite_web_files CONFIGURE_DEPENDS
      ${PROJECT_SOURCE_DIR}/web/*.html ${PROJECT_SOURCE_DIR}/web/*.js ${PROJECT_SOURCE_DIR}/web/*.css)

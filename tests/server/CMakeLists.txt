@@ -1,7 +1,8 @@
 # landsite serve: the Service without sockets (GoogleTest), then the real executable over HTTP
 # (plain requests for every error status, a load test) and in headless Chromium (Selenium).
-landsite_add_test(server_tests service_test.cpp)
-target_link_libraries(server_tests PRIVATE landsite_server landsite_io nlohmann_json::nlohmann_json)
+landsite_add_test(server_tests service_test.cpp http_server_test.cpp)
+target_link_libraries(server_tests PRIVATE landsite_server landsite_io nlohmann_json::nlohmann_json
+                                           PkgConfig::HTTPLIB)
 
 # Debian's interpreter, which python3-selenium installs for (another python3 first on the PATH
 # may not have it).
