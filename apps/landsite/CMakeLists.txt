@@ -11,6 +11,7 @@ add_executable(landsite
   cmd_experiment.cpp
   cmd_convert.cpp
   cmd_terrain.cpp
+  cmd_serve.cpp
 )
 target_include_directories(landsite PRIVATE ${PROJECT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(landsite PRIVATE
@@ -22,6 +23,7 @@ target_link_libraries(landsite PRIVATE
   landsite_miqp
   landsite_generate
   landsite_raster
+  landsite_server
   CLI11::CLI11
   fmt::fmt
   nlohmann_json::nlohmann_json

@@ -5,11 +5,11 @@
 
 #include <cmath>
 #include <memory>
-#include <nlohmann/json.hpp>
 #include <string>
 
 #include "cli_common.hpp"
 #include "commands.hpp"
+#include "landsite/io.hpp"
 #include "landsite/verify.hpp"
 
 namespace landsite::cli {
@@ -20,33 +20,6 @@ struct VerifyOptions {
   std::string pose;
   bool json = false;
 };
-
-// Records name the hazards and lander pieces as the user gave them; a shape decomposed into
-// convex pieces (docs/shapes.md) is one user index, and the convex piece is named beside it.
-nlohmann::json report_json(const Pose2& pose, const VerifyReport& r, const Scenario& s) {
-  nlohmann::json j;
-  j["pose"] = {{"x", pose.t.x}, {"y", pose.t.y}, {"theta", pose.theta}};
-  j["safe"] = r.safe;
-  j["in_region"] = r.in_region;
-  if (std::isfinite(r.clearance)) {
-    j["clearance"] = r.clearance;
-    j["nearest"] = {{"lander_piece", s.lander_shape_of_piece(r.nearest_piece)},
-                    {"hazard", s.hazard_of_piece(r.nearest_hazard)},
-                    {"lander_convex_piece", r.nearest_piece},
-                    {"hazard_convex_piece", r.nearest_hazard}};
-  } else {
-    j["clearance"] = nullptr;  // no hazards at all
-  }
-  j["overlaps"] = nlohmann::json::array();
-  for (const Overlap& o : r.overlaps) {
-    j["overlaps"].push_back({{"lander_piece", s.lander_shape_of_piece(o.lander_piece)},
-                             {"hazard", s.hazard_of_piece(o.hazard)},
-                             {"lander_convex_piece", o.lander_piece},
-                             {"hazard_convex_piece", o.hazard},
-                             {"depth", o.depth}});
-  }
-  return j;
-}
 
 // "lander[0] ... hazards[3]", with " (convex piece 5)" when the shape was decomposed.
 std::string piece_name(const char* list, std::size_t user, std::size_t piece, bool decomposed) {
@@ -89,7 +62,7 @@ int run_verify(const VerifyOptions& o) {
   if (!scenario) return kExitBadInput;
   const VerifyReport r = verify(*scenario, *pose);
   if (o.json) {
-    fmt::print("{}\n", report_json(*pose, r, *scenario).dump());
+    fmt::print("{}\n", verify_to_json(*pose, r, *scenario));
   } else {
     fmt::print("{}\n", report_text(*pose, r, *scenario));
   }

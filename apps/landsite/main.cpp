@@ -25,8 +25,12 @@ int main(int argc, char** argv) {
   landsite::cli::register_export_miqp(app, exit_code);
   landsite::cli::register_montecarlo(app, exit_code);
   landsite::cli::register_experiment(app, exit_code);
+<<<<<<< HEAD
   landsite::cli::register_convert(app, exit_code);
   landsite::cli::register_terrain(app, exit_code);
+=======
+  landsite::cli::register_serve(app, exit_code);
+>>>>>>> serve
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

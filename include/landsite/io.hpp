@@ -11,6 +11,7 @@
 #include "landsite/expected.hpp"
 #include "landsite/result.hpp"
 #include "landsite/scenario.hpp"
+#include "landsite/verify.hpp"
 
 namespace landsite {
 
@@ -80,6 +81,11 @@ Expected<LoadedScenario> parse_scenario_geojson(std::string_view text,
 
 /// A scenario file's text, with the shapes as given (FORMATS.md "Scenario file").
 std::string scenario_to_json_text(const Scenario& scenario);
+
+/// The record of `landsite verify --json` for `report` at `pose`, one line (FORMATS.md
+/// "Verify record").
+std::string verify_to_json(const Pose2& pose, const VerifyReport& report,
+                           const Scenario& scenario);
 
 /// Reads a whole file; kIo error naming the reason (missing, a directory, unreadable).
 Expected<std::string> read_file(const std::filesystem::path& path);

@@ -108,3 +108,41 @@ std::string result_to_text(const SolveResult& r, const Scenario& s) {
 }
 
 }  // namespace landsite
+
+namespace landsite {
+
+std::string verify_to_json(const Pose2& pose, const VerifyReport& report, const Scenario& s) {
+  try {
+    // nlohmann::json (keys in alphabetical order): the order `landsite verify --json` has always
+    // printed.
+    nlohmann::json j;
+    j["pose"] = {{"x", pose.t.x}, {"y", pose.t.y}, {"theta", pose.theta}};
+    j["safe"] = report.safe;
+    j["in_region"] = report.in_region;
+    if (std::isfinite(report.clearance)) {
+      j["clearance"] = report.clearance;
+      // Records name the hazards and lander pieces as the user gave them; a shape decomposed
+      // into convex pieces (docs/shapes.md) is one user index, and the convex piece is named
+      // beside it.
+      j["nearest"] = {{"lander_piece", s.lander_shape_of_piece(report.nearest_piece)},
+                      {"hazard", s.hazard_of_piece(report.nearest_hazard)},
+                      {"lander_convex_piece", report.nearest_piece},
+                      {"hazard_convex_piece", report.nearest_hazard}};
+    } else {
+      j["clearance"] = nullptr;  // no hazards at all
+    }
+    j["overlaps"] = nlohmann::json::array();
+    for (const Overlap& o : report.overlaps) {
+      j["overlaps"].push_back({{"lander_piece", s.lander_shape_of_piece(o.lander_piece)},
+                               {"hazard", s.hazard_of_piece(o.hazard)},
+                               {"lander_convex_piece", o.lander_piece},
+                               {"hazard_convex_piece", o.hazard},
+                               {"depth", o.depth}});
+    }
+    return j.dump();
+  } catch (const std::exception&) {
+    return {};  // as result_to_json: only an allocation failure gets here
+  }
+}
+
+}  // namespace landsite
