@@ -19,6 +19,7 @@
 #include "experiments/folder.hpp"
 #include "experiments/hand_picked.hpp"
 #include "experiments/paper_run.hpp"
+#include "experiments/report_markdown.hpp"
 #include "landsite/io.hpp"
 
 namespace landsite::cli {

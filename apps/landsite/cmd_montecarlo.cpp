@@ -14,6 +14,8 @@
 #include "commands.hpp"
 #include "experiments/folder.hpp"
 #include "experiments/montecarlo.hpp"
+#include "experiments/montecarlo_report.hpp"
+#include "experiments/report_markdown.hpp"
 #include "landsite/solve.hpp"
 
 namespace landsite::cli {

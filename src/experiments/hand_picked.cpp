@@ -5,8 +5,9 @@
 #include <algorithm>
 #include <cmath>
 
-#include "experiments/montecarlo.hpp"
+#include "experiments/montecarlo_figures.hpp"
 #include "experiments/paper.hpp"
+#include "experiments/report_markdown.hpp"
 #include "experiments/summary.hpp"
 #include "landsite/io.hpp"
 #include "landsite/render.hpp"

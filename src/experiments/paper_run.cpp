@@ -6,7 +6,9 @@
 #include <cmath>
 
 #include "experiments/folder.hpp"
+#include "experiments/montecarlo_report.hpp"
 #include "experiments/paper.hpp"
+#include "experiments/report_markdown.hpp"
 #include "landsite/io.hpp"
 
 namespace landsite::experiments {

@@ -12,8 +12,11 @@
 
 #include "experiments/folder.hpp"
 #include "experiments/montecarlo.hpp"
+#include "experiments/montecarlo_report.hpp"
 #include "experiments/plots.hpp"
+#include "experiments/summary_json.hpp"
 #include "experiments/test_maps.hpp"
+#include "experiments/trials_csv.hpp"
 #include "landsite/io.hpp"
 
 namespace landsite::experiments {

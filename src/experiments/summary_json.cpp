@@ -1,0 +1,117 @@
+#include "experiments/summary_json.hpp"
+
+#include <cmath>
+
+#include "experiments/folder.hpp"
+
+namespace landsite::experiments {
+namespace {
+
+using Json = OrderedJson;
+
+std::string method_name(Method m) { return std::string(to_string(m)); }
+
+}  // namespace
+
+Json stats_json(const Stats& s) {
+  // nlohmann writes NaN as null: an empty sample has no mean.
+  return Json{{"count", s.count}, {"mean", s.mean}, {"median", s.median},
+              {"p95", s.p95},     {"min", s.min},   {"max", s.max}};
+}
+
+Json settings_json(const SolveSettings& s) {
+  Json miqp{{"reference_angles", s.miqp.reference_angles},
+            {"reference_angle_deg",
+             s.miqp.reference_angle_deg ? Json(*s.miqp.reference_angle_deg) : Json(nullptr)},
+            {"iteration_factor", s.miqp.iteration_factor},
+            {"zeta", s.miqp.zeta},
+            {"tau", s.miqp.tau},
+            {"big_m", s.miqp.big_m},
+            {"upper_bound", s.miqp.upper_bound},
+            {"attitude_half_range_rad", s.miqp.attitude_half_range_rad},
+            {"complete_axes", s.miqp.complete_axes},
+            {"prune", s.miqp.prune},
+            {"vertex_form", s.miqp.vertex_form}};
+  return Json{
+      {"headings", s.headings},
+      // null: no limit (JSON has no infinity).
+      {"time_limit_s", std::isfinite(s.time_limit_s) ? Json(s.time_limit_s) : Json(nullptr)},
+      {"tolerance", s.tolerance},
+      {"margin", s.margin},
+      {"footprint_radius", s.footprint_radius},
+      {"alternatives", s.alternatives},
+      {"separation", s.separation},
+      {"use_index", s.use_index},
+      {"miqp", miqp}};
+}
+
+Json statistics_json(const Summary& s) {
+  Json per_method = Json::object();
+  for (const MethodSummary& ms : s.methods) {
+    per_method[method_name(ms.method)] = Json{{"trials", ms.trials},
+                                              {"with_pose", ms.with_pose},
+                                              {"optimal", ms.optimal},
+                                              {"infeasible", ms.infeasible},
+                                              {"no_solution", ms.no_solution},
+                                              {"offset_pct", stats_json(ms.offset_pct)},
+                                              {"time_ms", stats_json(ms.time_ms)}};
+  }
+  Json paired = Json::array();
+  for (const PairedSummary& ps : s.paired) {
+    paired.push_back(Json{{"a", method_name(ps.a)},
+                          {"b", method_name(ps.b)},
+                          {"both", ps.both},
+                          {"only_a", ps.only_a},
+                          {"only_b", ps.only_b},
+                          {"a_closer", ps.a_closer},
+                          {"b_closer", ps.b_closer},
+                          {"ties", ps.ties},
+                          {"offset_diff_pct", stats_json(ps.offset_diff_pct)},
+                          {"time_increase_pct", stats_json(ps.time_increase_pct)}});
+  }
+  Json gaps = Json::object();
+  for (const GapSummary& gs : s.gaps) {
+    gaps[method_name(gs.method)] =
+        Json{{"certified", gs.certified},        {"compared", gs.compared},
+             {"at_optimum", gs.at_optimum},      {"missed", gs.missed},
+             {"proven_none", gs.proven_none},    {"below_bound", gs.below_bound},
+             {"gap_pct", stats_json(gs.gap_pct)}};
+  }
+  return Json{{"tie_tolerance_pct", s.tie_tolerance_pct},
+              {"per_method", per_method},
+              {"paired", paired},
+              {"gap_to_optimum", gaps}};
+}
+
+std::string summary_json(const Scenario& scenario, const MonteCarloConfig& config,
+                         const MonteCarloRun& run) {
+  const Summary& s = run.summary;
+  Json methods = Json::array();
+  for (Method m : config.methods) methods.push_back(method_name(m));
+  const Box2& r = scenario.region;
+  Json doc{
+      {"generator", "landsite montecarlo"},
+      {"scenario", Json{{"file", config.scenario_path},
+                        {"name", scenario.name},
+                        {"region", Json{{"min", {r.min.x, r.min.y}}, {"max", {r.max.x, r.max.y}}}},
+                        {"d_sr", scenario.d_sr()},
+                        {"hazards", scenario.hazards.size()},
+                        {"lander_pieces", scenario.lander.size()},
+                        {"lander_radius", scenario.lander_radius()}}},
+      {"trials", config.trials},
+      {"seed", config.seed},
+      {"targets",
+       "uniform in the region: x then y, min + u (max - min), u = (mt19937_64() >> 11) "
+       "2^-53"},
+      {"methods", methods},
+      {"settings", settings_json(config.settings)},
+      {"machine", describe_machine()},
+      // Only these two fields depend on how the run was executed (threads, load).
+      {"time_measurement",
+       Json{{"jobs", config.jobs}, {"wall_s", run.wall_s}, {"load_average", run.load_average}}}};
+  const Json statistics = statistics_json(s);  // named: items() refers into it
+  for (const auto& [key, value] : statistics.items()) doc[key] = value;
+  return doc.dump(2) + "\n";
+}
+
+}  // namespace landsite::experiments
