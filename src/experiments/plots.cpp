@@ -329,4 +329,140 @@ std::optional<Error> write_target_map_png(const std::filesystem::path& path,
   return save_png(surface.get(), path);
 }
 
+std::optional<Error> write_interval_plot_png(const std::filesystem::path& path,
+                                             const std::string& title, const std::string& y_label,
+                                             std::span<const std::string> categories,
+                                             std::span<const IntervalSeries> series, int width_px) {
+  const std::size_t n = categories.size();
+  if (n == 0 || series.empty()) {
+    return Error{ErrorCode::kUsage, path.string(), "a plot needs a category and a series"};
+  }
+  double top = 0.0;
+  for (const IntervalSeries& s : series) {
+    if (s.value.size() != n || s.lo.size() != n || s.hi.size() != n) {
+      return Error{ErrorCode::kUsage, path.string(), "a series needs one value per category"};
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+      for (double v : {s.value[i], s.hi[i]}) {
+        if (std::isfinite(v)) top = std::max(top, v);
+      }
+    }
+  }
+  const double step = nice_step(top > 0.0 ? top / 5.0 : 0.2);
+  top = step * std::ceil(top / step + 1e-9);
+  if (top <= 0.0) top = step;
+  const double left = 80.0, right = 20.0, title_h = 44.0, legend_h = 30.0, label_h = 110.0;
+  const double plot_h = 320.0;
+  const int height_px = static_cast<int>(title_h + legend_h + plot_h + label_h);
+  const double plot_w = width_px - left - right;
+  const double y0 = title_h + legend_h + plot_h;  // pixel row of y = 0
+  const auto py = [&](double v) { return y0 - v / top * plot_h; };
+  const double slot = plot_w / static_cast<double>(n);
+  const auto px = [&](std::size_t category, std::size_t s) {
+    const double spread = 0.5 * slot / static_cast<double>(series.size());
+    return left + slot * (static_cast<double>(category) + 0.5) +
+           spread * (static_cast<double>(s) - 0.5 * static_cast<double>(series.size() - 1));
+  };
+
+  SurfacePtr surface(cairo_image_surface_create(CAIRO_FORMAT_RGB24, width_px, height_px));
+  ContextPtr owner(cairo_create(surface.get()));
+  cairo_t* cr = owner.get();
+  cairo_set_source_rgb(cr, 1.0, 1.0, 1.0);
+  cairo_paint(cr);
+  cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
+  set_rgb(cr, 0x000000);
+  cairo_set_font_size(cr, 17.0);
+  text_at(cr, 0.5 * width_px, 28.0, title, Align::kCentre);
+
+  // Grid lines and y ticks.
+  cairo_set_font_size(cr, 12.0);
+  cairo_set_line_width(cr, 1.0);
+  for (double v = 0.0; v <= top + 0.5 * step; v += step) {
+    set_rgb(cr, 0xe0e0e0);
+    cairo_move_to(cr, left, py(v));
+    cairo_line_to(cr, left + plot_w, py(v));
+    cairo_stroke(cr);
+    set_rgb(cr, 0x000000);
+    text_at(cr, left - 6.0, py(v) + 4.0, fmt::format("{:.{}f}", v, decimals_for(step)),
+            Align::kRight);
+  }
+  cairo_save(cr);
+  cairo_move_to(cr, 18.0, y0 - 0.5 * plot_h);
+  cairo_rotate(cr, -M_PI / 2.0);
+  text_at(cr, 0.0, 0.0, y_label, Align::kCentre);
+  cairo_restore(cr);
+  set_rgb(cr, 0x000000);
+  cairo_rectangle(cr, left, y0 - plot_h, plot_w, plot_h);
+  cairo_stroke(cr);
+
+  // Category labels, turned so that long names fit.
+  for (std::size_t i = 0; i < n; ++i) {
+    cairo_save(cr);
+    cairo_move_to(cr, left + slot * (static_cast<double>(i) + 0.5) + 4.0, y0 + 10.0);
+    cairo_rotate(cr, M_PI / 6.0);
+    std::string label = categories[i];
+    if (label.size() > 40) label = label.substr(0, 37) + "...";
+    cairo_show_text(cr, label.c_str());
+    cairo_restore(cr);
+  }
+
+  // Series: intervals, points, joining lines.
+  for (std::size_t s = 0; s < series.size(); ++s) {
+    const IntervalSeries& ser = series[s];
+    set_rgb(cr, ser.rgb);
+    cairo_set_line_width(cr, 1.5);
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!std::isfinite(ser.lo[i]) || !std::isfinite(ser.hi[i])) continue;
+      const double x = px(i, s);
+      cairo_move_to(cr, x, py(ser.lo[i]));
+      cairo_line_to(cr, x, py(ser.hi[i]));
+      cairo_move_to(cr, x - 4.0, py(ser.lo[i]));
+      cairo_line_to(cr, x + 4.0, py(ser.lo[i]));
+      cairo_move_to(cr, x - 4.0, py(ser.hi[i]));
+      cairo_line_to(cr, x + 4.0, py(ser.hi[i]));
+    }
+    cairo_stroke(cr);
+    bool pen_down = false;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!std::isfinite(ser.value[i])) {
+        pen_down = false;
+        continue;
+      }
+      if (pen_down) {
+        cairo_line_to(cr, px(i, s), py(ser.value[i]));
+      } else {
+        cairo_move_to(cr, px(i, s), py(ser.value[i]));
+      }
+      pen_down = true;
+    }
+    cairo_set_line_width(cr, 1.0);
+    cairo_stroke(cr);
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!std::isfinite(ser.value[i])) continue;
+      cairo_arc(cr, px(i, s), py(ser.value[i]), 4.0, 0.0, 2.0 * M_PI);
+      cairo_fill(cr);
+    }
+  }
+
+  // Legend.
+  cairo_set_font_size(cr, 13.0);
+  double x = left;
+  const double y = title_h + 18.0;
+  for (const IntervalSeries& ser : series) {
+    set_rgb(cr, ser.rgb);
+    cairo_arc(cr, x + 5.0, y - 5.0, 5.0, 0.0, 2.0 * M_PI);
+    cairo_fill(cr);
+    set_rgb(cr, 0x000000);
+    text_at(cr, x + 15.0, y, ser.label, Align::kLeft);
+    cairo_text_extents_t ext;
+    cairo_text_extents(cr, ser.label.c_str(), &ext);
+    x += 15.0 + ext.x_advance + 25.0;
+  }
+  if (cairo_status(cr) != CAIRO_STATUS_SUCCESS) {
+    return Error{ErrorCode::kIo, path.string(),
+                 std::string("cannot draw: ") + cairo_status_to_string(cairo_status(cr))};
+  }
+  return save_png(surface.get(), path);
+}
+
 }  // namespace landsite::experiments

@@ -68,4 +68,24 @@ std::optional<Error> write_target_map_png(const std::filesystem::path& path,
                                           std::span<const MarkedTargets> groups,
                                           int width_px = 800);
 
+/// One series of an interval plot: a value and its confidence interval per category (NaN: none).
+struct IntervalSeries {
+  std::string label;          ///< legend text
+  unsigned rgb = 0x1f5fd6;    ///< marker colour
+  std::vector<double> value;  ///< one per category
+  std::vector<double> lo;     ///< interval ends, one per category
+  std::vector<double> hi;
+};
+
+/// Writes a PNG figure (atomically): categories along x (labels under the axis, in order), and
+/// per series a point with its interval as a vertical bar, series side by side within a
+/// category, joined by lines; the y axis starts at 0 and covers every interval end. Compares
+/// campaign cells (docs/campaigns.md). Fails (kUsage) with no categories or series of another
+/// length, (kIo) when the file cannot be written.
+std::optional<Error> write_interval_plot_png(const std::filesystem::path& path,
+                                             const std::string& title, const std::string& y_label,
+                                             std::span<const std::string> categories,
+                                             std::span<const IntervalSeries> series,
+                                             int width_px = 900);
+
 }  // namespace landsite::experiments

@@ -29,6 +29,30 @@ Stats describe(std::span<const double> values) {
   return s;
 }
 
+Interval proportion_interval(std::size_t k, std::size_t n, double z) {
+  if (n == 0) return {};
+  const double nn = static_cast<double>(n);
+  const double p = static_cast<double>(k) / nn;
+  const double z2 = z * z;
+  const double centre = (p + z2 / (2.0 * nn)) / (1.0 + z2 / nn);
+  const double half = z / (1.0 + z2 / nn) * std::sqrt(p * (1.0 - p) / nn + z2 / (4.0 * nn * nn));
+  // At k = 0 (k = n) the low (high) end is exactly 0 (1), which rounding would miss; elsewhere
+  // it must not take an end past 0 or 1.
+  return {k == 0 ? 0.0 : std::max(0.0, centre - half), k == n ? 1.0 : std::min(1.0, centre + half)};
+}
+
+Interval mean_interval(std::span<const double> values, double z) {
+  if (values.size() < 2) return {};
+  const double n = static_cast<double>(values.size());
+  double sum = 0.0;
+  for (double v : values) sum += v;
+  const double mean = sum / n;
+  double squares = 0.0;
+  for (double v : values) squares += (v - mean) * (v - mean);
+  const double half = z * std::sqrt(squares / (n - 1.0)) / std::sqrt(n);
+  return {mean - half, mean + half};
+}
+
 namespace {
 
 MethodSummary summarize_method(const TrialGrid& grid, std::size_t k) {

@@ -39,6 +39,25 @@ double quantile_sorted(std::span<const double> sorted, double p) noexcept;
 /// Stats of `values` (any order; copied and sorted).
 Stats describe(std::span<const double> values);
 
+/// A two-sided confidence interval; both ends NaN when it is not defined.
+struct Interval {
+  double lo = kNaN;
+  double hi = kNaN;
+};
+
+/// The normal quantile of a two-sided 95% interval.
+inline constexpr double kZ95 = 1.959963984540054;
+
+/// Wilson's score interval of a proportion `k` of `n` (Wilson 1927): for z = kZ95, it covers
+/// the true rate in about 95% of samples even for k near 0 or n, where the plain
+/// p +- z sqrt(p (1 - p) / n) collapses to a point. Undefined for n = 0.
+Interval proportion_interval(std::size_t k, std::size_t n, double z = kZ95);
+
+/// The interval of a mean by the central limit theorem: mean +- z s / sqrt(n), s the sample
+/// standard deviation (divisor n - 1). Undefined for fewer than two values. Both intervals take
+/// the trials as independent draws.
+Interval mean_interval(std::span<const double> values, double z = kZ95);
+
 /// One method over all trials.
 struct MethodSummary {
   Method method = Method::kSweep;

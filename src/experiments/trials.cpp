@@ -68,16 +68,25 @@ unsigned default_jobs() noexcept { return std::max(1U, std::thread::hardware_con
 Expected<TrialGrid> run_trials(const Scenario& scenario, std::vector<Vec2> targets,
                                std::span<const Method> methods, const SolveSettings& settings,
                                unsigned jobs, const ProgressFn& progress) {
-  if (methods.empty()) return make_error(ErrorCode::kUsage, "methods", "no method given");
   if (jobs == 0) return make_error(ErrorCode::kUsage, "jobs", "must be at least 1");
+  // No more threads than trials: a thread without a trial would build its Planner for nothing.
+  const std::size_t threads = std::min<std::size_t>(jobs, std::max<std::size_t>(targets.size(), 1));
+  std::vector<std::optional<Planner>> planners(threads);
+  return run_trials(planners, scenario, std::move(targets), methods, settings, progress);
+}
+
+Expected<TrialGrid> run_trials(std::span<std::optional<Planner>> planners, const Scenario& scenario,
+                               std::vector<Vec2> targets, std::span<const Method> methods,
+                               const SolveSettings& settings, const ProgressFn& progress) {
+  if (methods.empty()) return make_error(ErrorCode::kUsage, "methods", "no method given");
+  if (planners.empty()) return make_error(ErrorCode::kUsage, "jobs", "must be at least 1");
   TrialGrid grid;
   grid.targets = std::move(targets);
   grid.methods.assign(methods.begin(), methods.end());
   const std::size_t n = grid.targets.size();
   const std::size_t m = grid.methods.size();
   grid.results.resize(n * m);
-  const unsigned threads =
-      static_cast<unsigned>(std::min<std::size_t>(jobs, std::max<std::size_t>(n, 1)));
+  const auto threads = static_cast<unsigned>(planners.size());
 
   std::vector<SolveSettings> per_method(m, settings);
   for (std::size_t k = 0; k < m; ++k) per_method[k].method = grid.methods[k];
@@ -92,13 +101,15 @@ Expected<TrialGrid> run_trials(const Scenario& scenario, std::vector<Vec2> targe
   std::string failure;
   unsigned running = threads;
 
-  const auto worker = [&] {
+  const auto worker = [&](unsigned slot) {
     try {
-      Planner planner(scenario);
       for (;;) {
         if (failed.load(std::memory_order_relaxed)) break;
         const std::size_t i = next.fetch_add(1, std::memory_order_relaxed);
         if (i >= n) break;
+        // Built on the first trial only: a thread left without work builds nothing.
+        if (!planners[slot]) planners[slot].emplace(scenario);
+        Planner& planner = *planners[slot];
         for (std::size_t k = 0; k < m; ++k) {
           grid.results[i * m + k] = planner.solve(grid.targets[i], per_method[k]);
         }
@@ -117,7 +128,7 @@ Expected<TrialGrid> run_trials(const Scenario& scenario, std::vector<Vec2> targe
   std::vector<std::thread> pool;
   pool.reserve(threads);
   try {
-    for (unsigned t = 0; t < threads; ++t) pool.emplace_back(worker);
+    for (unsigned t = 0; t < threads; ++t) pool.emplace_back(worker, t);
   } catch (const std::exception& e) {
     // Could not start every thread: let the started ones finish the work, report nothing lost.
     const std::lock_guard lock(mutex);

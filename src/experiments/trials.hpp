@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <random>
 #include <span>
 #include <string>
@@ -65,6 +66,14 @@ using ProgressFn = std::function<void(std::size_t done, std::size_t total)>;
 Expected<TrialGrid> run_trials(const Scenario& scenario, std::vector<Vec2> targets,
                                std::span<const Method> methods, const SolveSettings& settings,
                                unsigned jobs, const ProgressFn& progress = {});
+
+/// The same on planners kept by the caller across calls (a campaign solves many chunks of
+/// trials on one map): one thread per slot of `planners`, each using its slot's Planner and
+/// building it from `scenario` first when the slot is empty. The caller empties the slots when
+/// the scenario changes. Fails (kUsage) on no methods or no slots.
+Expected<TrialGrid> run_trials(std::span<std::optional<Planner>> planners, const Scenario& scenario,
+                               std::vector<Vec2> targets, std::span<const Method> methods,
+                               const SolveSettings& settings, const ProgressFn& progress = {});
 
 /// "exact,fine" -> methods, in order; fails (kUsage, item = the bad name) on an unknown or
 /// repeated name or an empty list.

@@ -286,5 +286,22 @@ TEST(ExperimentsMachine, NamesCpuCoresAndCompiler) {
   EXPECT_NE(m.find("GCC"), std::string::npos);
 }
 
+TEST(ExperimentsPlots, IntervalPlotWritesAPngAndChecksItsSeries) {
+  const fs::path dir =
+      fs::temp_directory_path() / ("landsite_interval_plot_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const std::vector<std::string> cells{"10 boulders", "20 boulders", "40 boulders"};
+  const std::vector<IntervalSeries> series{
+      {"exact", 0x2ca02c, {1.0, 2.0, kNaN}, {0.5, 1.5, kNaN}, {1.5, 2.5, kNaN}},
+      {"circle", 0x9467bd, {2.0, 4.0, 8.0}, {1.0, 3.0, 6.0}, {3.0, 5.0, 10.0}}};
+  ASSERT_FALSE(write_interval_plot_png(dir / "cells.png", "cells", "rate, %", cells, series));
+  EXPECT_EQ(slurp(dir / "cells.png").substr(0, 8), "\x89PNG\r\n\x1a\n");
+  const std::vector<IntervalSeries> short_series{{"exact", 0x2ca02c, {1.0}, {0.5}, {1.5}}};
+  EXPECT_TRUE(write_interval_plot_png(dir / "bad.png", "cells", "rate", cells, short_series));
+  EXPECT_TRUE(write_interval_plot_png(dir / "bad.png", "cells", "rate", {}, series));
+  EXPECT_FALSE(fs::exists(dir / "bad.png"));
+  fs::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace landsite::experiments
