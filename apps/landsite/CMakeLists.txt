@@ -9,12 +9,14 @@ add_executable(landsite
   cmd_export_miqp.cpp
   cmd_montecarlo.cpp
   cmd_experiment.cpp
+  cmd_campaign.cpp
 )
 target_include_directories(landsite PRIVATE ${PROJECT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(landsite PRIVATE
   landsite_io
   landsite_render
   landsite_experiments
+  landsite_campaign
   landsite_solve
   landsite_generate
   CLI11::CLI11

@@ -1,0 +1,32 @@
+// The cluster of a build without MPI: one process.
+
+#include <cstdlib>
+
+#include "campaign/cluster.hpp"
+
+namespace landsite::campaign {
+
+bool built_with_mpi() noexcept { return false; }
+
+Cluster join_cluster() { return {}; }
+
+void leave_cluster(const Cluster& /*cluster*/) {}
+
+[[noreturn]] void abort_cluster(const Cluster& /*cluster*/, int code) { std::exit(code); }
+
+bool agree(const Cluster& /*cluster*/, bool ok) { return ok; }
+
+std::optional<Error> serve_chunks(
+    const Cluster& /*cluster*/, const std::function<std::optional<std::size_t>()>& /*next*/,
+    const std::function<std::optional<Error>(std::size_t, const std::string&)>& /*commit*/,
+    const std::function<void()>& /*idle*/, HandoutStats& /*stats*/) {
+  return std::nullopt;  // no other rank to serve
+}
+
+std::optional<Error> work_for_rank0(
+    const Cluster& /*cluster*/, const std::function<Expected<std::string>(std::size_t)>& /*run*/,
+    const std::function<bool()>& /*stopping*/) {
+  return Error{ErrorCode::kUsage, "", "this build has no MPI"};
+}
+
+}  // namespace landsite::campaign

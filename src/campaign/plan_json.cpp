@@ -1,0 +1,355 @@
+// Reading a plan file (docs/campaigns.md "The plan"): JSON -> validated Plan. Every check runs
+// here, before any trial: a bad plan is found in milliseconds, not after hours of solves.
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <nlohmann/json.hpp>
+#include <set>
+
+#include "campaign/option_keys.hpp"
+#include "campaign/plan.hpp"
+#include "landsite/io.hpp"
+
+namespace landsite::campaign {
+namespace {
+
+namespace fs = std::filesystem;
+using Json = nlohmann::json;
+
+// Thrown inside the reader only, caught by read_plan: the first problem ends the reading.
+struct PlanError {
+  Error error;
+};
+
+[[noreturn]] void fail(ErrorCode code, const std::string& item, const std::string& detail) {
+  throw PlanError{Error{code, item, detail}};
+}
+
+// Every key of `object` must be one of `allowed`.
+void check_keys(const Json& object, const std::string& item,
+                std::initializer_list<const char*> allowed) {
+  if (!object.is_object()) fail(ErrorCode::kInvalid, item, "must be an object");
+  for (const auto& [key, value] : object.items()) {
+    if (std::none_of(allowed.begin(), allowed.end(), [&](const char* a) { return key == a; })) {
+      std::string list;
+      for (const char* a : allowed) list += fmt::format("{}{}", list.empty() ? "" : ", ", a);
+      fail(ErrorCode::kInvalid, item.empty() ? key : item + "." + key,
+           fmt::format("unknown key (expected {})", list));
+    }
+  }
+}
+
+const Json& required(const Json& object, const std::string& item, const char* key) {
+  const auto it = object.find(key);
+  if (it == object.end()) {
+    fail(ErrorCode::kInvalid, item.empty() ? key : item + "." + key, "is missing");
+  }
+  return *it;
+}
+
+std::string join(const std::string& item, const std::string& key) {
+  return item.empty() ? key : item + "." + key;
+}
+
+// Names appear in CSV fields and file names of the report: printable, no separators.
+std::string name_of(const Json& v, const std::string& item) {
+  if (!v.is_string()) fail(ErrorCode::kInvalid, item, "must be a string");
+  const auto s = v.get<std::string>();
+  if (s.empty() || s.size() > 60) fail(ErrorCode::kInvalid, item, "must have 1 to 60 characters");
+  for (const char c : s) {
+    if (c < 0x20 || c > 0x7e || c == ',' || c == '"' || c == '|') {
+      fail(ErrorCode::kInvalid, item, "may hold printable characters other than , \" and |");
+    }
+  }
+  return s;
+}
+
+double number_of(const Json& v, const std::string& item) {
+  if (!v.is_number()) fail(ErrorCode::kInvalid, item, "must be a number");
+  const double d = v.get<double>();
+  if (!std::isfinite(d)) fail(ErrorCode::kInvalid, item, "must be finite");
+  return d;
+}
+
+std::uint64_t whole_of(const Json& v, const std::string& item, std::uint64_t lo, std::uint64_t hi) {
+  if (!v.is_number_unsigned()) {
+    fail(ErrorCode::kInvalid, item, fmt::format("must be a whole number from {} to {}", lo, hi));
+  }
+  const auto u = v.get<std::uint64_t>();
+  if (u < lo || u > hi) {
+    fail(ErrorCode::kInvalid, item, fmt::format("must be a whole number from {} to {}", lo, hi));
+  }
+  return u;
+}
+
+const Json& non_empty_array(const Json& v, const std::string& item) {
+  if (!v.is_array()) fail(ErrorCode::kInvalid, item, "must be a list");
+  if (v.empty()) fail(ErrorCode::kInvalid, item, "is empty: the grid would have no cell");
+  return v;
+}
+
+// The scenario of a file named in the plan, relative to the plan's folder.
+Scenario load_named_scenario(const fs::path& base, const Json& v, const std::string& item,
+                             std::string& files_read) {
+  if (!v.is_string()) fail(ErrorCode::kInvalid, item, "must be a file name");
+  const fs::path path = base / v.get<std::string>();
+  auto text = read_file(path);
+  if (!text)
+    fail(ErrorCode::kIo, item, fmt::format("{}: {}", path.string(), text.error().message()));
+  auto loaded = parse_scenario(*text);
+  if (!loaded) {
+    fail(ErrorCode::kInvalid, item, fmt::format("{}: {}", path.string(), loaded.error().message()));
+  }
+  files_read += *text;
+  return std::move(loaded->scenario);
+}
+
+BoulderFieldSettings field_of(const Json& g, const std::string& item) {
+  check_keys(g, item,
+             {"region", "count", "alpha", "r_min", "r_max", "vertices", "decimals", "target"});
+  BoulderFieldSettings s;
+  if (g.contains("region")) {
+    const Json& r = g["region"];
+    if (!r.is_array() || r.size() != 4) {
+      fail(ErrorCode::kInvalid, join(item, "region"), "must be [x0, y0, x1, y1]");
+    }
+    const std::string ri = join(item, "region");
+    s.region = Box2{{number_of(r[0], ri + "[0]"), number_of(r[1], ri + "[1]")},
+                    {number_of(r[2], ri + "[2]"), number_of(r[3], ri + "[3]")}};
+  }
+  if (g.contains("count")) {
+    s.count = static_cast<int>(whole_of(g["count"], join(item, "count"), 0, 10000000));
+  }
+  if (g.contains("alpha")) s.alpha = number_of(g["alpha"], join(item, "alpha"));
+  if (g.contains("r_min")) s.r_min = number_of(g["r_min"], join(item, "r_min"));
+  if (g.contains("r_max")) s.r_max = number_of(g["r_max"], join(item, "r_max"));
+  if (g.contains("vertices")) {
+    const Json& v = g["vertices"];
+    if (!v.is_array() || v.size() != 2) {
+      fail(ErrorCode::kInvalid, join(item, "vertices"), "must be [min, max]");
+    }
+    s.min_vertices = static_cast<int>(whole_of(v[0], join(item, "vertices[0]"), 3, 1000));
+    s.max_vertices = static_cast<int>(whole_of(v[1], join(item, "vertices[1]"), 3, 1000));
+  }
+  if (g.contains("decimals")) {
+    s.decimals = static_cast<int>(whole_of(g["decimals"], join(item, "decimals"), 0, 12));
+  }
+  if (g.contains("target")) {
+    const Json& t = g["target"];
+    if (!t.is_array() || t.size() != 2)
+      fail(ErrorCode::kInvalid, join(item, "target"), "must be [x, y]");
+    s.target =
+        Vec2{number_of(t[0], join(item, "target[0]")), number_of(t[1], join(item, "target[1]"))};
+  }
+  return s;
+}
+
+MapSource map_of(const Json& m, const std::string& item, const fs::path& base,
+                 std::string& files_read) {
+  check_keys(m, item, {"name", "scenario", "generate", "seeds"});
+  MapSource source;
+  source.name = name_of(required(m, item, "name"), join(item, "name"));
+  const bool file = m.contains("scenario");
+  const bool generated = m.contains("generate");
+  if (file == generated) {
+    fail(ErrorCode::kInvalid, item, "needs exactly one of \"scenario\" and \"generate\"");
+  }
+  if (file) {
+    if (m.contains("seeds")) {
+      fail(ErrorCode::kInvalid, join(item, "seeds"), "only a generated map has seeds");
+    }
+    source.scenario = load_named_scenario(base, m["scenario"], join(item, "scenario"), files_read);
+    return source;
+  }
+  source.field = field_of(m["generate"], join(item, "generate"));
+  const Json& seeds = required(m, item, "seeds");
+  const std::string si = join(item, "seeds");
+  if (!seeds.is_array() || seeds.size() != 2) {
+    fail(ErrorCode::kInvalid, si, "must be [first, last] (both included)");
+  }
+  constexpr auto kMax = std::numeric_limits<std::uint64_t>::max();
+  source.first_seed = whole_of(seeds[0], si + "[0]", 0, kMax);
+  source.last_seed = whole_of(seeds[1], si + "[1]", 0, kMax);
+  if (source.last_seed < source.first_seed) {
+    fail(ErrorCode::kInvalid, si,
+         fmt::format("is empty: first {} > last {}", source.first_seed, source.last_seed));
+  }
+  if (source.last_seed - source.first_seed >= 1000000) {
+    fail(ErrorCode::kInvalid, si, "holds more than 10^6 seeds");
+  }
+  // Every setting is tried now (with the first seed): a bad one fails before any work.
+  BoulderFieldSettings probe = *source.field;
+  probe.seed = source.first_seed;
+  if (auto field = generate_boulder_field(probe); !field) {
+    fail(ErrorCode::kInvalid, join(item, "generate." + field.error().item), field.error().detail);
+  }
+  return source;
+}
+
+std::vector<ConvexPolygon> pieces_of(const Json& v, const std::string& item) {
+  if (!v.is_array() || v.empty())
+    fail(ErrorCode::kInvalid, item, "must be a non-empty list of polygons");
+  std::vector<ConvexPolygon> pieces;
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    const std::string pi = fmt::format("{}[{}]", item, i);
+    if (!v[i].is_array()) fail(ErrorCode::kInvalid, pi, "must be a list of [x, y] points");
+    std::vector<Vec2> points;
+    for (std::size_t k = 0; k < v[i].size(); ++k) {
+      const Json& p = v[i][k];
+      const std::string pk = fmt::format("{}[{}]", pi, k);
+      if (!p.is_array() || p.size() != 2) fail(ErrorCode::kInvalid, pk, "must be [x, y]");
+      points.push_back({number_of(p[0], pk + "[0]"), number_of(p[1], pk + "[1]")});
+    }
+    auto polygon = ConvexPolygon::from_points(points);
+    if (!polygon) fail(ErrorCode::kInvalid, pi, polygon.error().message());
+    pieces.push_back(std::move(*polygon));
+  }
+  return pieces;
+}
+
+LanderSpec lander_of(const Json& l, const std::string& item, const fs::path& base,
+                     std::string& files_read) {
+  check_keys(l, item, {"name", "from", "pieces"});
+  LanderSpec spec;
+  spec.name = name_of(required(l, item, "name"), join(item, "name"));
+  if (l.contains("from") == l.contains("pieces")) {
+    fail(ErrorCode::kInvalid, item, "needs exactly one of \"from\" and \"pieces\"");
+  }
+  if (l.contains("pieces")) {
+    spec.pieces = pieces_of(l["pieces"], join(item, "pieces"));
+    return spec;
+  }
+  const Json& from = l["from"];
+  if (!from.is_string()) {
+    fail(ErrorCode::kInvalid, join(item, "from"), "must be \"map\", \"paper\" or a scenario file");
+  }
+  const auto text = from.get<std::string>();
+  if (text == "paper") {
+    spec.pieces = paper_lander();
+  } else if (text != "map") {
+    spec.pieces = load_named_scenario(base, from, join(item, "from"), files_read).lander;
+  }
+  return spec;
+}
+
+// A JSON option value as the command line would have it.
+std::string option_text(const Json& v, const std::string& item) {
+  if (v.is_string()) return v.get<std::string>();
+  if (v.is_number()) return v.dump();
+  fail(ErrorCode::kInvalid, item, "must be a number or a string");
+}
+
+OptionSet option_set_of(const Json& o, const std::string& item) {
+  if (!o.is_object()) fail(ErrorCode::kInvalid, item, "must be an object");
+  OptionSet set;
+  set.name = name_of(required(o, item, "name"), join(item, "name"));
+  for (const auto& [key, value] : o.items()) {
+    if (key == "name") continue;
+    const std::string ki = join(item, key);
+    const std::string text = option_text(value, ki);
+    if (auto err = set_solve_option(set.settings, key, text))
+      fail(ErrorCode::kUsage, ki, err->detail);
+    set.given.emplace_back(key, text);
+  }
+  return set;
+}
+
+template <class T>
+void check_unique_names(const std::vector<T>& list, const std::string& item) {
+  std::set<std::string> seen;
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    if (!seen.insert(list[i].name).second) {
+      fail(ErrorCode::kInvalid, fmt::format("{}[{}].name", item, i),
+           fmt::format("'{}' is used twice", list[i].name));
+    }
+  }
+}
+
+// FNV-1a, 64 bits: a plan's fingerprint, not a security measure.
+std::uint64_t fnv1a(std::string_view text, std::uint64_t h = 0xcbf29ce484222325ULL) {
+  for (const char c : text) {
+    h ^= static_cast<unsigned char>(c);
+    h *= 0x100000001b3ULL;
+  }
+  return h;
+}
+
+Plan plan_of(const Json& j, const fs::path& base, std::optional<std::size_t> targets_override) {
+  check_keys(j, "", {"name", "maps", "landers", "methods", "option_sets", "targets", "chunk"});
+  Plan plan;
+  std::string files_read;
+  if (j.contains("name")) plan.name = name_of(j["name"], "name");
+  const Json& maps = non_empty_array(required(j, "", "maps"), "maps");
+  for (std::size_t i = 0; i < maps.size(); ++i) {
+    plan.maps.push_back(map_of(maps[i], fmt::format("maps[{}]", i), base, files_read));
+  }
+  check_unique_names(plan.maps, "maps");
+  const Json& landers = non_empty_array(required(j, "", "landers"), "landers");
+  for (std::size_t i = 0; i < landers.size(); ++i) {
+    plan.landers.push_back(lander_of(landers[i], fmt::format("landers[{}]", i), base, files_read));
+  }
+  check_unique_names(plan.landers, "landers");
+  const Json& methods = non_empty_array(required(j, "", "methods"), "methods");
+  for (std::size_t i = 0; i < methods.size(); ++i) {
+    const std::string mi = fmt::format("methods[{}]", i);
+    if (!methods[i].is_string()) fail(ErrorCode::kInvalid, mi, "must be a method name");
+    const auto method = parse_method(methods[i].get<std::string>());
+    if (!method) {
+      fail(ErrorCode::kInvalid, mi,
+           fmt::format("unknown method '{}' (sweep, exact, fine, coarse, circle)",
+                       methods[i].get<std::string>()));
+    }
+    if (std::find(plan.methods.begin(), plan.methods.end(), *method) != plan.methods.end()) {
+      fail(ErrorCode::kInvalid, mi, "method named twice");
+    }
+    plan.methods.push_back(*method);
+  }
+  const Json& sets = non_empty_array(required(j, "", "option_sets"), "option_sets");
+  for (std::size_t i = 0; i < sets.size(); ++i) {
+    plan.option_sets.push_back(option_set_of(sets[i], fmt::format("option_sets[{}]", i)));
+  }
+  check_unique_names(plan.option_sets, "option_sets");
+  const Json& targets = required(j, "", "targets");
+  check_keys(targets, "targets", {"per_map", "seed"});
+  plan.targets_per_map =
+      whole_of(required(targets, "targets", "per_map"), "targets.per_map", 1, 100000000);
+  plan.target_seed = whole_of(required(targets, "targets", "seed"), "targets.seed", 0,
+                              std::numeric_limits<std::uint64_t>::max());
+  if (targets_override) {
+    if (*targets_override == 0) fail(ErrorCode::kUsage, "--targets-per-map", "must be at least 1");
+    plan.targets_per_map = *targets_override;
+  }
+  if (j.contains("chunk")) plan.chunk_targets = whole_of(j["chunk"], "chunk", 1, 100000);
+  // The fingerprint: the plan as parsed (keys sorted, so formatting does not matter), the
+  // effective number of targets, and every file read.
+  std::uint64_t h = fnv1a(j.dump());
+  h = fnv1a(fmt::format("|targets_per_map={}|", plan.targets_per_map), h);
+  h = fnv1a(files_read, h);
+  plan.hash = fmt::format("{:016x}", h);
+  return plan;
+}
+
+}  // namespace
+
+Expected<Plan> read_plan(const fs::path& path, std::optional<std::size_t> targets_per_map) {
+  auto text = read_file(path);
+  if (!text) return Unexpected{text.error()};
+  Json j;
+  try {
+    j = Json::parse(*text);
+  } catch (const Json::exception& e) {
+    return make_error(ErrorCode::kParse, "", fmt::format("not JSON: {}", e.what()));
+  }
+  try {
+    return plan_of(j, path.parent_path(), targets_per_map);
+  } catch (const PlanError& e) {
+    return Unexpected{e.error};
+  } catch (const Json::exception& e) {
+    return make_error(ErrorCode::kInvalid, "", e.what());
+  }
+}
+
+}  // namespace landsite::campaign

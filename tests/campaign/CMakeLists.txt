@@ -1,0 +1,17 @@
+# Campaigns: plan reading and expansion, the confidence intervals, and the command through the
+# real executable: bad plans, resume after SIGKILL and SIGTERM, another plan's folder, and (when
+# OpenMPI is found) mpirun -np 3 against a single process.
+landsite_add_test(campaign_tests plan_test.cpp cli_test.cpp ${PROJECT_SOURCE_DIR}/tests/cli/process.cpp)
+target_link_libraries(campaign_tests PRIVATE landsite_campaign landsite_experiments
+                                             nlohmann_json::nlohmann_json fmt::fmt)
+target_compile_definitions(campaign_tests PRIVATE LANDSITE_EXE="$<TARGET_FILE:landsite>"
+                                                  LANDSITE_SOURCE_ROOT="${PROJECT_SOURCE_DIR}")
+if(LANDSITE_MPI)
+  set(MPI_CXX_SKIP_MPICXX ON)  # the C API only: no deprecated C++ bindings
+  find_package(MPI COMPONENTS CXX QUIET)
+endif()
+if(LANDSITE_MPI AND MPI_CXX_FOUND AND MPIEXEC_EXECUTABLE)
+  target_compile_definitions(campaign_tests PRIVATE LANDSITE_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+endif()
+# cli_test.cpp runs the executable: build it first.
+add_dependencies(campaign_tests landsite)
