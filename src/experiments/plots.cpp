@@ -72,6 +72,16 @@ std::optional<Error> save_png(cairo_surface_t* surface, const std::filesystem::p
   return std::nullopt;
 }
 
+// The drawing's error state, else the PNG written: every figure ends so.
+std::optional<Error> finish_png(cairo_t* cr, cairo_surface_t* surface,
+                                const std::filesystem::path& path) {
+  if (cairo_status(cr) != CAIRO_STATUS_SUCCESS) {
+    return Error{ErrorCode::kIo, path.string(),
+                 std::string("cannot draw: ") + cairo_status_to_string(cairo_status(cr))};
+  }
+  return save_png(surface, path);
+}
+
 struct Rect {
   double x, y, w, h;
 };
@@ -235,11 +245,7 @@ std::optional<Error> write_histograms_png(const std::filesystem::path& path,
                     panel_h};
     draw_histogram(cr.get(), area, panels[i]);
   }
-  if (cairo_status(cr.get()) != CAIRO_STATUS_SUCCESS) {
-    return Error{ErrorCode::kIo, path.string(),
-                 std::string("cannot draw: ") + cairo_status_to_string(cairo_status(cr.get()))};
-  }
-  return save_png(surface.get(), path);
+  return finish_png(cr.get(), surface.get(), path);
 }
 
 std::optional<Error> write_target_map_png(const std::filesystem::path& path,
@@ -322,11 +328,7 @@ std::optional<Error> write_target_map_png(const std::filesystem::path& path,
     cairo_text_extents(cr, label.c_str(), &ext);
     x += 15.0 + ext.x_advance + 25.0;
   }
-  if (cairo_status(cr) != CAIRO_STATUS_SUCCESS) {
-    return Error{ErrorCode::kIo, path.string(),
-                 std::string("cannot draw: ") + cairo_status_to_string(cairo_status(cr))};
-  }
-  return save_png(surface.get(), path);
+  return finish_png(cr, surface.get(), path);
 }
 
 std::optional<Error> write_interval_plot_png(const std::filesystem::path& path,
@@ -458,11 +460,7 @@ std::optional<Error> write_interval_plot_png(const std::filesystem::path& path,
     cairo_text_extents(cr, ser.label.c_str(), &ext);
     x += 15.0 + ext.x_advance + 25.0;
   }
-  if (cairo_status(cr) != CAIRO_STATUS_SUCCESS) {
-    return Error{ErrorCode::kIo, path.string(),
-                 std::string("cannot draw: ") + cairo_status_to_string(cairo_status(cr))};
-  }
-  return save_png(surface.get(), path);
+  return finish_png(cr, surface.get(), path);
 }
 
 }  // namespace landsite::experiments
