@@ -337,12 +337,25 @@ Plan plan_of(const Json& j, const fs::path& base, std::optional<std::size_t> tar
 Expected<Plan> read_plan(const fs::path& path, std::optional<std::size_t> targets_per_map) {
   auto text = read_file(path);
   if (!text) return Unexpected{text.error()};
+  // The plain parser keeps the last of two equal keys; a plan that names one twice is refused.
+  std::vector<std::set<std::string>> open_objects;
+  std::optional<std::string> repeated;
+  const auto watch_keys = [&](int /*depth*/, Json::parse_event_t event, Json& parsed) {
+    if (event == Json::parse_event_t::object_start) open_objects.emplace_back();
+    if (event == Json::parse_event_t::object_end && !open_objects.empty()) open_objects.pop_back();
+    if (event == Json::parse_event_t::key && !open_objects.empty() &&
+        !open_objects.back().insert(parsed.get<std::string>()).second && !repeated) {
+      repeated = parsed.get<std::string>();
+    }
+    return true;
+  };
   Json j;
   try {
-    j = Json::parse(*text);
+    j = Json::parse(*text, watch_keys);
   } catch (const Json::exception& e) {
     return make_error(ErrorCode::kParse, "", fmt::format("not JSON: {}", e.what()));
   }
+  if (repeated) return make_error(ErrorCode::kInvalid, *repeated, "key given twice in one object");
   try {
     return plan_of(j, path.parent_path(), targets_per_map);
   } catch (const PlanError& e) {

@@ -261,6 +261,7 @@ TEST_F(CampaignCli, BadPlansExit2NamingTheItemBeforeAnyWork) {
   };
   const std::vector<Case> cases{
       {"\"chunk\": 3", "\"chunk\": 3, \"extra\": 1", "extra: unknown key"},
+      {"\"chunk\": 3", "\"chunk\": 3, \"chunk\": 4", "chunk: key given twice"},
       {"\"seeds\": [1, 2]", "\"seeds\": [1, 2], \"colour\": 1", "maps[0].colour: unknown key"},
       {"\"count\": 30", "\"count\": 30, \"size\": 2", "maps[0].generate.size: unknown key"},
       {"\"seeds\": [1, 2]", "\"seeds\": [2, 1]", "maps[0].seeds: is empty"},
