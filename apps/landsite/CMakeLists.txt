@@ -12,6 +12,7 @@ add_executable(landsite
   cmd_convert.cpp
   cmd_terrain.cpp
   cmd_serve.cpp
+  cmd_campaign.cpp
 )
 target_include_directories(landsite PRIVATE ${PROJECT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(landsite PRIVATE
@@ -19,6 +20,7 @@ target_link_libraries(landsite PRIVATE
   landsite_gis
   landsite_render
   landsite_experiments
+  landsite_campaign
   landsite_solve
   landsite_miqp
   landsite_generate

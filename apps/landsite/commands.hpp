@@ -13,11 +13,9 @@ void register_generate(CLI::App& root, int& exit_code);
 void register_export_miqp(CLI::App& root, int& exit_code);
 void register_montecarlo(CLI::App& root, int& exit_code);
 void register_experiment(CLI::App& root, int& exit_code);
-<<<<<<< HEAD
 void register_convert(CLI::App& root, int& exit_code);
 void register_terrain(CLI::App& root, int& exit_code);
-=======
 void register_serve(CLI::App& root, int& exit_code);
->>>>>>> serve
+void register_campaign(CLI::App& root, int& exit_code);
 
 }  // namespace landsite::cli

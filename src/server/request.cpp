@@ -4,6 +4,8 @@
 
 #include "server/request.hpp"
 
+#include "landsite/options.hpp"
+
 #include <fmt/core.h>
 
 #include <charconv>
@@ -84,141 +86,6 @@ Expected<std::string> option_text(const Json& j, const std::string& item) {
 
 // ---- The solve options by command-line name, parsed from text as the command line does. ----
 
-using Setter = std::optional<Error> (*)(SolveSettings&, std::string_view);
-struct RequestOption {
-  std::string_view name;
-  Setter set;
-};
-
-std::optional<double> to_double(std::string_view text) {
-  double v = 0.0;
-  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
-  if (text.empty() || ec != std::errc() || end != text.data() + text.size() || !std::isfinite(v)) {
-    return std::nullopt;
-  }
-  return v;
-}
-
-std::optional<int> to_int(std::string_view text) {
-  int v = 0;
-  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
-  if (text.empty() || ec != std::errc() || end != text.data() + text.size()) return std::nullopt;
-  return v;
-}
-
-enum class Range { kPositive, kNonNegative, kUnit, kAny };
-
-std::optional<Error> read_double(double& out, std::string_view text, Range range) {
-  const auto v = to_double(text);
-  const bool ok = v && (range == Range::kAny || (range == Range::kPositive && *v > 0.0) ||
-                        (range == Range::kNonNegative && *v >= 0.0) ||
-                        (range == Range::kUnit && *v >= 0.0 && *v <= 1.0));
-  if (!ok) {
-    const char* what = range == Range::kPositive      ? "a positive number"
-                       : range == Range::kNonNegative ? "a non-negative number"
-                       : range == Range::kUnit        ? "a number in [0, 1]"
-                                                      : "a finite number";
-    return Error{ErrorCode::kUsage, "", fmt::format("'{}' is not {}", text, what)};
-  }
-  out = *v;
-  return std::nullopt;
-}
-
-std::optional<Error> read_int(int& out, std::string_view text, int lo, int hi) {
-  const auto v = to_int(text);
-  if (!v || *v < lo || *v > hi) {
-    return Error{ErrorCode::kUsage, "",
-                 fmt::format("'{}' is not a whole number in [{}, {}]", text, lo, hi)};
-  }
-  out = *v;
-  return std::nullopt;
-}
-
-std::optional<Error> read_flag(bool& out, std::string_view text) {
-  if (text != "true" && text != "false") {
-    return Error{ErrorCode::kUsage, "", fmt::format("'{}' is not true or false", text)};
-  }
-  out = text == "true";
-  return std::nullopt;
-}
-
-std::optional<Error> read_choice(bool& out, std::string_view text, std::string_view off,
-                                 std::string_view on) {
-  if (text != off && text != on) {
-    return Error{ErrorCode::kUsage, "", fmt::format("'{}' is not {} or {}", text, off, on)};
-  }
-  out = text == on;
-  return std::nullopt;
-}
-
-// Every option of `landsite solve` that sets SolveSettings (cli_common.cpp, cmd_solve.cpp).
-constexpr RequestOption kOptions[] = {
-    {"time-limit",
-     [](SolveSettings& s, std::string_view t) {
-       return read_double(s.time_limit_s, t, Range::kPositive);
-     }},
-    {"tolerance", [](SolveSettings& s,
-                     std::string_view t) { return read_double(s.tolerance, t, Range::kPositive); }},
-    {"margin", [](SolveSettings& s,
-                  std::string_view t) { return read_double(s.margin, t, Range::kNonNegative); }},
-    {"footprint-radius",
-     [](SolveSettings& s, std::string_view t) {
-       return read_double(s.footprint_radius, t, Range::kPositive);
-     }},
-    {"headings",
-     [](SolveSettings& s, std::string_view t) { return read_int(s.headings, t, 1, 1000000); }},
-    {"alternatives",
-     [](SolveSettings& s, std::string_view t) { return read_int(s.alternatives, t, 0, 1000); }},
-    {"separation",
-     [](SolveSettings& s, std::string_view t) {
-       return read_double(s.separation, t, Range::kNonNegative);
-     }},
-    {"no-index",
-     [](SolveSettings& s, std::string_view t) {
-       bool no_index = false;
-       auto e = read_flag(no_index, t);
-       s.use_index = !no_index;
-       return e;
-     }},
-    {"reference-angles",
-     [](SolveSettings& s, std::string_view t) {
-       return read_int(s.miqp.reference_angles, t, 1, 3600);
-     }},
-    {"reference-angle",
-     [](SolveSettings& s, std::string_view t) {
-       double deg = 0.0;
-       auto e = read_double(deg, t, Range::kAny);
-       if (!e) s.miqp.reference_angle_deg = deg;
-       return e;
-     }},
-    {"iteration-factor",
-     [](SolveSettings& s, std::string_view t) {
-       return read_double(s.miqp.iteration_factor, t, Range::kPositive);
-     }},
-    {"zeta", [](SolveSettings& s,
-                std::string_view t) { return read_double(s.miqp.zeta, t, Range::kUnit); }},
-    {"tau", [](SolveSettings& s,
-               std::string_view t) { return read_double(s.miqp.tau, t, Range::kPositive); }},
-    {"big-m", [](SolveSettings& s,
-                 std::string_view t) { return read_double(s.miqp.big_m, t, Range::kPositive); }},
-    {"axes",
-     [](SolveSettings& s, std::string_view t) {
-       return read_choice(s.miqp.complete_axes, t, "paper", "complete");
-     }},
-    {"prune", [](SolveSettings& s, std::string_view t) { return read_flag(s.miqp.prune, t); }},
-    {"constraint-form",
-     [](SolveSettings& s, std::string_view t) {
-       return read_choice(s.miqp.vertex_form, t, "paper", "vertex");
-     }},
-};
-
-const RequestOption* find_option(std::string_view name) {
-  for (const RequestOption& o : kOptions) {
-    if (o.name == name) return &o;
-  }
-  return nullptr;
-}
-
 }  // namespace
 
 Expected<SolveRequest> parse_solve_request(std::string_view body, const SolveSettings& defaults) {
@@ -237,11 +104,11 @@ Expected<SolveRequest> parse_solve_request(std::string_view body, const SolveSet
       }
       const auto method = parse_method(value.get<std::string>());
       if (!method) {
-        return usage(key, fmt::format("unknown method '{}' (sweep, exact, fine, coarse, circle)",
-                                      value.get<std::string>()));
+        return usage(key, fmt::format("unknown method '{}' ({})", value.get<std::string>(),
+                                      method_names()));
       }
       request.settings.method = *method;
-    } else if (const RequestOption* option = find_option(key)) {
+    } else if (const OptionInfo* option = find_solve_option(key)) {
       auto text = option_text(value, key);
       if (!text) return Unexpected{text.error()};
       if (auto error = option->set(request.settings, *text)) {
@@ -252,6 +119,8 @@ Expected<SolveRequest> parse_solve_request(std::string_view body, const SolveSet
       return usage(key, "unknown field");
     }
   }
+  // The option layer: an option the method does not use is refused, as on the command line.
+  if (auto err = check_settings(request.settings)) return Unexpected{std::move(*err)};
   return request;
 }
 

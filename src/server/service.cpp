@@ -5,6 +5,10 @@
 
 #include "server/service.hpp"
 
+#include <fmt/core.h>
+
+#include <algorithm>
+
 #include <nlohmann/json.hpp>
 #include <utility>
 #include <vector>
@@ -82,9 +86,20 @@ Reply Service::get_scenario() const { return json_reply(current()->json); }
 
 Reply Service::get_methods() const {
   nlohmann::json list = nlohmann::json::array();
-  for (Method m :
-       {Method::kExact, Method::kSweep, Method::kFine, Method::kCoarse, Method::kCircle}) {
-    list.push_back({{"name", std::string(to_string(m))}});
+  // The method table, in its rank order (the certified optimum first).
+  std::vector<const MethodInfo*> ranked;
+  for (const MethodInfo& m : kMethods) ranked.push_back(&m);
+  std::sort(ranked.begin(), ranked.end(),
+            [](const MethodInfo* a, const MethodInfo* b) { return a->rank < b->rank; });
+  for (const MethodInfo* m : ranked) {
+    nlohmann::json statuses = nlohmann::json::array();
+    for (Status st : kStatuses) {
+      if (m->statuses.contains(st)) statuses.push_back(std::string(to_string(st)));
+    }
+    list.push_back({{"name", std::string(m->name)},
+                    {"summary", std::string(m->summary)},
+                    {"statuses", std::move(statuses)},
+                    {"colour", fmt::format("#{:06x}", m->rgb)}});
   }
   nlohmann::json j;
   j["methods"] = std::move(list);
