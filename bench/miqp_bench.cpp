@@ -286,11 +286,11 @@ void BM_MiqpMonteCarlo(benchmark::State& state) {
   const Scenario& s = paper_map();
   SolveSettings st = method_settings(state.range(0) == 0 ? Method::kFine : Method::kCoarse);
   const int variant = static_cast<int>(state.range(1));
-  MiqpSettings& m = st.miqp_settings();
-  m.complete_axes = variant == 1 || variant == 4 || variant == 6;
-  m.prune = variant == 2 || variant == 4 || variant == 6;
-  m.vertex_form = variant == 3 || variant == 4 || variant == 6;
-  if (variant >= 5) m.big_m = m.upper_bound = 1.5 * s.d_sr();
+  MiqpSettings& mq = st.miqp_settings();
+  mq.complete_axes = variant == 1 || variant == 4 || variant == 6;
+  mq.prune = variant == 2 || variant == 4 || variant == 6;
+  mq.vertex_form = variant == 3 || variant == 4 || variant == 6;
+  if (variant >= 5) mq.big_m = mq.upper_bound = 1.5 * s.d_sr();
   Planner planner(s);
   const std::vector<Vec2> targets = random_targets(s, kTrials, kSeed);
   bool unsafe = false;

@@ -5,8 +5,11 @@
 add_library(landsite_test_support STATIC support/alloc_counter.cpp)
 target_include_directories(landsite_test_support PUBLIC ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(landsite_test_support PUBLIC GTest::gtest landsite_io)
+# The exit code of a sanitizer report (cmake/LandsiteOptions.cmake), for every suite that runs
+# the executable through tests/cli/process.cpp.
 target_compile_definitions(landsite_test_support PUBLIC
-                           LANDSITE_SOURCE_ROOT="${PROJECT_SOURCE_DIR}")
+                           LANDSITE_SOURCE_ROOT="${PROJECT_SOURCE_DIR}"
+                           LANDSITE_SANITIZER_EXIT_CODE=${LANDSITE_SANITIZER_EXIT_CODE})
 landsite_configure_target(landsite_test_support)
 
 function(landsite_add_test name)

@@ -20,7 +20,7 @@ namespace landsite::cli {
 namespace {
 
 struct ServeOptions {
-  std::string scenario_path = LANDSITE_DEFAULT_SCENARIO;
+  std::string scenario_path = bundled_example("paper_map.json");
   std::string host = "127.0.0.1";
   int port = 8080;
   double time_limit_s = 10.0;

@@ -44,7 +44,7 @@ std::optional<circle::FreeCentre> CircleSolver::nearest_centre(
   // more than this plus the region clamp (also <= this), and the footprint lies inside the
   // circle, so verify (tolerance 1e-9 D_sr) passes the pose.
   q.inside_tol = 0.1 * scenario_.tolerance();
-  q.deadline = deadline;
+  q.deadline = deadline.at();
   for (;;) {
     const bool covers_region = radius > cover;
     q.limit = covers_region ? cover * (1.0 + 1e-9) + scenario_.tolerance() : radius;

@@ -167,11 +167,12 @@ TEST(HeadingSolver, IndexAndFullScanAgree) {
   for (unsigned seed = 10; seed < 20; ++seed) {
     const Scenario s = random_scenario(seed, 40);
     const HazardIndex index(s.hazards);
+    const HazardIndex scan(s.hazards, HazardIndex::Mode::kScan);
     HeadingSolver a(s, index);
-    HeadingSolver b(s, index);
+    HeadingSolver b(s, scan);
     for (double theta : {0.0, 1.0, 2.5}) {
-      const auto with_index = a.solve(theta, *s.target, kInf, true);
-      const auto full_scan = b.solve(theta, *s.target, kInf, false);
+      const auto with_index = a.solve(theta, *s.target, kInf);
+      const auto full_scan = b.solve(theta, *s.target, kInf);
       ASSERT_EQ(with_index.has_value(), full_scan.has_value());
       if (with_index) {
         EXPECT_EQ(with_index->p, full_scan->p) << "seed " << seed;
