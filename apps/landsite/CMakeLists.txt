@@ -9,6 +9,8 @@ add_executable(landsite
   cmd_export_miqp.cpp
   cmd_montecarlo.cpp
   cmd_experiment.cpp
+  robust_options.cpp
+  cmd_assess.cpp
 )
 target_include_directories(landsite PRIVATE ${PROJECT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(landsite PRIVATE

@@ -7,9 +7,7 @@
 #include <vector>
 
 namespace landsite::cli {
-namespace {
 
-// Splits on commas and parses each field as a finite double (surrounding spaces allowed).
 std::optional<std::vector<double>> parse_numbers(std::string_view text) {
   std::vector<double> values;
   std::size_t start = 0;
@@ -30,8 +28,6 @@ std::optional<std::vector<double>> parse_numbers(std::string_view text) {
   }
   return values;
 }
-
-}  // namespace
 
 void report_error(std::string_view file, const Error& error) {
   if (file.empty()) {

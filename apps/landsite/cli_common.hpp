@@ -6,6 +6,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "landsite/expected.hpp"
 #include "landsite/geometry.hpp"
@@ -48,6 +49,8 @@ bool finish_solver_options(const SolverOptionText& text, SolveSettings& settings
 
 /// "X,Y" -> point; nullopt unless exactly two finite numbers.
 std::optional<Vec2> parse_point(std::string_view text);
+/// Comma-separated finite numbers (surrounding spaces allowed); nullopt on anything else.
+std::optional<std::vector<double>> parse_numbers(std::string_view text);
 /// "X,Y,THETA" (theta in radians) -> pose; nullopt unless exactly three finite numbers.
 std::optional<Pose2> parse_pose(std::string_view text);
 

@@ -13,6 +13,7 @@
 #include "landsite/io.hpp"
 #include "landsite/render.hpp"
 #include "landsite/solve.hpp"
+#include "robust_options.hpp"
 
 namespace landsite::cli {
 namespace {
@@ -26,6 +27,7 @@ struct SolveOptions {
   bool json = false;
   SolveSettings settings;
   SolverOptionText solver_text;
+  ErrorOptionText error_text;
 };
 
 std::string describe(const SolveResult& r, const Scenario& s) {
@@ -42,6 +44,15 @@ std::string describe(const SolveResult& r, const Scenario& s) {
     line += "\n  no safe pose";
   }
   if (std::isfinite(r.bound)) line += fmt::format("\n  bound     {:.6f}", r.bound);
+  if (r.error_bounds) {
+    const ErrorBounds& e = *r.error_bounds;
+    line += fmt::format("\n  robust    ellipse {:g} x {:g} at {:g} deg, heading +/- {:g} deg",
+                        e.dispersion.a, e.dispersion.b, e.dispersion.angle_rad * 180.0 / kPi,
+                        e.heading_error_rad * 180.0 / kPi);
+  }
+  if (std::isfinite(r.safe_probability_bound)) {
+    line += fmt::format("\n  P(safe) >= {:.6f} (proven)", r.safe_probability_bound);
+  }
   for (std::size_t i = 0; i < r.counter_count; ++i) {
     line += fmt::format("\n  {:<9} {:g}", r.counters[i].name, r.counters[i].value);
   }
@@ -52,6 +63,18 @@ std::string describe(const SolveResult& r, const Scenario& s) {
   }
   line += fmt::format("\n  time      {:.3f} ms", r.time_ms);
   return line;
+}
+
+// Landing errors: bounds (robust poses), or a model with a required probability.
+bool finish_error_options(SolveOptions& o) {
+  if (!finish_error_bounds(o.error_text, o.settings.error_bounds)) return false;
+  std::optional<ErrorModel> model;
+  if (!finish_error_model(o.error_text, model)) return false;
+  if (model && !o.error_text.min_safe_probability) {
+    report_usage("--sigma/--sigma-heading on solve need --min-safe-probability");
+    return false;
+  }
+  return finish_safe_probability(o.error_text, model, o.settings);
 }
 
 // Fills the settings that need checking beyond CLI11's validators; returns false after
@@ -65,6 +88,7 @@ bool finish_settings(SolveOptions& o) {
   }
   o.settings.method = *method;
   if (!finish_solver_options(o.solver_text, o.settings)) return false;
+  if (!finish_error_options(o)) return false;
   if (!o.target.empty() && !o.targets_path.empty()) {
     report_usage("--target and --targets exclude each other");
     return false;
@@ -157,6 +181,11 @@ void register_solve(CLI::App& root, int& exit_code) {
   cmd->add_option("--separation", o->settings.separation, "minimum distance between ranked poses")
       ->check(CLI::NonNegativeNumber);
   add_solver_options(cmd, o->settings, o->solver_text, "seconds per target");
+  add_error_bound_options(cmd, o->error_text);
+  add_error_model_options(cmd, o->error_text);
+  cmd->add_option(
+      "--min-safe-probability", o->error_text.min_safe_probability,
+      "with --sigma/--sigma-heading: the closest pose proven safe with this probability");
   cmd->callback([o, &exit_code] { exit_code = run_solve(*o); });
 }
 

@@ -10,7 +10,9 @@
 
 #include "cli_common.hpp"
 #include "commands.hpp"
+#include "landsite/robust.hpp"
 #include "landsite/verify.hpp"
+#include "robust_options.hpp"
 
 namespace landsite::cli {
 namespace {
@@ -19,6 +21,7 @@ struct VerifyOptions {
   std::string scenario_path;
   std::string pose;
   bool json = false;
+  ErrorOptionText error_text;
 };
 
 nlohmann::json report_json(const Pose2& pose, const VerifyReport& r) {
@@ -61,15 +64,41 @@ int run_verify(const VerifyOptions& o) {
     report_usage(fmt::format("--pose: '{}' is not three numbers X,Y,THETA", o.pose));
     return kExitBadInput;
   }
+  std::optional<ErrorBounds> bounds;
+  if (!finish_error_bounds(o.error_text, bounds)) return kExitBadInput;
   const auto scenario = load_scenario_or_report(o.scenario_path);
   if (!scenario) return kExitBadInput;
   const VerifyReport r = verify(*scenario, *pose);
-  if (o.json) {
-    fmt::print("{}\n", report_json(*pose, r).dump());
-  } else {
-    fmt::print("{}\n", report_text(*pose, r));
+  if (!bounds) {
+    if (o.json) {
+      fmt::print("{}\n", report_json(*pose, r).dump());
+    } else {
+      fmt::print("{}\n", report_text(*pose, r));
+    }
+    return r.safe ? kExitOk : kExitNoPose;
   }
-  return r.safe ? kExitOk : kExitNoPose;
+  // The robust check (docs/certificate.md "Robust poses"): the exact check in the conservative
+  // scenario; the pose must also pass the plain check at its own heading.
+  const VerifyReport robust = verify_robust(robust_scenario(*scenario, *bounds), *pose);
+  const bool safe = r.safe && robust.safe;
+  if (o.json) {
+    nlohmann::json j = report_json(*pose, r);
+    j["robust"] = report_json(*pose, robust);
+    j["robust"].erase("pose");
+    j["dispersion"] = {bounds->dispersion.a, bounds->dispersion.b,
+                       bounds->dispersion.angle_rad * 180.0 / kPi};
+    j["heading_error"] = bounds->heading_error_rad * 180.0 / kPi;
+    j["safe"] = safe;
+    fmt::print("{}\n", j.dump());
+  } else {
+    fmt::print("{}\nrobust (every touchdown within the error bounds): {}\n", report_text(*pose, r),
+               robust.safe ? "safe" : "NOT SAFE");
+    if (std::isfinite(robust.clearance)) {
+      fmt::print("  robust clearance {:.6f} (lander[{}] to hazards[{}])\n", robust.clearance,
+                 robust.nearest_piece, robust.nearest_hazard);
+    }
+  }
+  return safe ? kExitOk : kExitNoPose;
 }
 
 }  // namespace
@@ -80,6 +109,7 @@ void register_verify(CLI::App& root, int& exit_code) {
   cmd->add_option("scenario", o->scenario_path, "scenario JSON")->required();
   cmd->add_option("--pose", o->pose, "X,Y,THETA (theta in radians)")->required();
   cmd->add_flag("--json", o->json, "print the report as JSON");
+  add_error_bound_options(cmd, o->error_text);
   cmd->callback([o, &exit_code] { exit_code = run_verify(*o); });
 }
 

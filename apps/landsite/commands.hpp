@@ -13,5 +13,6 @@ void register_generate(CLI::App& root, int& exit_code);
 void register_export_miqp(CLI::App& root, int& exit_code);
 void register_montecarlo(CLI::App& root, int& exit_code);
 void register_experiment(CLI::App& root, int& exit_code);
+void register_assess(CLI::App& root, int& exit_code);
 
 }  // namespace landsite::cli

@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
   landsite::cli::register_export_miqp(app, exit_code);
   landsite::cli::register_montecarlo(app, exit_code);
   landsite::cli::register_experiment(app, exit_code);
+  landsite::cli::register_assess(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -15,6 +15,7 @@
 
 #include "landsite/geometry.hpp"
 #include "landsite/scenario.hpp"
+#include "landsite/touchdown_errors.hpp"
 
 namespace landsite {
 
@@ -68,6 +69,13 @@ struct SolveSettings {
   double separation = 0.0;        ///< minimum distance between ranked poses
   bool use_index = true;          ///< query hazards through the spatial index (tests: off)
   MiqpSettings miqp;
+  /// Robust poses (--dispersion, --heading-error): safe for every touchdown within the bounds
+  /// (docs/certificate.md "Robust poses"); unset: the aim point and heading are exact.
+  std::optional<ErrorBounds> error_bounds;
+  /// Gaussian touchdown errors (--sigma, --sigma-heading); with min_safe_probability the
+  /// solve returns the closest pose whose P(safe touchdown) is proven at least that.
+  std::optional<ErrorModel> error_model;
+  std::optional<double> min_safe_probability;  ///< in (0, 1); needs error_model
 };
 
 /// A named method-specific counter (nodes, qp_solves, ...), kept in a fixed array so that
@@ -100,6 +108,10 @@ struct SolveResult {
   std::array<Counter, kMaxCounters> counters{};
   std::size_t counter_count = 0;
   std::vector<Alternative> alternatives;
+  /// The error bounds the pose absorbs (robust poses; FORMATS.md "dispersion", "heading_error").
+  std::optional<ErrorBounds> error_bounds;
+  /// Proven lower bound on P(safe touchdown) (--min-safe-probability); NaN if none.
+  double safe_probability_bound = std::numeric_limits<double>::quiet_NaN();
 
   /// Adds or overwrites a counter (`name` must outlive the result: use a string literal).
   void set_counter(const char* name, double value) noexcept;

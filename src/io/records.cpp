@@ -47,6 +47,16 @@ std::string result_to_json(const SolveResult& result, const Scenario& /*scenario
     j["bound"] = number(result.bound);
     j["clearance"] = number(result.clearance);
     j["time_ms"] = number(result.time_ms);
+    if (result.error_bounds) {
+      // Landing errors (FORMATS.md): the ellipse [a, b, angle in degrees], the heading bound.
+      const ErrorBounds& e = *result.error_bounds;
+      j["dispersion"] = Json::array({number(e.dispersion.a), number(e.dispersion.b),
+                                     number(e.dispersion.angle_rad * 180.0 / kPi)});
+      j["heading_error"] = number(e.heading_error_rad * 180.0 / kPi);
+    }
+    if (std::isfinite(result.safe_probability_bound)) {
+      j["safe_probability_bound"] = number(result.safe_probability_bound);
+    }
     // "Methods may add fields": the counters. A counter never replaces a contract field.
     for (std::size_t i = 0; i < result.counter_count && i < result.counters.size(); ++i) {
       const Counter& c = result.counters[i];

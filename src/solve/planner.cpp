@@ -10,6 +10,7 @@
 #include "exact/sweep_solver.hpp"
 #include "landsite/solve.hpp"
 #include "miqp/miqp_solver.hpp"
+#include "solve/robust_planning.hpp"
 
 namespace landsite {
 
@@ -32,6 +33,8 @@ struct Planner::Impl {
   double grown_margin = 0.0;
   CircleSolver circle;
   MiqpSolver miqp;
+  // Robust poses and guaranteed probabilities, set up on the first solve that asks for them.
+  std::unique_ptr<RobustPlanning> robust;
 };
 
 Planner::Planner(Scenario scenario) : impl_(std::make_unique<Impl>(std::move(scenario))) {}
@@ -42,6 +45,10 @@ Planner& Planner::operator=(Planner&&) noexcept = default;
 const Scenario& Planner::scenario() const noexcept { return impl_->scenario; }
 
 SolveResult Planner::solve(Vec2 target, const SolveSettings& settings) {
+  if (settings.error_bounds || settings.min_safe_probability) {
+    if (!impl_->robust) impl_->robust = std::make_unique<RobustPlanning>(impl_->scenario);
+    return impl_->robust->solve(target, settings);
+  }
   if (settings.margin > 0.0) {
     // Safety margin: every method solves, and verifies against, the hazards grown by it
     // (grow_hazards: the grown polygons contain hazard (+) disc(margin)).

@@ -1,0 +1,42 @@
+#pragma once
+/// \file touchdown_errors.hpp
+/// The touchdown errors a solve can be asked to absorb (bounds) or to survive with a given
+/// probability (a Gaussian model): plain values, so that the settings can hold them without
+/// depending on the robust model (landsite/robust.hpp, docs/certificate.md "Robust poses").
+
+#include "landsite/geometry.hpp"
+
+namespace landsite {
+
+/// The set of position errors e: the ellipse with semi-axes a (along the direction angle_rad
+/// from the x axis) and b. a = b = 0 is no position error.
+struct Dispersion {
+  double a = 0.0;
+  double b = 0.0;
+  double angle_rad = 0.0;
+
+  bool operator==(const Dispersion&) const = default;
+};
+
+/// Touchdown errors that a robust pose must absorb: the touchdown (F + e, theta + d) for every
+/// e in the ellipse and every |d| <= heading_error_rad.
+struct ErrorBounds {
+  Dispersion dispersion;
+  double heading_error_rad = 0.0;  ///< in [0, pi)
+
+  [[nodiscard]] bool any() const noexcept {
+    return dispersion.a > 0.0 || dispersion.b > 0.0 || heading_error_rad > 0.0;
+  }
+  bool operator==(const ErrorBounds&) const = default;
+};
+
+/// Gaussian touchdown errors: position (sx, sy, correlation rho), heading (sigma_heading_rad),
+/// independent of each other.
+struct ErrorModel {
+  double sx = 0.0;
+  double sy = 0.0;
+  double rho = 0.0;  ///< |rho| < 1
+  double sigma_heading_rad = 0.0;
+};
+
+}  // namespace landsite

@@ -1,0 +1,144 @@
+// The conservative model of landing errors (docs/certificate.md "Robust poses"): hazards grown
+// by a polygon containing the dispersion ellipse, lander pieces replaced by polygons containing
+// the union of their rotations over the heading error.
+
+#include <algorithm>
+#include <cmath>
+
+#include "landsite/robust.hpp"
+
+namespace landsite {
+namespace {
+
+// Rounding of the trigonometry below is ~1e-16 of a coordinate; this relative pad keeps every
+// constructed polygon a superset despite it (far below the verify tolerance of 1e-9 D_sr).
+constexpr double kRoundingPad = 1.0 + 1e-12;
+
+bool finite_nonnegative(double v) { return std::isfinite(v) && v >= 0.0; }
+
+ConvexPolygon hull_polygon(const std::vector<Vec2>& pts, const ConvexPolygon& fallback) {
+  if (auto p = ConvexPolygon::from_points(convex_hull(pts))) return std::move(*p);
+  // Not reachable: the points contain a polygon of positive area.
+  return fallback;
+}
+
+// Distance from p to the closed convex polygon (0 inside).
+double distance_to_polygon(const ConvexPolygon& poly, Vec2 p) {
+  if (contains(poly, p)) return 0.0;
+  const auto v = poly.vertices();
+  double best = kInf;
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    best = std::min(best, distance_to_segment(v[i], v[(i + 1) % v.size()], p));
+  }
+  return best;
+}
+
+}  // namespace
+
+std::optional<std::string> check_bounds(const ErrorBounds& bounds) {
+  const Dispersion& d = bounds.dispersion;
+  if (!finite_nonnegative(d.a) || !finite_nonnegative(d.b)) {
+    return "the dispersion's semi-axes must be finite and >= 0";
+  }
+  if (!std::isfinite(d.angle_rad)) return "the dispersion's angle must be finite";
+  if (!finite_nonnegative(bounds.heading_error_rad) || bounds.heading_error_rad >= kPi) {
+    return "the heading error must be >= 0 and below 180 degrees";
+  }
+  return std::nullopt;
+}
+
+std::optional<std::string> check_model(const ErrorModel& model) {
+  if (!finite_nonnegative(model.sx) || !finite_nonnegative(model.sy)) {
+    return "the position sigmas must be finite and >= 0";
+  }
+  if (!std::isfinite(model.rho) || std::abs(model.rho) >= 1.0) {
+    return "the correlation must satisfy |rho| < 1";
+  }
+  if (!finite_nonnegative(model.sigma_heading_rad) || model.sigma_heading_rad >= kPi) {
+    return "the heading sigma must be >= 0 and below 180 degrees";
+  }
+  return std::nullopt;
+}
+
+std::vector<Vec2> ellipse_polygon(const Dispersion& dispersion) {
+  // The regular polygon whose edges are tangent to the unit circle has its vertices at radius
+  // 1 / cos(pi / n); the map u -> R(angle) diag(a, b) u takes the disc onto the ellipse and the
+  // polygon onto a polygon containing it.
+  const int n = kEllipseSides;
+  const double reach = kRoundingPad / std::cos(kPi / n);
+  const double c = std::cos(dispersion.angle_rad);
+  const double s = std::sin(dispersion.angle_rad);
+  std::vector<Vec2> pts(static_cast<std::size_t>(n));
+  for (int k = 0; k < n; ++k) {
+    const double phi = 2.0 * kPi * (k + 0.5) / n;
+    const Vec2 u{dispersion.a * reach * std::cos(phi), dispersion.b * reach * std::sin(phi)};
+    pts[k] = rotate(u, c, s);
+  }
+  return pts;
+}
+
+ConvexPolygon rotation_hull(const ConvexPolygon& piece, double half_range) {
+  if (!(half_range > 0.0)) return piece;
+  const int steps = std::max(1, static_cast<int>(std::ceil(2.0 * half_range / kRotationStepRad)));
+  const double step = 2.0 * half_range / steps;
+  const double tangent_reach = kRoundingPad / std::cos(0.5 * step);
+  std::vector<Vec2> pts;
+  pts.reserve(piece.size() * (2 * steps + 1));
+  for (const Vec2 v : piece.vertices()) {
+    // The arc of v between headings d_j and d_j + step lies in the triangle of its ends and
+    // the meeting point of their tangents, R(d_j + step / 2) v / cos(step / 2).
+    for (int j = 0; j <= steps; ++j) pts.push_back(rotate(v, -half_range + j * step));
+    for (int j = 0; j < steps; ++j) {
+      pts.push_back(rotate(v, -half_range + (j + 0.5) * step) * tangent_reach);
+    }
+  }
+  return hull_polygon(pts, piece);
+}
+
+Scenario robust_scenario(const Scenario& scenario, const ErrorBounds& bounds) {
+  Scenario out = scenario;
+  const Dispersion& d = bounds.dispersion;
+  if (d.a > 0.0 || d.b > 0.0) {
+    const std::vector<Vec2> ellipse = ellipse_polygon(d);
+    std::vector<Vec2> pts;
+    for (ConvexPolygon& h : out.hazards) {
+      // The Minkowski sum of two convex polygons is the hull of their vertex sums (the
+      // ellipse polygon may be a segment, which minkowski_sum's edge merge does not take).
+      pts.clear();
+      for (const Vec2 hv : h.vertices()) {
+        for (const Vec2 e : ellipse) pts.push_back(hv + e);
+      }
+      h = hull_polygon(pts, h);
+    }
+  }
+  if (bounds.heading_error_rad > 0.0) {
+    for (ConvexPolygon& piece : out.lander) piece = rotation_hull(piece, bounds.heading_error_rad);
+  }
+  return out;
+}
+
+ModelSlack model_slack(const Scenario& scenario, const ErrorBounds& bounds) {
+  ModelSlack slack;
+  const Dispersion& d = bounds.dispersion;
+  // A point of the circumscribed polygon is q + u with |q| <= 1 and |u| <= 1 / cos(pi / n) - 1;
+  // the ellipse's map stretches u by at most max(a, b).
+  slack.hazard_slack = std::max(d.a, d.b) * (kRoundingPad / std::cos(kPi / kEllipseSides) - 1.0);
+  if (bounds.heading_error_rad > 0.0) {
+    // The distance to a convex set is convex, so its largest value over the hull is at a
+    // vertex; the piece itself (d = 0) lies in the union of its rotations, so the distance to
+    // the piece bounds the distance to the union.
+    for (const ConvexPolygon& piece : scenario.lander) {
+      const ConvexPolygon hull = rotation_hull(piece, bounds.heading_error_rad);
+      for (const Vec2 w : hull.vertices()) {
+        slack.lander_slack = std::max(slack.lander_slack, distance_to_polygon(piece, w));
+      }
+    }
+  }
+  return slack;
+}
+
+VerifyReport verify_robust(const Scenario& robust, const Pose2& pose) {
+  return verify(robust, pose);
+}
+
+}  // namespace landsite

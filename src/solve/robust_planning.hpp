@@ -1,0 +1,35 @@
+#pragma once
+// Robust poses and guaranteed probabilities for every method (docs/certificate.md "Robust
+// poses", "A guaranteed probability"): the scenario is transformed by the conservative model
+// once per set of error bounds, any method solves the transformed scenario, and the pose is
+// verified twice: robustly in the transformed scenario (by the inner solve) and with the true
+// rotation at its own heading in the original one.
+
+#include <memory>
+#include <utility>
+#include <vector>
+
+#include "landsite/solve.hpp"
+
+namespace landsite {
+
+class RobustPlanning {
+ public:
+  /// `original` must outlive this object (the Planner's own scenario).
+  explicit RobustPlanning(const Scenario& original) : original_(original) {}
+
+  /// settings.error_bounds or settings.min_safe_probability is set.
+  SolveResult solve(Vec2 target, const SolveSettings& settings);
+
+ private:
+  SolveResult solve_bounds(Vec2 target, const SolveSettings& settings, const ErrorBounds& bounds);
+  SolveResult solve_probability(Vec2 target, const SolveSettings& settings);
+  Planner& planner_for(const ErrorBounds& bounds);
+
+  const Scenario& original_;
+  // Transformed scenarios by error bounds, most recent last; a guaranteed-probability solve
+  // visits a handful of splits per target, and the next target visits the same ones.
+  std::vector<std::pair<ErrorBounds, std::unique_ptr<Planner>>> cache_;
+};
+
+}  // namespace landsite
