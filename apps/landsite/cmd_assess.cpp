@@ -6,6 +6,7 @@
 
 #include <fmt/core.h>
 
+#include <chrono>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -101,7 +102,10 @@ int run_assess(AssessOptions& o) {
       solved_text = fmt::format(" (solved by {})", to_string(r.method));
     }
   }
+  const auto start = std::chrono::steady_clock::now();
   const Assessment a = assess(*scenario, *pose, *model, o.samples, o.seed, o.threads);
+  const double time_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   if (o.json) {
     j["pose"] = {{"x", pose->t.x}, {"y", pose->t.y}, {"theta", pose->theta}};
     j["p_safe"] = a.p_safe;
@@ -112,6 +116,7 @@ int run_assess(AssessOptions& o) {
     j["seed"] = o.seed;
     j["sigma"] = {model->sx, model->sy, model->rho};
     j["sigma_heading"] = model->sigma_heading_rad * 180.0 / kPi;
+    j["time_ms"] = time_ms;
     fmt::print("{}\n", j.dump());
   } else {
     fmt::print(

@@ -25,8 +25,9 @@ std::optional<std::string> check_model(const ErrorModel& model);
 // ---- the conservative model (docs/certificate.md "Robust poses") -------------------------
 
 /// Sides of the polygon circumscribing the ellipse: its boundary lies within
-/// max(a, b) (1 / cos(pi / 32) - 1) < 0.49 % of max(a, b) outside the ellipse.
-inline constexpr int kEllipseSides = 32;
+/// max(a, b) (1 / cos(pi / 16) - 1) < 1.97 % of max(a, b) outside the ellipse (32 sides: 0.49 %,
+/// but the exact solve on the paper map took 1.5 times as long).
+inline constexpr int kEllipseSides = 16;
 /// Largest heading step of a piece's rotation hull: the tangent points lie within
 /// r (1 / cos(1 deg) - 1) < 1.6e-4 r outside the arcs that the vertices sweep.
 inline constexpr double kRotationStepRad = 2.0 * kPi / 180.0;

@@ -74,7 +74,7 @@ TEST(RobustSolve, EveryMethodReturnsPosesSafeForDenseTouchdownErrors) {
 TEST(RobustSolve, ConservativeOptimumLiesBetweenTheTrueRobustOptimaOfTheSlack) {
   // With a circular dispersion of radius r and no heading error the true robust problem is
   // the plain one on hazard (+) disc(r). The conservative model grows by the circumscribed
-  // 32-gon, between disc(r) and disc(r + hazard_slack); --margin m grows by a polygon between
+  // 16-gon, between disc(r) and disc(r + hazard_slack); --margin m grows by a polygon between
   // disc(m) and disc(1.0087 m). So the conservative optimum is no closer than the plain one
   // with margin 0.99 r (inside disc(r)) and no farther than with margin r + hazard_slack.
   const Scenario s = load_example("paper_map.json");
