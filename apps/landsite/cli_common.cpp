@@ -11,9 +11,7 @@
 #include "landsite/gis.hpp"
 
 namespace landsite::cli {
-namespace {
 
-// Splits on commas and parses each field as a finite double (surrounding spaces allowed).
 std::optional<std::vector<double>> parse_numbers(std::string_view text) {
   std::vector<double> values;
   std::size_t start = 0;

@@ -29,6 +29,7 @@ int main(int argc, char** argv) {
   landsite::cli::register_terrain(app, exit_code);
   landsite::cli::register_serve(app, exit_code);
   landsite::cli::register_campaign(app, exit_code);
+  landsite::cli::register_assess(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

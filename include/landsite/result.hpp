@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "landsite/geometry.hpp"
+#include "landsite/touchdown_errors.hpp"
 
 namespace landsite {
 
@@ -71,6 +72,10 @@ struct SolveResult {
   std::array<Counter, kMaxCounters> counters{};
   std::size_t counter_count = 0;
   std::vector<Alternative> alternatives;
+  /// The error bounds the pose absorbs (robust poses; FORMATS.md "dispersion", "heading_error").
+  std::optional<ErrorBounds> error_bounds;
+  /// Proven lower bound on P(safe touchdown) (--min-safe-probability); NaN if none.
+  double safe_probability_bound = std::numeric_limits<double>::quiet_NaN();
 
   /// Adds or overwrites a counter (`name` must outlive the result: use a string literal).
   void set_counter(const char* name, double value) noexcept;

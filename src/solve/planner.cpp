@@ -14,6 +14,7 @@
 #include "landsite/solve.hpp"
 #include "miqp/miqp_solver.hpp"
 #include "solve/local_frame.hpp"
+#include "solve/robust_planning.hpp"
 
 namespace landsite {
 
@@ -70,6 +71,8 @@ struct Planner::Impl {
   std::unique_ptr<Planner> grown;
   double grown_margin = 0.0;
   std::vector<KeepOut> keep_outs;
+  // Robust poses and guaranteed probabilities, set up on the first solve that asks for them.
+  std::unique_ptr<RobustPlanning> robust;
 };
 
 namespace {
@@ -117,6 +120,12 @@ Planner& Planner::operator=(Planner&&) noexcept = default;
 const Scenario& Planner::scenario() const noexcept { return impl_->map; }
 
 SolveResult Planner::solve(Vec2 target, const SolveSettings& settings) {
+  if (settings.error_bounds || settings.min_safe_probability) {
+    // Robust poses (docs/certificate.md section 8): solved on the conservative scenario by
+    // planners of their own, each in its own local frame.
+    if (!impl_->robust) impl_->robust = std::make_unique<RobustPlanning>(impl_->map);
+    return impl_->robust->solve(target, settings);
+  }
   return impl_->frame.to_map(impl_->solve(impl_->frame.to_local(target), settings),
                              *impl_->verified, target, settings);
 }
