@@ -17,5 +17,6 @@ void register_convert(CLI::App& root, int& exit_code);
 void register_terrain(CLI::App& root, int& exit_code);
 void register_serve(CLI::App& root, int& exit_code);
 void register_campaign(CLI::App& root, int& exit_code);
+void register_assess(CLI::App& root, int& exit_code);
 
 }  // namespace landsite::cli

@@ -8,6 +8,7 @@
 #include <optional>
 
 #include "landsite/result.hpp"
+#include "landsite/touchdown_errors.hpp"
 
 namespace landsite {
 
@@ -48,6 +49,14 @@ struct SolveSettings {
   std::optional<double> separation;
   /// fine/coarse: unset means the paper's settings (MiqpSettings{}).
   std::optional<MiqpSettings> miqp;
+  /// Robust poses (--dispersion, --heading-error): safe for every touchdown within the bounds
+  /// (docs/certificate.md section 8), for every method; unset: the aim point and heading are
+  /// exact.
+  std::optional<ErrorBounds> error_bounds;
+  /// Gaussian touchdown errors (--sigma, --sigma-heading); with min_safe_probability the
+  /// solve returns the closest pose whose P(safe touchdown) is proven at least that.
+  std::optional<ErrorModel> error_model;
+  std::optional<double> min_safe_probability;  ///< in (0, 1); needs error_model
 
   static constexpr int kDefaultHeadings = 360;
   static constexpr double kDefaultTolerance = 1e-6;

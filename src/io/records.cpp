@@ -52,6 +52,16 @@ std::string result_to_json(const SolveResult& result, const Scenario& /*scenario
     j["time_ms"] = number(result.time_ms);
     // Only when it happened: the time limit stopped a search (docs/FORMATS.md).
     if (result.time_limit_reached) j["time_limit_reached"] = true;
+    if (result.error_bounds) {
+      // Landing errors (FORMATS.md): the ellipse [a, b, angle in degrees], the heading bound.
+      const ErrorBounds& e = *result.error_bounds;
+      j["dispersion"] = Json::array({number(e.dispersion.a), number(e.dispersion.b),
+                                     number(e.dispersion.angle_rad * 180.0 / kPi)});
+      j["heading_error"] = number(e.heading_error_rad * 180.0 / kPi);
+    }
+    if (std::isfinite(result.safe_probability_bound)) {
+      j["safe_probability_bound"] = number(result.safe_probability_bound);
+    }
     // "Methods may add fields": the counters. A counter never replaces a contract field.
     for (std::size_t i = 0; i < result.counter_count && i < result.counters.size(); ++i) {
       const Counter& c = result.counters[i];
@@ -94,6 +104,15 @@ std::string result_to_text(const SolveResult& r, const Scenario& s) {
     text += "\n  no safe pose";
   }
   if (std::isfinite(r.bound)) text += fmt::format("\n  bound     {:.6f}", r.bound);
+  if (r.error_bounds) {
+    const ErrorBounds& e = *r.error_bounds;
+    text += fmt::format("\n  robust    ellipse {:g} x {:g} at {:g} deg, heading +/- {:g} deg",
+                        e.dispersion.a, e.dispersion.b, e.dispersion.angle_rad * 180.0 / kPi,
+                        e.heading_error_rad * 180.0 / kPi);
+  }
+  if (std::isfinite(r.safe_probability_bound)) {
+    text += fmt::format("\n  P(safe) >= {:.6f} (proven)", r.safe_probability_bound);
+  }
   for (std::size_t i = 0; i < r.counter_count; ++i) {
     text += fmt::format("\n  {:<9} {:g}", r.counters[i].name, r.counters[i].value);
   }
