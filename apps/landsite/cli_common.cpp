@@ -33,8 +33,6 @@ std::optional<std::vector<double>> parse_numbers(std::string_view text) {
   return values;
 }
 
-}  // namespace
-
 std::string bundled_example(std::string_view name) {
   namespace fs = std::filesystem;
   // /proc/self/exe rather than argv[0]: it is the executable's real path whatever the PATH

@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <string>
 
 #include "cli_common.hpp"
@@ -89,8 +90,7 @@ int run_verify(const VerifyOptions& o) {
     fmt::print("{}\n", j.dump());
   } else {
     fmt::print("{}\nrobust (every touchdown within the error bounds): {}\n",
-               report_text(*pose, r, *scenario),
-               robust.safe ? "safe" : "NOT SAFE");
+               report_text(*pose, r, *scenario), robust.safe ? "safe" : "NOT SAFE");
     if (std::isfinite(robust.clearance)) {
       fmt::print("  robust clearance {:.6f} (lander[{}] to hazards[{}])\n", robust.clearance,
                  robust.nearest_piece, robust.nearest_hazard);

@@ -196,12 +196,13 @@ class ScenarioTest(unittest.TestCase):
 
     def test_parse_errors_name_the_item(self):
         base = json.loads(SQUARE_TEXT)
-        bad_hazards = dict(base, hazards=base["hazards"] + [[[0, 0], [4, 0], [1, 1], [0, 4]]])
+        # A self-crossing outline (any simple outline, convex or not, is a hazard).
+        bad_hazards = dict(base, hazards=base["hazards"] + [[[0, 0], [4, 4], [4, 0], [0, 4]]])
         bad_weight = dict(base, weights=[1, -2])
         bad_vertex = dict(base, lander=[[[0, 0], [1, 0], ["x", 1]]])
         no_region = {k: v for k, v in base.items() if k != "region"}
         cases = [
-            (bad_hazards, "hazards[1]", "convex"),
+            (bad_hazards, "hazards[1]", "self-intersecting"),
             (bad_weight, "weights[1]", "> 0"),
             (bad_vertex, "lander[0][2][0]", "number"),
             (no_region, "region", "missing"),
@@ -221,7 +222,7 @@ class ScenarioTest(unittest.TestCase):
 
     def test_load_errors_name_the_file_and_item(self):
         doc = json.loads(SQUARE_TEXT)
-        doc["hazards"].append([[0, 0], [4, 0], [1, 1], [0, 4]])
+        doc["hazards"].append([[0, 0], [4, 4], [4, 0], [0, 4]])  # self-crossing
         with tempfile.TemporaryDirectory() as tmp:
             path = pathlib.Path(tmp) / "bad.json"
             path.write_text(json.dumps(doc))

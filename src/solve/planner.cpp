@@ -126,8 +126,9 @@ SolveResult Planner::solve(Vec2 target, const SolveSettings& settings) {
     if (!impl_->robust) impl_->robust = std::make_unique<RobustPlanning>(impl_->map);
     return impl_->robust->solve(target, settings);
   }
-  return impl_->frame.to_map(impl_->solve(impl_->frame.to_local(target), settings),
-                             *impl_->verified, target, settings);
+  // Solved first: the solve sets `verified` (arguments have no evaluation order).
+  SolveResult local = impl_->solve(impl_->frame.to_local(target), settings);
+  return impl_->frame.to_map(std::move(local), *impl_->verified, target, settings);
 }
 
 // In the local frame.

@@ -82,7 +82,10 @@ class CircleRig {
  public:
   explicit CircleRig(Scenario s, HazardIndex::Mode mode = HazardIndex::Mode::kTree)
       : s_(std::move(s)), index_(s_.hazards, mode), solver_(s_, index_) {}
-  SolveResult solve(Vec2 target, const SolveSettings& st) { return solver_.solve(target, st); }
+  // As the Planner does: the settings' time limit is the context's deadline.
+  SolveResult solve(Vec2 target, const SolveSettings& st) {
+    return solver_.solve(target, st, SolveContext{Deadline::after(st.time_limit_or_default()), {}});
+  }
 
  private:
   Scenario s_;

@@ -6,8 +6,8 @@
 #include <cmath>
 #include <random>
 
-#include "certified/test_maps.hpp"
 #include "landsite/robust.hpp"
+#include "support/maps.hpp"
 
 namespace landsite {
 namespace {

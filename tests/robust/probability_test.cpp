@@ -6,9 +6,9 @@
 
 #include <cmath>
 
-#include "certified/test_maps.hpp"
 #include "landsite/robust.hpp"
 #include "landsite/verify.hpp"
+#include "support/maps.hpp"
 
 namespace landsite {
 namespace {

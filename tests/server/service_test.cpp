@@ -85,12 +85,20 @@ TEST_F(ServiceTest, SolveWithoutTargetUsesTheScenarios) {
 }
 
 TEST_F(ServiceTest, EveryOptionIsReadByItsCommandLineName) {
-  const Reply r = post("/api/solve", R"({"target": [4, 12.5], "method": "fine",
+  // Every option of the option table, each with a method that honours it.
+  const Reply fine = post("/api/solve", R"({"target": [4, 12.5], "method": "fine",
       "reference-angles": 4, "reference-angle": 20, "iteration-factor": 10, "zeta": 0.5,
       "tau": 1e-12, "big-m": 40, "axes": "complete", "prune": true, "constraint-form": "vertex",
-      "tolerance": 1e-5, "time-limit": 2, "headings": 36, "separation": 1,
-      "footprint-radius": 1.2, "no-index": false})");
-  EXPECT_EQ(r.status, 200) << r.body;
+      "time-limit": 2, "margin": 0.01, "alternatives": 1, "separation": 1})");
+  EXPECT_EQ(fine.status, 200) << fine.body;
+  const Reply exact = post("/api/solve", R"({"target": [4, 12.5], "tolerance": 1e-5})");
+  EXPECT_EQ(exact.status, 200) << exact.body;
+  const Reply sweep = post("/api/solve", R"({"target": [4, 12.5], "method": "sweep",
+      "headings": 36})");
+  EXPECT_EQ(sweep.status, 200) << sweep.body;
+  const Reply circle = post("/api/solve", R"({"target": [4, 12.5], "method": "circle",
+      "footprint-radius": 1.2})");
+  EXPECT_EQ(circle.status, 200) << circle.body;
 }
 
 TEST_F(ServiceTest, BadSolveRequestsAre400WithAMessageNamingTheField) {
@@ -105,9 +113,12 @@ TEST_F(ServiceTest, BadSolveRequestsAre400WithAMessageNamingTheField) {
       {R"({"target": [4, "12"]})", "target[1]: expected a number, got string"},
       {R"({"target": [4, 1e999]})", "not a finite number: number overflow parsing '1e999'"},
       {R"({"target": [4, 12], "margin": -1e999})", "not a finite number"},
-      {R"({"target": [4, 12], "margin": -1})", "margin: '-1' is not a non-negative number"},
+      {R"({"target": [4, 12], "margin": -1})", "margin: must not be negative, not -1"},
       {R"({"target": [4, 12], "margin": [1]})", "margin: expected a number, a string or"},
       {R"({"target": [4, 12], "alternatives": 2.5})", "alternatives: '2.5' is not a whole"},
+      // The option layer: an option the method does not use is refused, naming both.
+      {R"({"target": [4, 12], "method": "circle", "headings": 36})",
+       "--headings: method circle does not use it"},
       {R"({"target": [4, 12], "method": "best"})", "method: unknown method 'best'"},
       {R"({"target": [4, 12], "method": 1})", "method: expected a string, got number"},
       {R"({"target": [4, 12], "time-limit": 60})", "time-limit: more than the server's limit"},
