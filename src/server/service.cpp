@@ -8,7 +8,6 @@
 #include <fmt/core.h>
 
 #include <algorithm>
-
 #include <nlohmann/json.hpp>
 #include <utility>
 #include <vector>
@@ -134,7 +133,8 @@ Reply Service::verify(std::string_view body) const {
   auto pose = parse_verify_request(body);
   if (!pose) return bad_request(pose.error());
   const auto state = current();
-  std::string record = verify_to_json(*pose, landsite::verify(state->scenario, *pose), state->scenario);
+  std::string record =
+      verify_to_json(*pose, landsite::verify(state->scenario, *pose), state->scenario);
   if (record.empty()) return error_reply(500, "out of memory writing the record");
   return json_reply(std::move(record));
 }

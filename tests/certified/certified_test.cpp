@@ -9,7 +9,6 @@
 #include <random>
 #include <vector>
 
-#include "support/maps.hpp"
 #include "core/hazard_index.hpp"
 #include "exact/exact_solver.hpp"
 #include "exact/heading_solver.hpp"
@@ -17,6 +16,7 @@
 #include "exact/symmetry.hpp"
 #include "landsite/solve.hpp"
 #include "landsite/verify.hpp"
+#include "support/maps.hpp"
 
 namespace landsite {
 namespace {

@@ -7,12 +7,12 @@
 #include <random>
 #include <vector>
 
-#include "support/maps.hpp"
 #include "core/hazard_index.hpp"
 #include "exact/heading_solver.hpp"
 #include "exact/polygon_offset.hpp"
 #include "landsite/solve.hpp"
 #include "landsite/verify.hpp"
+#include "support/maps.hpp"
 
 namespace landsite {
 namespace {
