@@ -84,8 +84,7 @@ std::string scenario_to_json_text(const Scenario& scenario);
 
 /// The record of `landsite verify --json` for `report` at `pose`, one line (FORMATS.md
 /// "Verify record").
-std::string verify_to_json(const Pose2& pose, const VerifyReport& report,
-                           const Scenario& scenario);
+std::string verify_to_json(const Pose2& pose, const VerifyReport& report, const Scenario& scenario);
 
 /// Reads a whole file; kIo error naming the reason (missing, a directory, unreadable).
 Expected<std::string> read_file(const std::filesystem::path& path);

@@ -176,8 +176,8 @@ Expected<CampaignResults> collect_results(const Plan& plan, const CampaignStore&
     const MapSource& source = plan.maps[c.cell.map_source];
     const Vec2 size = source.region().size();
     const double d_sr = std::max(size.x, size.y);
-    c.summary =
-        ex::summarize(c.grid, d_sr, 100.0 * plan.option_sets[c.cell.option_set].settings.tolerance_or_default());
+    c.summary = ex::summarize(
+        c.grid, d_sr, 100.0 * plan.option_sets[c.cell.option_set].settings.tolerance_or_default());
   }
   return out;
 }

@@ -1,10 +1,10 @@
 #include "experiments/montecarlo_figures.hpp"
-#include "landsite/methods.hpp"
 
 #include <fmt/format.h>
 
 #include "experiments/plots.hpp"
 #include "experiments/report_markdown.hpp"
+#include "landsite/methods.hpp"
 #include "landsite/render.hpp"
 
 namespace landsite::experiments {

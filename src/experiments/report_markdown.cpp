@@ -75,7 +75,8 @@ std::string settings_markdown(const SolveSettings& s) {
       m.reference_angles,
       m.reference_angle_deg ? fmt::format(" (only {:g} deg)", *m.reference_angle_deg)
                             : std::string(),
-      m.iteration_factor, m.zeta, m.tau, m.big_m ? fmt::format("{:g}", *m.big_m) : std::string("D_sr"),
+      m.iteration_factor, m.zeta, m.tau,
+      m.big_m ? fmt::format("{:g}", *m.big_m) : std::string("D_sr"),
       m.complete_axes ? "complete (with the lander's normals)" : "paper",
       m.vertex_form ? "vertex" : "paper", m.prune ? "on" : "off");
   return md;

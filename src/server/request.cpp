@@ -4,14 +4,14 @@
 
 #include "server/request.hpp"
 
-#include "landsite/options.hpp"
-
 #include <fmt/core.h>
 
 #include <charconv>
 #include <cmath>
 #include <nlohmann/json.hpp>
 #include <string>
+
+#include "landsite/options.hpp"
 
 namespace landsite::server {
 namespace {
@@ -104,8 +104,8 @@ Expected<SolveRequest> parse_solve_request(std::string_view body, const SolveSet
       }
       const auto method = parse_method(value.get<std::string>());
       if (!method) {
-        return usage(key, fmt::format("unknown method '{}' ({})", value.get<std::string>(),
-                                      method_names()));
+        return usage(
+            key, fmt::format("unknown method '{}' ({})", value.get<std::string>(), method_names()));
       }
       request.settings.method = *method;
     } else if (const OptionInfo* option = find_solve_option(key)) {
