@@ -12,10 +12,13 @@ FUZZ_BUILD ?= build-fuzz
 FUZZ_SECONDS ?= 60
 FUZZ_SMOKE_SECONDS ?= 5
 # The suite under AddressSanitizer + UBSan (.ci/run runs it after `make test`). Release: the
-# sanitizers' reports name functions (symbol table); SAN_CTEST_FLAGS, e.g. -E SUITE, leaves out
-# suites too slow under the sanitizers.
+# sanitizers' reports name functions (symbol table). SAN_CTEST_FLAGS leaves out the tests that
+# cannot run against sanitized libraries: the Python module loaded into an uninstrumented
+# interpreter, and a consumer project linked against the sanitized static libraries without the
+# sanitizer runtime (both run in `make test`; docs/testing.md).
 SAN_BUILD ?= build-sanitize
-SAN_CTEST_FLAGS ?=
+SAN_CTEST_FLAGS ?= -E '^(python_landsite|python_pip_install|install_consumer)$$'
+
 
 .PHONY: all deps configure build run test bench format check-format clean fuzz-build fuzz test-sanitize
 
