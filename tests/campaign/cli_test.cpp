@@ -312,6 +312,16 @@ TEST_F(CampaignCli, ThreeMpiRanksGiveTheTableOfOneProcess) {
   // CI runs as root; OpenMPI refuses root unless told.
   ::setenv("OMPI_ALLOW_RUN_AS_ROOT", "1", 1);
   ::setenv("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1", 1);
+  // In a sanitizer build, OpenMPI's leaks at MPI_Finalize are suppressed by library name
+  // (cmake/lsan.supp). That needs every frame named: components stay loaded and the leak
+  // stacks are unwound in full (fast unwinding stops at OpenMPI's frames, which have no frame
+  // pointers). Harmless in other builds.
+  ::setenv("OMPI_MCA_mca_base_component_disable_dlclose", "1", 1);
+  const char* lsan = std::getenv("LSAN_OPTIONS");
+  ::setenv("LSAN_OPTIONS",
+           ((lsan != nullptr ? std::string(lsan) + ":" : std::string()) + "fast_unwind_on_malloc=0")
+               .c_str(),
+           1);
   const fs::path out = root_ / "mpi";
   const ProcessResult r =
       run_process(LANDSITE_MPIEXEC,
