@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <string>
 
@@ -121,11 +122,13 @@ struct Edge {
 
 int sign_of(double v, double eps) { return v > eps ? 1 : (v < -eps ? -1 : 0); }
 
-enum class Contact { kNone, kTouch, kCross };
+// kTouchAtPoint: the segments share one point only (an endpoint of one on the other);
+// kTouchAlong: a collinear overlap longer than a point.
+enum class Contact { kNone, kTouchAtPoint, kTouchAlong, kCross };
 
-// Whether two closed segments share a point, within the tolerance: kCross for a proper crossing,
-// kTouch for a contact at an endpoint or along a collinear overlap.
-Contact contact(const Edge& e, const Edge& f, double eps) {
+// Whether two closed segments share a point, within the tolerances (eps on cross products,
+// len on lengths).
+Contact contact(const Edge& e, const Edge& f, double eps, double len) {
   const int s1 = sign_of(cross(e.b - e.a, f.a - e.a), eps);
   const int s2 = sign_of(cross(e.b - e.a, f.b - e.a), eps);
   const int s3 = sign_of(cross(f.b - f.a, e.a - f.a), eps);
@@ -139,10 +142,23 @@ Contact contact(const Edge& e, const Edge& f, double eps) {
     const double t0 = dot(f.a - e.a, d);
     const double t1 = dot(f.b - e.a, d);
     const double slack = eps;  // an area-sized slack on a product of lengths
-    return std::max(t0, t1) >= -slack && std::min(t0, t1) <= len2 + slack ? Contact::kTouch
-                                                                          : Contact::kNone;
+    if (std::max(t0, t1) < -slack || std::min(t0, t1) > len2 + slack) return Contact::kNone;
+    const double overlap =
+        (std::min(std::max(t0, t1), len2) - std::max(std::min(t0, t1), 0.0)) / std::sqrt(len2);
+    return overlap <= len ? Contact::kTouchAtPoint : Contact::kTouchAlong;
   }
-  return Contact::kTouch;
+  return Contact::kTouchAtPoint;
+}
+
+// The point where two segments that touch at a point meet: the endpoint of one nearest the other.
+Vec2 touching_point(const Edge& e, const Edge& f) {
+  const std::array<std::pair<double, Vec2>, 4> ends{{{distance_to_segment(f.a, f.b, e.a), e.a},
+                                                     {distance_to_segment(f.a, f.b, e.b), e.b},
+                                                     {distance_to_segment(e.a, e.b, f.a), f.a},
+                                                     {distance_to_segment(e.a, e.b, f.b), f.b}}};
+  return std::min_element(ends.begin(), ends.end(),
+                          [](const auto& x, const auto& y) { return x.first < y.first; })
+      ->second;
 }
 
 // Edges that are neighbours along their ring share a vertex by construction.
@@ -169,9 +185,16 @@ std::string contact_reason(const Edge& e, const Edge& f, Contact c, const Ring& 
                      at(where));
 }
 
-// Every pair of edges whose x-ranges overlap, by a sweep over x; the first contact found is
-// reported on the ring that comes later (a hole, rather than the outer ring it touches).
-std::optional<Error> first_contact(const std::vector<Ring>& rings, double eps) {
+// The first contact found between two edges, with the edge of the later ring (a hole, rather
+// than the outer ring it touches) first.
+struct Found {
+  Edge later;
+  Edge earlier;
+  Contact contact = Contact::kNone;
+};
+
+// Every pair of edges whose x-ranges overlap, by a sweep over x.
+std::optional<Found> first_contact(const std::vector<Ring>& rings, const Tolerances& tol) {
   std::vector<Edge> edges;
   for (std::size_t r = 0; r < rings.size(); ++r) {
     const std::vector<Vec2>& v = rings[r].v;
@@ -192,16 +215,51 @@ std::optional<Error> first_contact(const std::vector<Ring>& rings, double eps) {
     for (const Edge* f : active) {
       if (std::max(f->a.y, f->b.y) < e_lo || std::min(f->a.y, f->b.y) > e_hi) continue;
       if (adjacent(e, *f, rings[e.ring].v.size())) continue;
-      const Contact c = contact(e, *f, eps);
+      const Contact c = contact(e, *f, tol.area, tol.len);
       if (c == Contact::kNone) continue;
-      const Edge& later = e.ring >= f->ring ? e : *f;
-      const Edge& earlier = e.ring >= f->ring ? *f : e;
-      return Error{ErrorCode::kInvalid, ring_name(later.ring),
-                   contact_reason(later, earlier, c, rings[later.ring], rings[earlier.ring])};
+      return e.ring >= f->ring ? Found{e, *f, c} : Found{*f, e, c};
     }
     active.push_back(&e);
   }
   return std::nullopt;
+}
+
+Error contact_error(const Found& found, const std::vector<Ring>& rings) {
+  return Error{ErrorCode::kInvalid, ring_name(found.later.ring),
+               contact_reason(found.later, found.earlier, found.contact, rings[found.later.ring],
+                              rings[found.earlier.ring])};
+}
+
+// A hole that touches another ring at a point P, moved off it (docs/shapes.md "Validation",
+// step 2): the hole's vertex at P (inserted when P lies inside one of its edges) moves into the
+// hole by 1e-4 of its shorter edge, along the bisector of the hole's angle there. The hole
+// loses the thin quadrilateral between its old and new edges and gains nothing, so the shape
+// (outer minus holes) only grows: conservative for a hazard and for a lander alike.
+void move_hole_off(Ring& hole, std::size_t edge, Vec2 p, const Tolerances& tol) {
+  std::vector<Vec2>& v = hole.v;
+  const std::size_t n = v.size();
+  std::size_t k = edge;
+  if (norm(v[edge] - p) <= tol.len) {
+    k = edge;
+  } else if (norm(v[(edge + 1) % n] - p) <= tol.len) {
+    k = (edge + 1) % n;
+  } else {
+    k = edge + 1;
+    v.insert(v.begin() + static_cast<std::ptrdiff_t>(k), p);
+    hole.index.insert(hole.index.begin() + static_cast<std::ptrdiff_t>(k), hole.index[edge]);
+  }
+  const std::size_t m = v.size();
+  const Vec2 prev = v[(k + m - 1) % m];
+  const Vec2 next = v[(k + 1) % m];
+  // The hole's inside is on the left of a counter-clockwise ring, on the right otherwise.
+  const double side = signed_area2(v) > 0.0 ? 1.0 : -1.0;
+  const auto inward = [side](Vec2 a, Vec2 b) {
+    const Vec2 d = (b - a) * (1.0 / norm(b - a));
+    return Vec2{-d.y, d.x} * side;
+  };
+  const Vec2 sum = inward(prev, v[k]) + inward(v[k], next);
+  const double step = 1e-4 * std::min(norm(v[k] - prev), norm(next - v[k]));
+  v[k] = v[k] + sum * (step / norm(sum));
 }
 
 // Crossing-number test; only called for points known not to lie on the ring.
@@ -234,7 +292,19 @@ Expected<CleanShape> clean_shape(const Shape& shape) {
     if (!ring) return Unexpected{ring.error()};
     rings.push_back(std::move(*ring));
   }
-  if (std::optional<Error> e = first_contact(rings, tol.area)) return Unexpected{std::move(*e)};
+  // A hole touching another ring at a single point is moved off it; every other contact is an
+  // error. Each move removes one contact, so the rounds are bounded by the vertex count.
+  std::size_t vertices = 0;
+  for (const Ring& r : rings) vertices += r.v.size();
+  for (std::size_t round = 0;; ++round) {
+    const std::optional<Found> found = first_contact(rings, tol);
+    if (!found) break;
+    const bool movable = found->contact == Contact::kTouchAtPoint && found->later.ring > 0 &&
+                         found->later.ring != found->earlier.ring && round <= 2 * vertices;
+    if (!movable) return Unexpected{contact_error(*found, rings)};
+    move_hole_off(rings[found->later.ring], found->later.i,
+                  touching_point(found->later, found->earlier), tol);
+  }
   // After the contact test: a self-crossing ring may have zero signed area (a bow tie), and
   // its crossing is the better message.
   for (std::size_t r = 0; r < rings.size(); ++r) {

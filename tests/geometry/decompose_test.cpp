@@ -113,6 +113,53 @@ std::size_t optimal_piece_count(std::vector<Vec2> ring) {
   return parts.size();
 }
 
+// A hole that touches another ring at one point is moved off it (docs/shapes.md "Validation"):
+// the pieces cover the shape as given (Boost.Geometry, which accepts such touching holes), do
+// not overlap, and add at most a sliver of area.
+void expect_conservative_cover(const Shape& shape) {
+  const BgPolygon given = to_bg(shape);
+  std::string why;
+  ASSERT_TRUE(bg::is_valid(given, why)) << why;
+  const std::vector<ConvexPolygon> pieces = pieces_of(shape);
+  ASSERT_FALSE(pieces.empty());
+  std::vector<BgPolygon> bg_pieces;
+  double sum = 0.0;
+  for (const ConvexPolygon& c : pieces) {
+    bg_pieces.push_back(to_bg(c));
+    sum += c.area();
+  }
+  const BgMulti cover = union_of(bg_pieces, 0, bg_pieces.size());
+  const double area = bg::area(given);
+  EXPECT_NEAR(sum, bg::area(cover), 1e-9 * area) << "pieces overlap";
+  BgMulti uncovered;
+  bg::difference(given, cover, uncovered);
+  EXPECT_LE(bg::area(uncovered), 1e-9 * area) << "a part of the shape is not covered";
+  // Each move adds a dart 1e-4 of the hole's shorter edge wide at the moved vertex, tapering
+  // to nothing at its neighbours: under 1e-4 of the hole's squared edge length.
+  EXPECT_LE(bg::area(cover) - area, 1e-5 * area) << "more than a sliver was added";
+}
+
+TEST(Decompose, HolesTouchingAtAPointAreMovedOffConservatively) {
+  const std::vector<Vec2> square{{0, 0}, {10, 0}, {10, 10}, {0, 10}};
+  // A hole's vertex on the outer ring's edge.
+  expect_conservative_cover({square, {{{5, 0}, {6, 2}, {4, 2}}}});
+  // The outer ring's (reflex) vertex (5, 6) inside a hole's edge.
+  expect_conservative_cover({{{0, 0}, {10, 0}, {10, 10}, {6, 10}, {5, 6}, {4, 10}, {0, 10}},
+                             {{{3, 4}, {7, 4}, {7, 6}, {3, 6}}}});
+  // Two holes sharing a corner, and a hole sharing a corner with the outer ring.
+  expect_conservative_cover(
+      {square, {{{2, 2}, {4, 2}, {4, 4}, {2, 4}}, {{4, 4}, {6, 4}, {6, 6}, {4, 6}}}});
+  expect_conservative_cover({square, {{{0, 0}, {1, 2}, {2, 1}}}});
+  // A diagonal chain of square holes, each sharing a corner with the next, as the terrain
+  // tracer makes where safe cells touch diagonally inside a hazard (docs/terrain.md).
+  Shape chain{{{0, 0}, {6, 0}, {6, 6}, {0, 6}}, {}};
+  for (int i = 1; i < 5; ++i) {
+    const double x = i;
+    chain.holes.push_back({{x, x}, {x + 1, x}, {x + 1, x + 1}, {x, x + 1}});
+  }
+  expect_conservative_cover(chain);
+}
+
 TEST(Decompose, ConvexShapeIsItsOwnSinglePiece) {
   const Shape s{{{0, 0}, {0, 2}, {3, 2}, {3, 0}}, {}};  // clockwise
   const std::vector<ConvexPolygon> p = pieces_of(s);

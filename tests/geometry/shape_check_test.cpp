@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <random>
 
 #include "geometry/shape_support.hpp"
@@ -65,10 +67,26 @@ TEST(ShapeCheck, HoleTouchingTheOuterRingAlongASegment) {
   EXPECT_NE(e.detail.find("touches the outer ring"), std::string::npos) << e.detail;
 }
 
-TEST(ShapeCheck, HoleTouchingTheOuterRingAtAPoint) {
-  const Error e = error_of({kSquare, {{{5, 0}, {6, 2}, {4, 2}}}});
+TEST(ShapeCheck, HoleTouchingTheOuterRingAtAPointIsMovedOffIt) {
+  // The hole's vertex (5, 0) lies on the outer ring; it moves into the hole (1e-4 of its
+  // shorter edge, sqrt(5)), and nothing else changes (decompose_test.cpp checks the cover).
+  const Expected<CleanShape> c = clean_shape({kSquare, {{{5, 0}, {6, 2}, {4, 2}}}});
+  ASSERT_TRUE(c) << c.error().message();
+  ASSERT_EQ(c->holes.size(), 1u);
+  EXPECT_EQ(c->outer.size(), 4u);
+  const std::vector<Vec2>& hole = c->holes[0];
+  ASSERT_EQ(hole.size(), 3u);
+  const auto moved = std::find_if(hole.begin(), hole.end(), [](Vec2 p) { return p.y < 1.0; });
+  ASSERT_NE(moved, hole.end());
+  EXPECT_NEAR(moved->x, 5.0, 1e-12);
+  EXPECT_NEAR(moved->y, 1e-4 * std::sqrt(5.0), 1e-12);
+}
+
+TEST(ShapeCheck, HoleTouchingItselfAtAPointIsStillRefused) {
+  const Error e =
+      error_of({kSquare, {{{2, 2}, {4, 2}, {5, 5}, {6, 2}, {8, 2}, {8, 8}, {5, 5}, {2, 8}}}});
   EXPECT_EQ(e.item, "holes[0]");
-  EXPECT_NE(e.detail.find("touches the outer ring"), std::string::npos) << e.detail;
+  EXPECT_NE(e.detail.find("itself"), std::string::npos) << e.detail;
 }
 
 TEST(ShapeCheck, ZeroAreaAndTooFewVertices) {

@@ -294,9 +294,9 @@ TEST_F(TerrainCli, GenerateDemRefusesBadSizes) {
   EXPECT_TRUE(entries().empty());
 }
 
-// End to end through a stand-in for the non-convex loader: each written hazard replaced by the
-// convex hull of its outer ring (a superset, so still conservative), solved, and every returned
-// pose checked against every hazard cell of the written hazard raster with the true rotation.
+// End to end: the written hazards (non-convex, with holes that may touch at cell corners) are
+// solved as written, and every returned pose is checked against every hazard cell of the
+// written hazard raster with the true rotation.
 TEST_F(TerrainCli, SolvedPosesKeepTheLanderOffEveryHazardCell) {
   const std::string dem = path("dem.tif");
   ASSERT_EQ(
@@ -308,16 +308,7 @@ TEST_F(TerrainCli, SolvedPosesKeepTheLanderOffEveryHazardCell) {
   ProcessResult r = run_landsite({"terrain", dem, "-o", sc, "--hazard-raster", hz});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   std::ifstream in(sc);
-  nlohmann::json j = nlohmann::json::parse(in);
-  nlohmann::json convex = nlohmann::json::array();
-  for (const auto& h : j["hazards"]) {
-    const auto outer = rings_of(nlohmann::json::array({h.is_object() ? h["outer"] : h}))[0];
-    nlohmann::json ring = nlohmann::json::array();
-    for (const Vec2 v : convex_hull(outer)) ring.push_back({v.x, v.y});
-    convex.push_back(ring);
-  }
-  j["hazards"] = convex;
-  const std::string hulls = put("hulls.json", j.dump());
+  const nlohmann::json j = nlohmann::json::parse(in);
   const auto mask = read_raster(hz);
   ASSERT_TRUE(mask);
   const GridGeometry& g = mask->geometry;
@@ -326,8 +317,8 @@ TEST_F(TerrainCli, SolvedPosesKeepTheLanderOffEveryHazardCell) {
     lander.push_back(*ConvexPolygon::from_points(piece));
   int poses = 0;
   for (const std::string target : {"10,10", "25,20", "40,30", "12,30"}) {
-    r = run_landsite({"solve", hulls, "--target", target, "--json"});
-    if (r.exit_code != 0) continue;
+    r = run_landsite({"solve", sc, "--target", target, "--json"});
+    ASSERT_EQ(r.exit_code, 0) << target << "\n" << r.err;
     const nlohmann::json rec = nlohmann::json::parse(r.out);
     const Pose2 pose{{rec["pose"]["x"].get<double>(), rec["pose"]["y"].get<double>()},
                      rec["pose"]["theta"].get<double>()};
@@ -345,7 +336,19 @@ TEST_F(TerrainCli, SolvedPosesKeepTheLanderOffEveryHazardCell) {
       }
     }
   }
-  EXPECT_GT(poses, 0);
+  EXPECT_EQ(poses, 4);
+}
+
+// The bundled terrain example through `terrain` and `solve`: its hazards have holes that touch
+// their outer rings at cell corners, which the loader moves off (docs/shapes.md "Validation").
+TEST_F(TerrainCli, BundledTerrainExampleSolves) {
+  const std::string sc = path("small.json");
+  const std::string tif = (source_dir() / "examples" / "terrain_small.tif").string();
+  ProcessResult r = run_landsite({"terrain", tif, "-o", sc});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  r = run_landsite({"solve", sc, "--json"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(nlohmann::json::parse(r.out)["status"], "optimal");
 }
 
 }  // namespace
