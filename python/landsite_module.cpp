@@ -787,6 +787,7 @@ PYBIND11_MODULE(landsite, m) {
         seconds["detect"] = r.times.detect;
         seconds["vectorise"] = r.times.vectorise;
         seconds["simplify"] = r.times.simplify;
+        seconds["decompose"] = r.times.decompose;
         py::dict d;
         d["scenario"] = text;
         d["cells"] = r.grid.cells();
@@ -799,6 +800,7 @@ PYBIND11_MODULE(landsite, m) {
         d["polygons"] = r.polygons;
         d["holes"] = r.holes;
         d["vertices"] = r.vertices;
+        d["pieces"] = r.pieces;
         d["seconds"] = seconds;
         return d;
       },

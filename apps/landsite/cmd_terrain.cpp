@@ -118,12 +118,13 @@ void print_report(const std::string& output, const TerrainReport& r, double writ
   }
   fmt::print(
       "\n  hazard cell area {:.6g}, polygon area {:.6g} (+{:.2f}%), {} polygons with {} "
-      "holes and {} vertices\n",
-      r.hazard_cell_area, r.polygon_area, r.added_pct, r.polygons, r.holes, r.vertices);
+      "holes and {} vertices, {} convex pieces\n",
+      r.hazard_cell_area, r.polygon_area, r.added_pct, r.polygons, r.holes, r.vertices, r.pieces);
   fmt::print(
-      "  seconds: read {:.3f}, detect {:.3f}, vectorise {:.3f}, simplify {:.3f}, write "
-      "{:.3f}\n",
-      r.times.read, r.times.detect, r.times.vectorise, r.times.simplify, write_s);
+      "  seconds: read {:.3f}, detect {:.3f}, vectorise {:.3f}, simplify {:.3f}, decompose "
+      "{:.3f}, write {:.3f}\n",
+      r.times.read, r.times.detect, r.times.vectorise, r.times.simplify, r.times.decompose,
+      write_s);
 }
 
 int run_terrain_command(TerrainOptions& o) {

@@ -43,7 +43,7 @@ struct TerrainJob {
 
 /// Time per stage in seconds.
 struct TerrainTimes {
-  double read = 0.0, detect = 0.0, vectorise = 0.0, simplify = 0.0;
+  double read = 0.0, detect = 0.0, vectorise = 0.0, simplify = 0.0, decompose = 0.0;
 };
 
 /// The report of docs/terrain.md "Report".
@@ -56,6 +56,7 @@ struct TerrainReport {
   double polygon_area = 0.0;      ///< the written polygons' area
   double added_pct = 0.0;         ///< 100 (polygon_area / hazard_cell_area - 1)
   std::size_t polygons = 0, holes = 0, vertices = 0;
+  std::size_t pieces = 0;  ///< convex pieces the solvers see (docs/shapes.md "Decomposition")
   TerrainTimes times;
 };
 
@@ -66,7 +67,7 @@ struct TerrainOutput {
   TerrainReport report;
 };
 
-/// A stage name ("read", "detect", "vectorise", "simplify") and its fraction done.
+/// A stage name ("read", "detect", "vectorise", "simplify", "decompose") and its fraction done.
 using StageProgress = std::function<void(std::string_view, double)>;
 
 /// Runs the chain; nothing is written. Errors: kIo/kParse/kInvalid about the input file

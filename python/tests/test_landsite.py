@@ -584,6 +584,8 @@ class TerrainTest(unittest.TestCase):
         self.assertGreaterEqual(report["polygon_area"], report["hazard_cell_area"])
         scenario = json.loads(report["scenario"])
         self.assertEqual(len(scenario["hazards"]), report["polygons"])
+        self.assertGreaterEqual(report["pieces"], report["polygons"])
+        self.assertIn("decompose", report["seconds"])
         if CLI:
             with tempfile.TemporaryDirectory() as tmp:
                 out = pathlib.Path(tmp) / "t.json"

@@ -26,11 +26,14 @@ Unexpected failed(std::string detail) {
   return make_error(ErrorCode::kInvalid, "", std::move(detail));
 }
 
-// The vertices of the shape, numbered; GEOS hands back the very same coordinates, which the
-// map turns back into numbers (the validated shape has no repeated vertex).
+// The vertices of the shape, numbered, and the coordinates handed to GEOS for them: the
+// shape's own, or sheared to (x + shear y, y). GEOS hands back the very same coordinates, which
+// the map turns back into numbers (the validated shape has no repeated vertex).
 struct VertexTable {
+  double shear = 0.0;
   std::vector<Vec2> points;
   std::unordered_map<std::string, std::size_t> number;
+  bool collided = false;  // two vertices given the same coordinates (a shear can round so)
 
   static std::string key(double x, double y) {
     std::string k(2 * sizeof(double), '\0');
@@ -38,8 +41,10 @@ struct VertexTable {
     std::memcpy(k.data() + sizeof(double), &y, sizeof(double));
     return k;
   }
+  [[nodiscard]] Vec2 given(Vec2 p) const { return {p.x + shear * p.y, p.y}; }
   void add(Vec2 p) {
-    number.emplace(key(p.x, p.y), points.size());
+    const Vec2 g = given(p);
+    collided = !number.emplace(key(g.x, g.y), points.size()).second || collided;
     points.push_back(p);
   }
   [[nodiscard]] std::optional<std::size_t> find(double x, double y) const {
@@ -63,10 +68,11 @@ struct GeosGeometryDeleter {
 };
 using GeosGeometry = std::unique_ptr<GEOSGeometry, GeosGeometryDeleter>;
 
-GEOSGeometry* make_ring(GEOSContextHandle_t h, const std::vector<Vec2>& ring) {
+GEOSGeometry* make_ring(GEOSContextHandle_t h, const std::vector<Vec2>& ring,
+                        const VertexTable& table) {
   GEOSCoordSequence* seq = GEOSCoordSeq_create_r(h, static_cast<unsigned>(ring.size() + 1), 2);
   for (std::size_t i = 0; i <= ring.size(); ++i) {
-    const Vec2 p = ring[i % ring.size()];
+    const Vec2 p = table.given(ring[i % ring.size()]);
     GEOSCoordSeq_setXY_r(h, seq, static_cast<unsigned>(i), p.x, p.y);
   }
   return GEOSGeom_createLinearRing_r(h, seq);
@@ -79,10 +85,11 @@ Expected<std::vector<Triangle>> triangulate(const CleanShape& shape, const Verte
   const GeosContext ctx;
   GEOSContextHandle_t h = ctx.handle;
   std::vector<GEOSGeometry*> holes;
-  for (const std::vector<Vec2>& hole : shape.holes) holes.push_back(make_ring(h, hole));
-  const GeosGeometry polygon(GEOSGeom_createPolygon_r(h, make_ring(h, shape.outer), holes.data(),
-                                                      static_cast<unsigned>(holes.size())),
-                             GeosGeometryDeleter{h});
+  for (const std::vector<Vec2>& hole : shape.holes) holes.push_back(make_ring(h, hole, table));
+  const GeosGeometry polygon(
+      GEOSGeom_createPolygon_r(h, make_ring(h, shape.outer, table), holes.data(),
+                               static_cast<unsigned>(holes.size())),
+      GeosGeometryDeleter{h});
   if (!polygon) return failed("could not be triangulated (GEOS refused the polygon)");
   const GeosGeometry triangles(GEOSConstrainedDelaunayTriangulation_r(h, polygon.get()),
                                GeosGeometryDeleter{h});
@@ -235,26 +242,45 @@ Expected<std::vector<ConvexPolygon>> convex_pieces(const CleanShape& shape) {
   if (shape.holes.empty() && strictly_convex(shape.outer, turn_eps)) {
     return std::vector<ConvexPolygon>{ConvexPolygon::from_ccw_unchecked(shape.outer)};
   }
-  VertexTable table;
-  for (Vec2 p : shape.outer) table.add(p);
-  for (const std::vector<Vec2>& hole : shape.holes) {
-    for (Vec2 p : hole) table.add(p);
+  // GEOS 3.11's triangulator joins holes to the shell along lines from their extreme vertices
+  // and can fail when several holes share that coordinate (cells of one raster grid do). Then
+  // the shape is triangulated again sheared: a shear is affine with determinant 1, so it keeps
+  // orientations and inclusions, and the triangles of the sheared shape, read back as vertex
+  // numbers, triangulate the shape itself. Rounding of the sheared coordinates could only flip
+  // nearly collinear triples: each triangle is oriented again from the shape's own
+  // coordinates, and the area check below confirms the cover.
+  std::optional<Error> last;
+  for (const double shear : {0.0, 0.3819660112501051, -0.2360679774997897}) {
+    VertexTable table;
+    table.shear = shear;
+    for (Vec2 p : shape.outer) table.add(p);
+    for (const std::vector<Vec2>& hole : shape.holes) {
+      for (Vec2 p : hole) table.add(p);
+    }
+    if (table.collided) continue;
+    Expected<std::vector<Triangle>> tris = triangulate(shape, table);
+    if (!tris) {
+      last = tris.error();
+      continue;
+    }
+    // The triangles must cover the shape: same area (they use only its vertices and, from a
+    // correct triangulator, do not overlap; the tests check the union independently).
+    double covered2 = 0.0;
+    for (const Triangle& t : *tris) {
+      covered2 +=
+          cross(table.points[t[1]] - table.points[t[0]], table.points[t[2]] - table.points[t[0]]);
+    }
+    const double want2 = area2_of(shape);
+    if (std::abs(covered2 - want2) > 1e-9 * std::abs(want2)) {
+      last =
+          Error{ErrorCode::kInvalid, "",
+                "could not be decomposed: the triangulation covers " +
+                    std::to_string(0.5 * covered2) + " of its area " + std::to_string(0.5 * want2)};
+      continue;
+    }
+    return merge_triangles(*tris, table.points, turn_eps);
   }
-  Expected<std::vector<Triangle>> tris = triangulate(shape, table);
-  if (!tris) return Unexpected{tris.error()};
-  // The triangles must cover the shape: same area (they use only its vertices and, from a
-  // correct triangulator, do not overlap; the tests check the union independently).
-  double covered2 = 0.0;
-  for (const Triangle& t : *tris) {
-    covered2 +=
-        cross(table.points[t[1]] - table.points[t[0]], table.points[t[2]] - table.points[t[0]]);
-  }
-  const double want2 = area2_of(shape);
-  if (std::abs(covered2 - want2) > 1e-9 * std::abs(want2)) {
-    return failed("could not be decomposed: the triangulation covers " +
-                  std::to_string(0.5 * covered2) + " of its area " + std::to_string(0.5 * want2));
-  }
-  return merge_triangles(*tris, table.points, turn_eps);
+  return Unexpected{last ? *last : Error{ErrorCode::kInvalid, "", "could not be triangulated"}};
 }
 
 Expected<std::vector<ConvexPolygon>> decompose(const Shape& shape) {

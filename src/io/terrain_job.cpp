@@ -12,6 +12,7 @@
 #include <cmath>
 
 #include "landsite/raster.hpp"
+#include "landsite/shape.hpp"
 
 namespace landsite {
 namespace {
@@ -128,6 +129,23 @@ Expected<TerrainOutput> run_terrain(const TerrainJob& job, const StageProgress& 
     rep.vertices += p.outer.size();
     for (const auto& hole : p.holes) rep.vertices += hole.size();
   }
+  // The convex pieces the solvers will see, as the scenario reader makes them: their count is
+  // what a solve costs (docs/terrain.md "Report"), and a polygon the reader would refuse is
+  // caught here, before anything is written.
+  t0 = std::chrono::steady_clock::now();
+  if (progress) progress("decompose", 0.0);
+  for (std::size_t k = 0; k < sc.hazards.size(); ++k) {
+    const HazardPolygon& p = sc.hazards[k];
+    auto pieces = decompose(Shape{p.outer, p.holes});
+    if (!pieces) {
+      return make_error(
+          ErrorCode::kInvalid, fmt::format("hazards[{}]", k),
+          fmt::format("the traced polygon cannot be decomposed: {}", pieces.error().message()));
+    }
+    rep.pieces += pieces->size();
+  }
+  if (progress) progress("decompose", 1.0);
+  rep.times.decompose = seconds_since(t0);
   return out;
 }
 

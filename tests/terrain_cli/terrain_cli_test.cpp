@@ -346,9 +346,16 @@ TEST_F(TerrainCli, BundledTerrainExampleSolves) {
   const std::string tif = (source_dir() / "examples" / "terrain_small.tif").string();
   ProcessResult r = run_landsite({"terrain", tif, "-o", sc});
   ASSERT_EQ(r.exit_code, 0) << r.err;
+  // The report's piece count is the one the scenario reader makes.
+  const std::size_t at = r.out.find(" convex pieces");
+  ASSERT_NE(at, std::string::npos) << r.out;
+  const std::size_t from = r.out.rfind(' ', at - 1) + 1;
+  const int reported = std::stoi(r.out.substr(from, at - from));
   r = run_landsite({"solve", sc, "--json"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_EQ(nlohmann::json::parse(r.out)["status"], "optimal");
+  const nlohmann::json rec = nlohmann::json::parse(r.out);
+  EXPECT_EQ(rec["status"], "optimal");
+  EXPECT_EQ(rec["hazard_pieces"].get<int>(), reported);
 }
 
 }  // namespace
