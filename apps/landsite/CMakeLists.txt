@@ -13,7 +13,6 @@ add_executable(landsite
   cmd_terrain.cpp
   cmd_serve.cpp
   cmd_campaign.cpp
-  robust_options.cpp
   cmd_assess.cpp
 )
 target_include_directories(landsite PRIVATE ${PROJECT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR})

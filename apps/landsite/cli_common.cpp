@@ -79,24 +79,38 @@ CLI::Validator non_empty(std::string what) {
       "non-empty");
 }
 
-void add_solver_options(CLI::App* cmd, SolveSettings& settings, PlannerOptions* planner) {
-  for (const OptionInfo& info : solve_options()) {
-    const std::string flag = "--" + std::string(info.name);
-    const OptionInfo* option = &info;
-    if (info.is_flag()) {
-      cmd->add_flag_callback(
-          flag, [option, &settings] { option->set(settings, "true"); }, std::string(info.help));
-      continue;
-    }
-    cmd->add_option_function<std::string>(
-           flag,
-           [option, &settings](const std::string& value) {
-             if (auto err = option->set(settings, value))
-               throw CLI::ValidationError(err->message());
-           },
-           std::string(info.help))
-        ->type_name(std::string(info.value_name));
+namespace {
+
+// One row of the option table as a command-line option that parses into `settings`.
+void add_table_option(CLI::App* cmd, const OptionInfo& info, SolveSettings& settings) {
+  const std::string flag = "--" + std::string(info.name);
+  const OptionInfo* option = &info;
+  if (info.is_flag()) {
+    cmd->add_flag_callback(
+        flag, [option, &settings] { option->set(settings, "true"); }, std::string(info.help));
+    return;
   }
+  cmd->add_option_function<std::string>(
+         flag,
+         [option, &settings](const std::string& value) {
+           if (auto err = option->set(settings, value)) throw CLI::ValidationError(err->message());
+         },
+         std::string(info.help))
+      ->type_name(std::string(info.value_name));
+}
+
+}  // namespace
+
+void add_solver_options(CLI::App* cmd, SolveSettings& settings,
+                        std::initializer_list<std::string_view> names) {
+  for (const std::string_view name : names) {
+    const OptionInfo* info = find_solve_option(name);
+    if (info != nullptr) add_table_option(cmd, *info, settings);
+  }
+}
+
+void add_solver_options(CLI::App* cmd, SolveSettings& settings, PlannerOptions* planner) {
+  for (const OptionInfo& info : solve_options()) add_table_option(cmd, info, settings);
   if (planner != nullptr) {
     cmd->add_flag("--no-index", planner->scan_every_hazard,
                   "scan every hazard instead of the spatial index (the tests' reference)");

@@ -3,6 +3,7 @@
 // the reason; parsing points and poses; the exit codes of FORMATS.md.
 
 #include <CLI/CLI.hpp>
+#include <initializer_list>
 #include <optional>
 #include <span>
 #include <string>
@@ -41,6 +42,9 @@ CLI::Validator non_empty(std::string what);
 /// `settings`, and `--no-index` into `planner` when given (both must outlive the app). A bad
 /// value is a usage error naming the option.
 void add_solver_options(CLI::App* cmd, SolveSettings& settings, PlannerOptions* planner = nullptr);
+/// Only the named rows of the option table (verify's --dispersion and --heading-error).
+void add_solver_options(CLI::App* cmd, SolveSettings& settings,
+                        std::initializer_list<std::string_view> names);
 
 /// `--method`: the method table's names in the help text.
 CLI::Option* add_method_option(CLI::App* cmd, std::string& method);

@@ -17,7 +17,6 @@
 #include "landsite/io.hpp"
 #include "landsite/robust.hpp"
 #include "landsite/solve.hpp"
-#include "robust_options.hpp"
 
 namespace landsite::cli {
 namespace {
@@ -32,20 +31,18 @@ struct AssessOptions {
   int threads = static_cast<int>(std::max(1U, std::thread::hardware_concurrency()));
   bool json = false;
   SolveSettings settings;
-  ErrorOptionText error_text;
 };
 
 // The solve settings for --target: the method, its options, and either error bounds or the
-// model with a required probability (the model is the one being assessed).
-bool finish_solve_settings(AssessOptions& o, const ErrorModel& model) {
-  if (!finish_solver_options(o.method, o.settings)) return false;
-  if (!finish_error_bounds(o.error_text, o.settings.error_bounds)) return false;
-  return finish_safe_probability(o.error_text, model, o.settings);
+// model with a required probability. The model is the one being assessed: without a required
+// probability the solve does not use it.
+bool finish_solve_settings(AssessOptions& o) {
+  if (!o.settings.min_safe_probability) o.settings.error_model.reset();
+  return finish_solver_options(o.method, o.settings);
 }
 
 int run_assess(AssessOptions& o) {
-  std::optional<ErrorModel> model;
-  if (!finish_error_model(o.error_text, model)) return kExitBadInput;
+  const std::optional<ErrorModel> model = o.settings.error_model;
   if (!model) {
     report_usage("assess needs the error model: --sigma SX,SY[,RHO] and/or --sigma-heading DEG");
     return kExitBadInput;
@@ -72,7 +69,7 @@ int run_assess(AssessOptions& o) {
       report_usage(fmt::format("--target: '{}' is not two numbers X,Y", o.target));
       return kExitBadInput;
     }
-    if (!finish_solve_settings(o, *model)) return kExitBadInput;
+    if (!finish_solve_settings(o)) return kExitBadInput;
   }
   const auto scenario = load_scenario_or_report(o.scenario_path);
   if (!scenario) return kExitBadInput;
@@ -132,16 +129,13 @@ void register_assess(CLI::App& root, int& exit_code) {
   cmd->add_option("--target", o->target, "solve for this target X,Y, then assess the pose")
       ->check(non_empty("X,Y"));
   add_method_option(cmd, o->method);
-  add_error_model_options(cmd, o->error_text);
   cmd->add_option("--samples", o->samples, "number of sampled touchdowns")->capture_default_str();
   cmd->add_option("--seed", o->seed, "seed of the sampled errors")->capture_default_str();
   cmd->add_option("--threads", o->threads, "threads (the estimate does not depend on it)")
       ->check(CLI::Range(1, 256));
   cmd->add_flag("--json", o->json, "print the estimate as JSON");
+  // The solve options, with --sigma/--sigma-heading (the model assessed) among them.
   add_solver_options(cmd, o->settings);
-  add_error_bound_options(cmd, o->error_text);
-  cmd->add_option("--min-safe-probability", o->error_text.min_safe_probability,
-                  "with --target: solve for this proven probability under --sigma/--sigma-heading");
   cmd->callback([o, &exit_code] { exit_code = run_assess(*o); });
 }
 

@@ -14,7 +14,6 @@
 #include "landsite/io.hpp"
 #include "landsite/render.hpp"
 #include "landsite/solve.hpp"
-#include "robust_options.hpp"
 
 namespace landsite::cli {
 namespace {
@@ -30,26 +29,12 @@ struct SolveOptions {
   bool json = false;
   SolveSettings settings;
   PlannerOptions planner;
-  ErrorOptionText error_text;
 };
-
-// Landing errors: bounds (robust poses), or a model with a required probability.
-bool finish_error_options(SolveOptions& o) {
-  if (!finish_error_bounds(o.error_text, o.settings.error_bounds)) return false;
-  std::optional<ErrorModel> model;
-  if (!finish_error_model(o.error_text, model)) return false;
-  if (model && !o.error_text.min_safe_probability) {
-    report_usage("--sigma/--sigma-heading on solve need --min-safe-probability");
-    return false;
-  }
-  return finish_safe_probability(o.error_text, model, o.settings);
-}
 
 // Fills the settings that need checking beyond CLI11's validators; returns false after
 // reporting a usage error.
 bool finish_settings(SolveOptions& o) {
   if (!finish_solver_options(o.method, o.settings)) return false;
-  if (!finish_error_options(o)) return false;
   if (!o.target.empty() && !o.targets_path.empty()) {
     report_usage("--target and --targets exclude each other");
     return false;
@@ -168,11 +153,6 @@ void register_solve(CLI::App& root, int& exit_code) {
                   "repeatable")
       ->check(non_empty("a file name"));
   add_solver_options(cmd, o->settings, &o->planner);
-  add_error_bound_options(cmd, o->error_text);
-  add_error_model_options(cmd, o->error_text);
-  cmd->add_option(
-      "--min-safe-probability", o->error_text.min_safe_probability,
-      "with --sigma/--sigma-heading: the closest pose proven safe with this probability");
   cmd->callback([o, &exit_code] { exit_code = run_solve(*o); });
 }
 

@@ -13,7 +13,6 @@
 #include "landsite/io.hpp"
 #include "landsite/robust.hpp"
 #include "landsite/verify.hpp"
-#include "robust_options.hpp"
 
 namespace landsite::cli {
 namespace {
@@ -22,7 +21,7 @@ struct VerifyOptions {
   std::string scenario_path;
   std::string pose;
   bool json = false;
-  ErrorOptionText error_text;
+  SolveSettings errors;  ///< only --dispersion and --heading-error (error_bounds)
 };
 
 // "lander[0] ... hazards[3]", with " (convex piece 5)" when the shape was decomposed.
@@ -62,8 +61,7 @@ int run_verify(const VerifyOptions& o) {
     report_usage(fmt::format("--pose: '{}' is not three numbers X,Y,THETA", o.pose));
     return kExitBadInput;
   }
-  std::optional<ErrorBounds> bounds;
-  if (!finish_error_bounds(o.error_text, bounds)) return kExitBadInput;
+  const std::optional<ErrorBounds>& bounds = o.errors.error_bounds;
   const auto scenario = load_scenario_or_report(o.scenario_path);
   if (!scenario) return kExitBadInput;
   const VerifyReport r = verify(*scenario, *pose);
@@ -107,7 +105,7 @@ void register_verify(CLI::App& root, int& exit_code) {
   cmd->add_option("scenario", o->scenario_path, "scenario JSON")->required();
   cmd->add_option("--pose", o->pose, "X,Y,THETA (theta in radians)")->required();
   cmd->add_flag("--json", o->json, "print the report as JSON");
-  add_error_bound_options(cmd, o->error_text);
+  add_solver_options(cmd, o->errors, {"dispersion", "heading-error"});
   cmd->callback([o, &exit_code] { exit_code = run_verify(*o); });
 }
 

@@ -27,6 +27,9 @@ enum class SolveOption : std::uint8_t {
   kAlternatives,
   kSeparation,
   kMiqp,  ///< any of the fine/coarse settings (reference angles, big-M, axes, ...)
+  /// landing errors: bounds (--dispersion, --heading-error) or a model with a required
+  /// probability (--sigma, --sigma-heading, --min-safe-probability); docs/certificate.md 8
+  kLandingErrors,
 };
 
 /// A set of SolveOptions.
@@ -66,9 +69,11 @@ class StatusSet {
 
 /// Options that the Planner applies in the same way to every method (docs/design.md "The
 /// option layer"): a margin grows the hazards, alternatives are more keep-out obstacles, the
-/// time limit is one deadline.
+/// time limit is one deadline, landing errors make the conservative scenario every method
+/// solves.
 inline constexpr OptionSet kCommonOptions{SolveOption::kTimeLimit, SolveOption::kMargin,
-                                          SolveOption::kAlternatives, SolveOption::kSeparation};
+                                          SolveOption::kAlternatives, SolveOption::kSeparation,
+                                          SolveOption::kLandingErrors};
 
 /// One row of the method table.
 struct MethodInfo {

@@ -16,12 +16,6 @@
 
 namespace landsite {
 
-/// Checks the ranges the options document (docs/FORMATS.md): finite, axes >= 0, heading error
-/// in [0, 180 deg). Returns the violated rule, or nothing.
-std::optional<std::string> check_bounds(const ErrorBounds& bounds);
-/// Sigmas finite and >= 0, |rho| < 1, heading sigma below 180 deg.
-std::optional<std::string> check_model(const ErrorModel& model);
-
 // ---- the conservative model (docs/certificate.md "Robust poses") -------------------------
 
 /// Sides of the polygon circumscribing the ellipse: its boundary lies within

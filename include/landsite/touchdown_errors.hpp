@@ -4,6 +4,9 @@
 /// probability (a Gaussian model): plain values, so that the settings can hold them without
 /// depending on the robust model (landsite/robust.hpp, docs/certificate.md "Robust poses").
 
+#include <optional>
+#include <string>
+
 #include "landsite/geometry.hpp"
 
 namespace landsite {
@@ -38,5 +41,11 @@ struct ErrorModel {
   double rho = 0.0;  ///< |rho| < 1
   double sigma_heading_rad = 0.0;
 };
+
+/// Checks the ranges the options document (docs/FORMATS.md): finite, axes >= 0, heading error
+/// in [0, 180 deg). Returns the violated rule, or nothing.
+std::optional<std::string> check_bounds(const ErrorBounds& bounds);
+/// Sigmas finite and >= 0, |rho| < 1, heading sigma below 180 deg.
+std::optional<std::string> check_model(const ErrorModel& model);
 
 }  // namespace landsite

@@ -239,7 +239,14 @@ LanderSpec lander_of(const Json& l, const std::string& item, const fs::path& bas
 std::string option_text(const Json& v, const std::string& item) {
   if (v.is_string()) return v.get<std::string>();
   if (v.is_number()) return v.dump();
-  fail(ErrorCode::kInvalid, item, "must be a number or a string");
+  if (v.is_array() && !v.empty() &&
+      std::all_of(v.begin(), v.end(), [](const Json& x) { return x.is_number(); })) {
+    // A list option (dispersion, sigma) as the command line's comma-separated numbers.
+    std::string text;
+    for (const Json& x : v) text += (text.empty() ? "" : ",") + x.dump();
+    return text;
+  }
+  fail(ErrorCode::kInvalid, item, "must be a number, a string or a list of numbers");
 }
 
 OptionSet option_set_of(const Json& o, const std::string& item) {

@@ -5,6 +5,7 @@
 #include <charconv>
 #include <cmath>
 #include <string>
+#include <vector>
 
 namespace landsite {
 namespace {
@@ -159,6 +160,79 @@ std::optional<Error> set_constraint_form(SolveSettings& s, std::string_view t) {
   return read_choice("constraint-form", t, "paper", "vertex", s.miqp_settings().vertex_form);
 }
 
+// A comma-separated list of between `lo` and `hi` finite numbers, or why not (`shape` names
+// the expected form, "A,B[,ANGLE_DEG]").
+std::optional<Error> read_list(std::string_view name, std::string_view text, std::size_t lo,
+                               std::size_t hi, std::string_view shape, std::vector<double>& out) {
+  out.clear();
+  for (std::string_view rest = text;;) {
+    const std::size_t comma = rest.find(',');
+    const auto v = parse_number(rest.substr(0, comma));
+    if (!v) break;
+    out.push_back(*v);
+    if (comma == std::string_view::npos) {
+      if (out.size() >= lo && out.size() <= hi) return std::nullopt;
+      break;
+    }
+    rest.remove_prefix(comma + 1);
+  }
+  return usage(name, "'" + std::string(text) + "' is not " + std::string(shape));
+}
+
+constexpr double kRadPerDeg = kPi / 180.0;
+
+// The landing-error setters fill one part of the bounds or the model and check the whole
+// (landsite/touchdown_errors.hpp) as it stands.
+std::optional<Error> store_bounds(std::string_view name, const ErrorBounds& b, SolveSettings& s) {
+  if (auto why = check_bounds(b)) return usage(name, *why);
+  s.error_bounds = b;
+  return std::nullopt;
+}
+std::optional<Error> store_model(std::string_view name, const ErrorModel& m, SolveSettings& s) {
+  if (auto why = check_model(m)) return usage(name, *why);
+  s.error_model = m;
+  return std::nullopt;
+}
+std::optional<Error> set_dispersion(SolveSettings& s, std::string_view t) {
+  std::vector<double> v;
+  if (auto err = read_list("dispersion", t, 2, 3, "A,B or A,B,ANGLE_DEG", v)) return err;
+  ErrorBounds b = s.error_bounds.value_or(ErrorBounds{});
+  b.dispersion = {v[0], v[1], v.size() == 3 ? v[2] * kRadPerDeg : 0.0};
+  return store_bounds("dispersion", b, s);
+}
+std::optional<Error> set_heading_error(SolveSettings& s, std::string_view t) {
+  double deg = 0.0;
+  if (auto err = read_number("heading-error", t, Range::kAny, deg)) return err;
+  ErrorBounds b = s.error_bounds.value_or(ErrorBounds{});
+  b.heading_error_rad = deg * kRadPerDeg;
+  return store_bounds("heading-error", b, s);
+}
+std::optional<Error> set_sigma(SolveSettings& s, std::string_view t) {
+  std::vector<double> v;
+  if (auto err = read_list("sigma", t, 2, 3, "SX,SY or SX,SY,RHO", v)) return err;
+  ErrorModel m = s.error_model.value_or(ErrorModel{});
+  m.sx = v[0];
+  m.sy = v[1];
+  m.rho = v.size() == 3 ? v[2] : 0.0;
+  return store_model("sigma", m, s);
+}
+std::optional<Error> set_sigma_heading(SolveSettings& s, std::string_view t) {
+  double deg = 0.0;
+  if (auto err = read_number("sigma-heading", t, Range::kAny, deg)) return err;
+  ErrorModel m = s.error_model.value_or(ErrorModel{});
+  m.sigma_heading_rad = deg * kRadPerDeg;
+  return store_model("sigma-heading", m, s);
+}
+std::optional<Error> set_min_safe_probability(SolveSettings& s, std::string_view t) {
+  double p = 0.0;
+  if (auto err = read_number("min-safe-probability", t, Range::kAny, p)) return err;
+  if (!(p > 0.0 && p < 1.0)) {
+    return usage("min-safe-probability", "must lie in (0, 1), not " + std::string(t));
+  }
+  s.min_safe_probability = p;
+  return std::nullopt;
+}
+
 constexpr OptionInfo kOptions[] = {
     {"headings", SolveOption::kHeadings, "N", "sweep: number of evenly spaced headings (360)",
      set_headings},
@@ -190,11 +264,26 @@ constexpr OptionInfo kOptions[] = {
      "fine/coarse: drop hazard pairs that cannot touch the lander near the target", set_prune},
     {"constraint-form", SolveOption::kMiqp, "paper|vertex",
      "fine/coarse: one row per piece (paper) or per lander vertex", set_constraint_form},
+    {"dispersion", SolveOption::kLandingErrors, "A,B[,ANGLE_DEG]",
+     "robust: position error ellipse (semi-axes, axis A's angle from x in degrees)",
+     set_dispersion},
+    {"heading-error", SolveOption::kLandingErrors, "DEG",
+     "robust: heading error bound in degrees, [0, 180)", set_heading_error},
+    {"sigma", SolveOption::kLandingErrors, "SX,SY[,RHO]",
+     "Gaussian position error (standard deviations, correlation)", set_sigma},
+    {"sigma-heading", SolveOption::kLandingErrors, "DEG",
+     "Gaussian heading error, standard deviation in degrees", set_sigma_heading},
+    {"min-safe-probability", SolveOption::kLandingErrors, "P",
+     "with --sigma/--sigma-heading: the closest pose proven safe with this probability",
+     set_min_safe_probability},
 };
 
 std::string_view option_label(SolveOption o) {
   for (const OptionInfo& info : kOptions) {
-    if (info.group == o) return o == SolveOption::kMiqp ? "the fine/coarse options" : info.name;
+    if (info.group != o) continue;
+    if (o == SolveOption::kMiqp) return "the fine/coarse options";
+    if (o == SolveOption::kLandingErrors) return "the landing-error options";
+    return info.name;
   }
   return "an option";
 }
@@ -223,6 +312,8 @@ OptionSet options_set(const SolveSettings& s) noexcept {
   add(s.alternatives != 0, SolveOption::kAlternatives);
   add(s.separation.has_value(), SolveOption::kSeparation);
   add(s.miqp.has_value(), SolveOption::kMiqp);
+  add(s.error_bounds.has_value() || s.error_model.has_value() || s.min_safe_probability.has_value(),
+      SolveOption::kLandingErrors);
   return set;
 }
 
@@ -231,7 +322,25 @@ namespace {
 constexpr SolveOption kEveryOption[] = {SolveOption::kHeadings,        SolveOption::kTimeLimit,
                                         SolveOption::kTolerance,       SolveOption::kMargin,
                                         SolveOption::kFootprintRadius, SolveOption::kAlternatives,
-                                        SolveOption::kSeparation,      SolveOption::kMiqp};
+                                        SolveOption::kSeparation,      SolveOption::kMiqp,
+                                        SolveOption::kLandingErrors};
+
+// Landing errors (docs/certificate.md section 8): bounds, or a model with the probability it
+// must guarantee, which chooses the bounds itself. A model without a probability has nothing
+// to do in a solve (the commands that sample touchdowns take it out of the settings first).
+std::optional<Error> check_landing_errors(const SolveSettings& s) {
+  if (s.min_safe_probability && !s.error_model) {
+    return usage("min-safe-probability", "needs the error model --sigma and/or --sigma-heading");
+  }
+  if (s.min_safe_probability && s.error_bounds) {
+    return usage("min-safe-probability",
+                 "chooses the error bounds itself: drop --dispersion/--heading-error");
+  }
+  if (s.error_model && !s.min_safe_probability) {
+    return usage("sigma", "--sigma/--sigma-heading in a solve need --min-safe-probability");
+  }
+  return std::nullopt;
+}
 
 // The values that contradict each other or the physics, whatever the method.
 std::optional<Error> check_values(const SolveSettings& s) {
@@ -245,7 +354,24 @@ std::optional<Error> check_values(const SolveSettings& s) {
   if (s.separation && s.alternatives == 0) {
     return usage("separation", "has no effect without --alternatives");
   }
+  return check_landing_errors(s);
+}
+
+}  // namespace
+
+namespace {
+
+// The first option that `s` sets and `honoured` does not contain.
+std::optional<SolveOption> first_unhonoured(const SolveSettings& s, OptionSet honoured) {
+  const OptionSet given = options_set(s);
+  for (SolveOption o : kEveryOption) {
+    if (given.contains(o) && !honoured.contains(o)) return o;
+  }
   return std::nullopt;
+}
+
+Error not_used(SolveOption o, std::string detail) {
+  return Error{ErrorCode::kUsage, "--" + std::string(option_label(o)), std::move(detail)};
 }
 
 }  // namespace
@@ -253,12 +379,8 @@ std::optional<Error> check_values(const SolveSettings& s) {
 std::optional<Error> check_settings(const SolveSettings& s) {
   if (auto err = check_values(s)) return err;
   const MethodInfo& m = method_info(s.method);
-  const OptionSet given = options_set(s);
-  for (SolveOption o : kEveryOption) {
-    if (given.contains(o) && !m.options.contains(o)) {
-      return Error{ErrorCode::kUsage, "--" + std::string(option_label(o)),
-                   "method " + std::string(m.name) + " does not use it"};
-    }
+  if (auto o = first_unhonoured(s, m.options)) {
+    return not_used(*o, "method " + std::string(m.name) + " does not use it");
   }
   return std::nullopt;
 }
@@ -266,15 +388,10 @@ std::optional<Error> check_settings(const SolveSettings& s) {
 std::optional<Error> check_settings_for_any(const SolveSettings& s,
                                             std::span<const Method> methods) {
   if (auto err = check_values(s)) return err;
-  const OptionSet given = options_set(s);
-  for (SolveOption o : kEveryOption) {
-    if (!given.contains(o)) continue;
-    bool used = false;
-    for (Method m : methods) used = used || method_info(m).options.contains(o);
-    if (!used) {
-      return Error{ErrorCode::kUsage, "--" + std::string(option_label(o)),
-                   "none of the methods asked for uses it"};
-    }
+  OptionSet honoured;
+  for (Method m : methods) honoured = honoured | method_info(m).options;
+  if (auto o = first_unhonoured(s, honoured)) {
+    return not_used(*o, "none of the methods asked for uses it");
   }
   return std::nullopt;
 }

@@ -14,8 +14,6 @@ namespace {
 // constructed polygon a superset despite it (far below the verify tolerance of 1e-9 D_sr).
 constexpr double kRoundingPad = 1.0 + 1e-12;
 
-bool finite_nonnegative(double v) { return std::isfinite(v) && v >= 0.0; }
-
 ConvexPolygon hull_polygon(const std::vector<Vec2>& pts, const ConvexPolygon& fallback) {
   if (auto p = ConvexPolygon::from_points(convex_hull(pts))) return std::move(*p);
   // Not reachable: the points contain a polygon of positive area.
@@ -34,31 +32,6 @@ double distance_to_polygon(const ConvexPolygon& poly, Vec2 p) {
 }
 
 }  // namespace
-
-std::optional<std::string> check_bounds(const ErrorBounds& bounds) {
-  const Dispersion& d = bounds.dispersion;
-  if (!finite_nonnegative(d.a) || !finite_nonnegative(d.b)) {
-    return "the dispersion's semi-axes must be finite and >= 0";
-  }
-  if (!std::isfinite(d.angle_rad)) return "the dispersion's angle must be finite";
-  if (!finite_nonnegative(bounds.heading_error_rad) || bounds.heading_error_rad >= kPi) {
-    return "the heading error must be >= 0 and below 180 degrees";
-  }
-  return std::nullopt;
-}
-
-std::optional<std::string> check_model(const ErrorModel& model) {
-  if (!finite_nonnegative(model.sx) || !finite_nonnegative(model.sy)) {
-    return "the position sigmas must be finite and >= 0";
-  }
-  if (!std::isfinite(model.rho) || std::abs(model.rho) >= 1.0) {
-    return "the correlation must satisfy |rho| < 1";
-  }
-  if (!finite_nonnegative(model.sigma_heading_rad) || model.sigma_heading_rad >= kPi) {
-    return "the heading sigma must be >= 0 and below 180 degrees";
-  }
-  return std::nullopt;
-}
 
 std::vector<Vec2> ellipse_polygon(const Dispersion& dispersion) {
   // The regular polygon whose edges are tangent to the unit circle has its vertices at radius

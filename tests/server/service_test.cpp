@@ -75,6 +75,21 @@ TEST_F(ServiceTest, SolveAnswersTheCommandLinesRecord) {
   EXPECT_EQ(Json::parse(r.body).at("alternatives").size(), 2u);
 }
 
+// Landing errors are rows of the option table: a request names them as the command line does,
+// lists as JSON arrays.
+TEST_F(ServiceTest, RobustSolveAnswersTheCommandLinesRecord) {
+  const Reply r = post("/api/solve", R"({"target": [4, 12.5], "method": "exact",
+                                        "dispersion": [0.1, 0.05, 30], "heading-error": 2})");
+  ASSERT_EQ(r.status, 200) << r.body;
+  SolveSettings settings;
+  settings.time_limit_s = 5.0;
+  settings.error_bounds = ErrorBounds{{0.1, 0.05, kPi / 6.0}, 2.0 * kPi / 180.0};
+  Planner planner(scenario);
+  const std::string expected = result_to_json(planner.solve({4, 12.5}, settings), scenario);
+  EXPECT_EQ(without_time(r.body), without_time(expected));
+  EXPECT_TRUE(Json::parse(r.body).contains("dispersion")) << r.body;
+}
+
 TEST_F(ServiceTest, SolveWithoutTargetUsesTheScenarios) {
   ASSERT_TRUE(scenario.target);
   const Reply r = post("/api/solve", "{}");
@@ -122,6 +137,9 @@ TEST_F(ServiceTest, BadSolveRequestsAre400WithAMessageNamingTheField) {
       {R"({"target": [4, 12], "method": "best"})", "method: unknown method 'best'"},
       {R"({"target": [4, 12], "method": 1})", "method: expected a string, got number"},
       {R"({"target": [4, 12], "time-limit": 60})", "time-limit: more than the server's limit"},
+      {R"({"target": [4, 12], "dispersion": [0.1]})", "dispersion: '0.1' is not A,B"},
+      {R"({"target": [4, 12], "dispersion": [0.1, "a"]})", "dispersion: expected a list"},
+      {R"({"target": [4, 12], "sigma": [0.1, 0.1]})", "need --min-safe-probability"},
   };
   for (const auto& c : cases) {
     const Reply r = post("/api/solve", c.body);

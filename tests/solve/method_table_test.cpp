@@ -128,7 +128,8 @@ TEST(CheckSettings, AnOptionTheMethodIgnoresIsAUsageErrorNamingBoth) {
   // Each method accepts the options of its own row.
   for (const MethodInfo& m : kMethods) {
     for (const OptionInfo& o : solve_options()) {
-      if (!m.options.contains(o.group)) continue;
+      // The landing-error options depend on each other: LandingErrorOptions below.
+      if (!m.options.contains(o.group) || o.group == SolveOption::kLandingErrors) continue;
       SolveSettings s;
       s.method = m.id;
       const std::string value = o.is_flag()                                        ? "true"
@@ -141,6 +142,50 @@ TEST(CheckSettings, AnOptionTheMethodIgnoresIsAUsageErrorNamingBoth) {
       EXPECT_FALSE(check_settings(s).has_value()) << m.name << " --" << o.name;
     }
   }
+}
+
+TEST(OptionTable, LandingErrorOptions) {
+  SolveSettings s;
+  EXPECT_FALSE(find_solve_option("dispersion")->set(s, "0.3,0.2,30"));
+  EXPECT_FALSE(find_solve_option("heading-error")->set(s, "4"));
+  ASSERT_TRUE(s.error_bounds.has_value());
+  EXPECT_EQ(s.error_bounds->dispersion.a, 0.3);
+  EXPECT_EQ(s.error_bounds->dispersion.b, 0.2);
+  EXPECT_NEAR(s.error_bounds->dispersion.angle_rad, kPi / 6.0, 1e-15);
+  EXPECT_NEAR(s.error_bounds->heading_error_rad, 4.0 * kPi / 180.0, 1e-15);
+  // Every method honours them (the Planner solves the conservative scenario for all).
+  for (const MethodInfo& m : kMethods) {
+    s.method = m.id;
+    EXPECT_FALSE(check_settings(s).has_value()) << m.name;
+  }
+  const struct {
+    const char* name;
+    const char* value;
+  } bad[] = {{"dispersion", "0.3"},         {"dispersion", "1,2,3,4"},
+             {"dispersion", "-1,1"},        {"dispersion", "nan,1"},
+             {"dispersion", "1,,2"},        {"heading-error", "180"},
+             {"heading-error", "-1"},       {"sigma", "0.1"},
+             {"sigma", "0.1,0.1,1"},        {"sigma", "0.1,-0.1"},
+             {"sigma-heading", "200"},      {"min-safe-probability", "1"},
+             {"min-safe-probability", "0"}, {"min-safe-probability", "nan"}};
+  for (const auto& b : bad) {
+    SolveSettings t;
+    const auto err = find_solve_option(b.name)->set(t, b.value);
+    ASSERT_TRUE(err.has_value()) << b.name << " " << b.value;
+    EXPECT_EQ(err->item, std::string("--") + b.name);
+    EXPECT_EQ(options_set(t).contains(SolveOption::kLandingErrors), false) << b.name;
+  }
+  // A model needs the probability it must guarantee, which excludes explicit bounds.
+  SolveSettings m;
+  ASSERT_FALSE(find_solve_option("sigma")->set(m, "0.1,0.1"));
+  EXPECT_TRUE(check_settings(m).has_value());
+  ASSERT_FALSE(find_solve_option("min-safe-probability")->set(m, "0.99"));
+  EXPECT_FALSE(check_settings(m).has_value());
+  ASSERT_FALSE(find_solve_option("heading-error")->set(m, "2"));
+  EXPECT_TRUE(check_settings(m).has_value());
+  SolveSettings p;
+  ASSERT_FALSE(find_solve_option("min-safe-probability")->set(p, "0.9"));
+  EXPECT_TRUE(check_settings(p).has_value());
 }
 
 TEST(CheckSettings, SeparationWithoutAlternativesIsRefused) {
