@@ -35,11 +35,34 @@ void BranchAndBound::pop_level(const MiqpInstance& inst, std::uint32_t level) no
   active_levels_ = level;
 }
 
-void BranchAndBound::rebuild_rows(const MiqpInstance& inst) {
+bool BranchAndBound::out_of_time(std::size_t r) const noexcept {
+  return timed_ && r % kRowsPerClockRead == 0 && std::chrono::steady_clock::now() > deadline_;
+}
+
+bool BranchAndBound::size_workspace(std::size_t n_rows) {
+  // Reserving maps memory without touching it; the pages are touched by the resizes, in steps.
+  for (auto* v : {&lo_, &hi_, &v_min_, &v_max_}) v->reserve(n_rows);
+  a_.reserve(n_rows);
+  in_base_.reserve(n_rows);
+  while (a_.size() < n_rows) {
+    if (timed_ && std::chrono::steady_clock::now() > deadline_) return false;
+    const std::size_t next = std::min(n_rows, a_.size() + kRowsPerGrowthStep);
+    for (auto* v : {&lo_, &hi_, &v_min_, &v_max_}) v->resize(next);
+    a_.resize(next);
+    in_base_.resize(next);
+  }
+  for (auto* v : {&lo_, &hi_, &v_min_, &v_max_}) v->resize(n_rows);
+  a_.resize(n_rows);
+  in_base_.resize(n_rows);
+  return true;
+}
+
+bool BranchAndBound::rebuild_rows(const MiqpInstance& inst) {
   const double lo_eps = -inst.tau;  // a binary at 0: eps in [-tau, tau] (Eq. 14)
   const double hi_eps = inst.tau;
   live_.clear();
   for (std::size_t r = 0; r < inst.rows.size(); ++r) {
+    if (out_of_time(r)) return false;
     const Vec3 a = a_[r];
     // The row's range over the relevant box (interval arithmetic, exact up to rounding).
     const auto range = [](double coef, double lo, double hi) {
@@ -63,17 +86,17 @@ void BranchAndBound::rebuild_rows(const MiqpInstance& inst) {
       if (!in_base_[r] && needed(r)) live_.push_back(r);
     }
   }
+  return true;
 }
 
 BnbResult BranchAndBound::run(const MiqpInstance& inst, const BnbSettings& settings) {
   const std::size_t n_rows = inst.rows.size();
   const auto depth = static_cast<std::uint32_t>(inst.levels.size());
-  a_.resize(n_rows);
-  lo_.resize(n_rows);
-  hi_.resize(n_rows);
-  v_min_.resize(n_rows);
-  v_max_.resize(n_rows);
-  in_base_.resize(n_rows);
+  deadline_ = settings.deadline;
+  timed_ = deadline_ != std::chrono::steady_clock::time_point::max();
+  BnbResult res;
+  res.depth = static_cast<int>(depth);
+  if (!size_workspace(n_rows)) return res;
   live_.clear();
   live_.reserve(n_rows);
   level_begin_.resize(depth);
@@ -81,13 +104,18 @@ BnbResult BranchAndBound::run(const MiqpInstance& inst, const BnbSettings& setti
   stack_.clear();
   stack_.reserve(depth + 2);
 
+  // The set-up is O(rows) like a node QP and reads the clock as often (a set-up cut short
+  // leaves nothing behind: the next run starts with this same set-up).
   // Alg. 2 line 4 / Eq. 14: every binary starts deactivated.
-  for (std::uint32_t b = 0; b < inst.binaries.size(); ++b) set_binary(inst, b, false);
+  for (std::uint32_t b = 0; b < inst.binaries.size(); ++b) {
+    if (out_of_time(b)) return res;
+    set_binary(inst, b, false);
+  }
   for (std::size_t r = 0; r < n_rows; ++r) a_[r] = inst.rows[r].a;
   active_levels_ = 0;
   box_lo_ = inst.lo;
   box_hi_ = inst.hi;
-  rebuild_rows(inst);
+  if (!rebuild_rows(inst)) return res;
 
   QpView view;
   view.weights = inst.weights;
@@ -99,9 +127,8 @@ BnbResult BranchAndBound::run(const MiqpInstance& inst, const BnbSettings& setti
   view.hi = hi_.data();
   view.tol = settings.tol;
   view.tol_theta = settings.tol_theta;
+  view.deadline = settings.deadline;
 
-  BnbResult res;
-  res.depth = static_cast<int>(depth);
   double best_cost = kInf;  // V
   double budget = std::isinf(settings.iteration_factor)
                       ? kInf
@@ -171,6 +198,9 @@ BnbResult BranchAndBound::run(const MiqpInstance& inst, const BnbSettings& setti
     if (!settled) {
       view.rows = live_;
       const QpSolution sol = solve_node_qp(view, node.z_warm, node.w_warm);
+      // One QP over the many live rows of a large map can outlast a short limit: it reads the
+      // clock itself and stops, and so does the search (the node is neither pruned nor taken).
+      if (sol.status == QpStatus::kTimeLimit) break;
       ++res.qp_solves;
       if (sol.status == QpStatus::kIterationLimit) ++res.qp_limits;
       feasible = sol.status == QpStatus::kOptimal;
@@ -192,8 +222,8 @@ BnbResult BranchAndBound::run(const MiqpInstance& inst, const BnbSettings& setti
                    inst.lo.t};
         box_hi_ = {std::min(inst.hi.x, inst.target.x + hx), std::min(inst.hi.y, inst.target.y + hy),
                    inst.hi.t};
-        rebuild_rows(inst);
-        if (!backtrack()) {  // line 12: goto 17
+        if (!rebuild_rows(inst)) break;  // the deadline: the leaf is kept
+        if (!backtrack()) {              // line 12: goto 17
           exhausted = true;
           break;
         }
@@ -209,12 +239,10 @@ BnbResult BranchAndBound::run(const MiqpInstance& inst, const BnbSettings& setti
       break;
     }
   }
-  // Leave the bounds as they were for the next run (every binary deactivated).
-  while (!stack_.empty()) {
-    const Node node = stack_.back();
-    stack_.pop_back();
-    if (node.level > 0) pop_level(inst, node.level - 1);
-  }
+  // No level is undone one by one: every run starts by deactivating every binary, and popping
+  // a search stopped thousands of levels deep took a millisecond past the deadline.
+  stack_.clear();
+  active_levels_ = 0;
   res.cost = best_cost;
   res.nodes = lambda;
   res.exhausted = exhausted;

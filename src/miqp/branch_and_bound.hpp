@@ -76,7 +76,16 @@ class BranchAndBound {
   void pop_level(const MiqpInstance& inst, std::uint32_t level) noexcept;
   // Row ranges over the relevant box [box_lo_, box_hi_], then the node QP rows rebuilt for the
   // levels now active.
-  void rebuild_rows(const MiqpInstance& inst);
+  // Sizes the per-row arrays for n_rows rows. The first growth on a large map touches
+  // megabytes of fresh pages (tens of milliseconds of page faults; a fault costs microseconds
+  // on a virtual machine), so it grows in steps of kRowsPerGrowthStep rows (57 bytes each,
+  // some 14 pages a step) with a clock reading between. False when the deadline passed first.
+  static constexpr std::size_t kRowsPerGrowthStep = 1024;
+  bool size_workspace(std::size_t n_rows);
+  // False (live_ incomplete) when the deadline passed first.
+  bool rebuild_rows(const MiqpInstance& inst);
+  // The deadline has passed, read at every kRowsPerClockRead-th step r of a loop over rows.
+  [[nodiscard]] bool out_of_time(std::size_t r) const noexcept;
   // The row can bind inside the relevant box with its current bounds.
   [[nodiscard]] bool needed(std::size_t r) const noexcept {
     return v_min_[r] < lo_[r] || v_max_[r] > hi_[r];
@@ -92,6 +101,8 @@ class BranchAndBound {
   std::uint32_t active_levels_ = 0;  // levels 0 .. active_levels_ - 1 have a binary set
   Vec3 box_lo_, box_hi_;             // the relevant box
   std::vector<Node> stack_;
+  std::chrono::steady_clock::time_point deadline_;
+  bool timed_ = false;
 };
 
 }  // namespace landsite

@@ -14,6 +14,69 @@ double extent_along(std::span<const Vec2> vertices, Vec2 centroid, Vec2 n) noexc
   return support(vertices, n) - dot(n, centroid);
 }
 
+// How many pairs, binaries and rows the pairs of `g`'s pieces with the hazards `which` add.
+struct InstanceSize {
+  std::size_t pairs = 0, binaries = 0, rows = 0;
+};
+
+void count_pairs(const MiqpGeometry& g, std::span<const std::uint32_t> which, bool keep_out,
+                 const FormulationOptions& options, InstanceSize& size) noexcept {
+  const bool coarse = options.search_set == SearchSet::kCoarse && !keep_out;
+  for (const PieceGeometry& piece : g.pieces) {
+    const std::size_t rows_per_binary = options.vertex_form ? piece.vertices.size() : 1;
+    const std::size_t axes = options.complete_axes ? piece.normals.size() : 0;
+    for (std::uint32_t k : which) {
+      const std::size_t directions =
+          (coarse ? kCoarseDirections.size() : g.hazards[k].normals.size()) + axes;
+      size.binaries += directions;
+      size.rows += directions * rows_per_binary;
+    }
+    size.pairs += which.size();
+  }
+}
+
+// Room for the whole instance before it is filled: growing a vector of a large map's rows
+// copies tens of megabytes in one step, which no clock read inside the loop can interrupt
+// (docs/miqp.md "Time limit"). Reserving only maps the memory; pages are touched as rows come.
+void reserve_instance(const MiqpGeometry& geometry, std::span<const std::uint32_t> hazards,
+                      const KeepOutPairs& keep_outs, const FormulationOptions& options,
+                      MiqpInstance& out) {
+  InstanceSize size;
+  count_pairs(geometry, hazards, false, options, size);
+  if (keep_outs.geometry != nullptr) {
+    count_pairs(*keep_outs.geometry, keep_outs.hazards, true, options, size);
+  }
+  out.rows.reserve(size.rows);
+  out.binaries.reserve(size.binaries);
+  out.lateral.reserve(size.binaries);
+  out.pairs.reserve(size.pairs);
+  out.levels.reserve(size.pairs);
+}
+
+// std::sort's result (the order is total: ties go by index), in steps that each end with a
+// reading of the clock: sorted runs of kSortRun, then merges of neighbouring runs. Sorting the
+// levels of a map of thousands of hazards takes about a millisecond, more than a short limit's
+// allowance (docs/miqp.md "Time limit"). False when the deadline passed first.
+template <class Less>
+bool sort_before(std::vector<std::uint32_t>& v, Less less,
+                 std::chrono::steady_clock::time_point deadline) {
+  constexpr std::ptrdiff_t kSortRun = 1024;
+  const auto n = static_cast<std::ptrdiff_t>(v.size());
+  const auto at = [&v](std::ptrdiff_t i) { return v.begin() + i; };
+  const auto passed = [deadline] { return std::chrono::steady_clock::now() > deadline; };
+  for (std::ptrdiff_t i = 0; i < n; i += kSortRun) {
+    if (passed()) return false;
+    std::sort(at(i), at(std::min(n, i + kSortRun)), less);
+  }
+  for (std::ptrdiff_t width = kSortRun; width < n; width *= 2) {
+    for (std::ptrdiff_t i = 0; i + width < n; i += 2 * width) {
+      if (passed()) return false;
+      std::inplace_merge(at(i), at(i + width), at(std::min(n, i + 2 * width)), less);
+    }
+  }
+  return true;
+}
+
 }  // namespace
 
 HazardGeometry hazard_geometry(const ConvexPolygon& hazard) {
@@ -69,6 +132,7 @@ bool build_instance(const MiqpGeometry& geometry, const FormulationOptions& opti
   out.pairs.clear();
   out.lateral.clear();
   out.levels.clear();
+  reserve_instance(geometry, hazards, keep_outs, options, out);
   out.target = options.target;
   out.weights = options.weights;
   out.big_m = options.big_m;
@@ -205,11 +269,15 @@ bool build_instance(const MiqpGeometry& geometry, const FormulationOptions& opti
   // Alg. 2 line 20: the depth order, Gamma descending: the hazard farthest from L first.
   for (std::uint32_t p = 0; p < out.pairs.size(); ++p) out.levels.push_back(p);
   const auto& pairs = out.pairs;
-  std::sort(out.levels.begin(), out.levels.end(), [&pairs](std::uint32_t i, std::uint32_t j) {
+  const auto deeper_first = [&pairs](std::uint32_t i, std::uint32_t j) {
     return pairs[i].big_gamma != pairs[j].big_gamma ? pairs[i].big_gamma > pairs[j].big_gamma
                                                     : i < j;
-  });
-  return true;
+  };
+  if (!timed) {
+    std::sort(out.levels.begin(), out.levels.end(), deeper_first);
+    return true;
+  }
+  return sort_before(out.levels, deeper_first, options.deadline);
 }
 
 MiqpMatrices assemble_matrices(const MiqpInstance& inst) {

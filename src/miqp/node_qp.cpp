@@ -24,11 +24,25 @@ constexpr double kMultiplierRel = 1e-12;
 class Solver {
  public:
   explicit Solver(const QpView& qp) noexcept
-      : qp_(qp), max_iterations_(64 + 8 * static_cast<int>(qp.rows.size())) {}
+      : qp_(qp),
+        max_iterations_(64 + 8 * static_cast<int>(qp.rows.size())),
+        timed_(qp.deadline != std::chrono::steady_clock::time_point::max()) {}
 
   Vec3 z;
   QpWorkingSet w;
   int iterations = 0;
+  bool out_of_time = false;  // stopped at the deadline
+
+  // Counts one iteration's work (a scan of the rows) and reads the clock once kRowsPerClockRead
+  // rows have been scanned since the last reading. True once the deadline has passed.
+  bool deadline_passed() noexcept {
+    if (!timed_) return false;
+    work_ += qp_.rows.size() + 1;
+    if (work_ < kRowsPerClockRead) return false;
+    work_ = 0;
+    out_of_time = std::chrono::steady_clock::now() > qp_.deadline;
+    return out_of_time;
+  }
 
   Vec3 normal(QpConstraint c) const noexcept {
     Vec3 n;
@@ -269,7 +283,7 @@ class Solver {
     Kept kept;
     bool just_dropped = false;
     QpConstraint dropped;
-    while (iterations < max_iterations_) {
+    while (iterations < max_iterations_ && !deadline_passed()) {
       ++iterations;
       const double s_r = slack(r);
       if (s_r >= -tol_of(r)) return true;
@@ -343,7 +357,7 @@ class Solver {
     Kept kept;
     bool just_dropped = false;
     QpConstraint dropped;
-    while (iterations < max_iterations_) {
+    while (iterations < max_iterations_ && !deadline_passed()) {
       ++iterations;
       if (at_minimum) {
         const Vec3 g = gradient();
@@ -410,6 +424,8 @@ class Solver {
  private:
   const QpView& qp_;
   int max_iterations_;
+  bool timed_;
+  std::size_t work_ = 0;  // rows scanned since the clock was last read
 };
 
 }  // namespace
@@ -427,7 +443,9 @@ QpSolution solve_node_qp(const QpView& qp, Vec3 z_warm, const QpWorkingSet& warm
     if (violated == 0) break;
     bool infeasible = false;
     if (empty || !s.raise(r, infeasible)) {
-      out.status = (empty || infeasible) ? QpStatus::kInfeasible : QpStatus::kIterationLimit;
+      out.status = (empty || infeasible) ? QpStatus::kInfeasible
+                   : s.out_of_time       ? QpStatus::kTimeLimit
+                                         : QpStatus::kIterationLimit;
       out.z = s.z;
       out.iterations = s.iterations;
       return out;
@@ -438,7 +456,9 @@ QpSolution solve_node_qp(const QpView& qp, Vec3 z_warm, const QpWorkingSet& warm
   }
   const bool done = s.minimise();
   if (done) s.tie_break();
-  out.status = done ? QpStatus::kOptimal : QpStatus::kIterationLimit;
+  out.status = done            ? QpStatus::kOptimal
+               : s.out_of_time ? QpStatus::kTimeLimit
+                               : QpStatus::kIterationLimit;
   out.z = s.z;
   out.working = s.w;
   out.cost = node_cost(qp, s.z);

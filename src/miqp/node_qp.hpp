@@ -27,6 +27,7 @@
 // (theta bound), given by the caller relative to the scenario's scale.
 
 #include <array>
+#include <chrono>
 #include <cstdint>
 #include <span>
 
@@ -63,12 +64,21 @@ struct QpView {
   std::span<const std::uint32_t> rows;  ///< the rows of this node
   double tol = 1e-10;        ///< feasibility tolerance of rows and of the x, y bounds (a length)
   double tol_theta = 1e-12;  ///< feasibility tolerance of the theta bounds (radians)
+  /// Stop with kTimeLimit once this time has passed. Read after every kRowsPerClockRead rows
+  /// of work (each iteration scans every row once), so a long QP on a large map ends within
+  /// microseconds of it while a small one reads the clock rarely (docs/miqp.md "Time limit").
+  std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max();
 };
+
+/// Rows scanned between two readings of the clock by the node QP: at a few nanoseconds a row,
+/// about 10-40 microseconds of work, against some 25 ns a reading.
+inline constexpr std::size_t kRowsPerClockRead = 8192;
 
 enum class QpStatus : std::uint8_t {
   kOptimal,         ///< z is optimal (within the tolerances)
   kInfeasible,      ///< proven: no z satisfies every constraint within the tolerances
   kIterationLimit,  ///< stopped (cycling guard); z is feasible for phase 2, otherwise meaningless
+  kTimeLimit,       ///< stopped at QpView::deadline; z is meaningless
 };
 
 struct QpSolution {

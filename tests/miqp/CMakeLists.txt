@@ -7,6 +7,7 @@ landsite_add_test(miqp_test
   solver_test.cpp
   lp_export_test.cpp
   export_reach_test.cpp
+  time_limit_test.cpp
 )
 target_link_libraries(miqp_test PRIVATE landsite_miqp landsite_solve landsite_io)
 
