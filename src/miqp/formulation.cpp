@@ -51,28 +51,36 @@ void reserve_instance(const MiqpGeometry& geometry, std::span<const std::uint32_
   out.lateral.reserve(size.binaries);
   out.pairs.reserve(size.pairs);
   out.levels.reserve(size.pairs);
+  out.levels_scratch.reserve(size.pairs);
 }
 
 // std::sort's result (the order is total: ties go by index), in steps that each end with a
-// reading of the clock: sorted runs of kSortRun, then merges of neighbouring runs. Sorting the
-// levels of a map of thousands of hazards takes about a millisecond, more than a short limit's
-// allowance (docs/miqp.md "Time limit"). False when the deadline passed first.
+// reading of the clock: sorted runs of kSortRun, then passes that merge neighbouring runs into
+// `scratch` and swap the two. Sorting the levels of a map of thousands of hazards takes about a
+// millisecond, more than a short limit's allowance (docs/miqp.md "Time limit"). False when the
+// deadline passed first.
 template <class Less>
-bool sort_before(std::vector<std::uint32_t>& v, Less less,
+bool sort_before(std::vector<std::uint32_t>& v, std::vector<std::uint32_t>& scratch, Less less,
                  std::chrono::steady_clock::time_point deadline) {
-  constexpr std::ptrdiff_t kSortRun = 1024;
-  const auto n = static_cast<std::ptrdiff_t>(v.size());
-  const auto at = [&v](std::ptrdiff_t i) { return v.begin() + i; };
+  constexpr std::size_t kSortRun = 1024;
+  const std::size_t n = v.size();
   const auto passed = [deadline] { return std::chrono::steady_clock::now() > deadline; };
-  for (std::ptrdiff_t i = 0; i < n; i += kSortRun) {
+  for (std::size_t i = 0; i < n; i += kSortRun) {
     if (passed()) return false;
-    std::sort(at(i), at(std::min(n, i + kSortRun)), less);
+    std::sort(v.begin() + static_cast<std::ptrdiff_t>(i),
+              v.begin() + static_cast<std::ptrdiff_t>(std::min(n, i + kSortRun)), less);
   }
-  for (std::ptrdiff_t width = kSortRun; width < n; width *= 2) {
-    for (std::ptrdiff_t i = 0; i + width < n; i += 2 * width) {
+  scratch.resize(n);
+  for (std::size_t width = kSortRun; width < n; width *= 2) {
+    for (std::size_t i = 0; i < n; i += 2 * width) {
       if (passed()) return false;
-      std::inplace_merge(at(i), at(i + width), at(std::min(n, i + 2 * width)), less);
+      const auto at = [&v](std::size_t k) { return v.begin() + static_cast<std::ptrdiff_t>(k); };
+      const std::size_t mid = std::min(n, i + width);
+      const std::size_t end = std::min(n, i + 2 * width);
+      std::merge(at(i), at(mid), at(mid), at(end), scratch.begin() + static_cast<std::ptrdiff_t>(i),
+                 less);
     }
+    v.swap(scratch);
   }
   return true;
 }
@@ -178,8 +186,10 @@ bool build_instance(const MiqpGeometry& geometry, const FormulationOptions& opti
       const PieceGeometry& piece = g.pieces[h];
       const Vec2 centroid_s = p_alpha(piece.centroid);
       for (std::uint32_t k : which) {
-        // One clock read per 64 pairs (a pair costs well under a microsecond).
-        if (timed && (out.pairs.size() & 63) == 0 &&
+        // One clock read per 16 pairs: a pair costs well under a microsecond, but the first
+        // build touches fresh pages (some 3 KB a pair, microseconds a page on a virtual
+        // machine), and 64 pairs of them overran a 1 ms limit by 0.3 ms.
+        if (timed && (out.pairs.size() & 15) == 0 &&
             std::chrono::steady_clock::now() > options.deadline) {
           return false;
         }
@@ -277,7 +287,7 @@ bool build_instance(const MiqpGeometry& geometry, const FormulationOptions& opti
     std::sort(out.levels.begin(), out.levels.end(), deeper_first);
     return true;
   }
-  return sort_before(out.levels, deeper_first, options.deadline);
+  return sort_before(out.levels, out.levels_scratch, deeper_first, options.deadline);
 }
 
 MiqpMatrices assemble_matrices(const MiqpInstance& inst) {

@@ -174,6 +174,9 @@ struct MiqpInstance {
   /// The pairs sorted by Gamma, descending, ties in (piece, hazard) order (Alg. 2 line 20):
   /// level d of the tree decides pair levels[d].
   std::vector<std::uint32_t> levels;
+  /// Workspace of the sort of `levels` under a deadline (kept so that a warm build allocates
+  /// nothing); no meaning of its own.
+  std::vector<std::uint32_t> levels_scratch;
 
   /// The true heading of a solution with attitude theta_F/R (Eq. 6 / Eq. 15 sign).
   [[nodiscard]] double heading(double theta_f_r) const noexcept {

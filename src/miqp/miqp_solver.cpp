@@ -22,6 +22,17 @@ Box2 intersect(const Box2& a, const Box2& b) noexcept {
 
 bool is_empty(const Box2& b) noexcept { return b.min.x > b.max.x || b.min.y > b.max.y; }
 
+// Past the deadline the candidates found are still verified (the cheapest one always), but
+// only for half the allowance of a limit, max(5 %, 0.1 ms): a verify on a map of thousands of
+// hazards costs tens of microseconds, and ten candidates whose linearisation left an overlap
+// overran a 1 ms limit by 0.65 ms (docs/miqp.md "Time limit").
+Clock::time_point verification_deadline(Clock::time_point start, Clock::time_point deadline) {
+  if (deadline == Clock::time_point::max() || deadline <= start) return deadline;
+  const auto grace =
+      std::max<Clock::duration>((deadline - start) / 20, std::chrono::microseconds(100));
+  return deadline + grace;
+}
+
 }  // namespace
 
 MiqpSolver::MiqpSolver(const Scenario& scenario, const HazardIndex& index)
@@ -196,20 +207,19 @@ SolveResult MiqpSolver::solve(Vec2 target, const SolveSettings& settings, const 
   const Candidate* chosen = nullptr;
   bool repaired = false;
   double linearised_clearance = 0.0;
+  const Clock::time_point verify_until = verification_deadline(start, bnb.deadline);
   for (const Candidate& c : candidates_) {
     if (!(std::sqrt(2.0 * c.cost) < best_offset)) break;
+    if (&c != &candidates_.front() && Clock::now() > verify_until) break;
     const double heading = wrap_angle(c.theta_ref - c.z.t);  // Eq. 6 / Eq. 15 sign
     const Pose2 pose{{c.z.x, c.z.y}, heading};
-    const VerifyReport report = verify(scenario_, pose);
-    if (report.safe && report.in_region) {
-      if (accept_if_verified(result, scenario_, pose)) {
-        best_offset = result.offset;
-        chosen = &c;
-        repaired = false;
-        linearised_clearance = report.clearance;
-        break;  // every later candidate costs at least as much
-      }
-      continue;
+    // One exact check (accept_if_verified runs verify): a pose that passes it is the answer.
+    if (accept_if_verified(result, scenario_, pose)) {
+      best_offset = result.offset;
+      chosen = &c;
+      repaired = false;
+      linearised_clearance = result.clearance;
+      break;  // every later candidate costs at least as much
     }
     // Repair: the exact nearest safe F at this heading, if closer than what we hold; not once
     // the time limit has passed (a repair is an exact solve at one heading, which can take
@@ -220,7 +230,7 @@ SolveResult MiqpSolver::solve(Vec2 target, const SolveSettings& settings, const 
       best_offset = result.offset;
       chosen = &c;
       repaired = true;
-      linearised_clearance = report.clearance;
+      linearised_clearance = verify(scenario_, pose).clearance;  // what the repair fixed
     }
   }
 

@@ -16,6 +16,7 @@
 #include "miqp/formulation.hpp"
 #include "miqp/node_qp.hpp"
 #include "qp_instances.hpp"
+#include "support/alloc_counter.hpp"
 #include "support/maps.hpp"
 
 namespace landsite {
@@ -139,6 +140,39 @@ TEST(BuildInstanceDeadline, AnExpiredDeadlineBuildsNothingAndTheNextBuildIsWhole
   EXPECT_EQ(inst.rows.size(), whole.rows.size());
   EXPECT_EQ(inst.levels, whole.levels);
   EXPECT_EQ(inst.pairs.size(), s.hazards.size() * s.lander.size());
+}
+
+TEST(BuildInstanceDeadline, AWarmBuildAndRunUnderADeadlineAllocateNothing) {
+  // Every solve has a deadline (the default limit), so the timed paths are the normal ones:
+  // the depth order's interruptible sort and the workspace's stepwise growth reuse their space.
+  const Scenario s = testing::random_map(15, 300, 40.0);
+  const MiqpGeometry g = preprocess(s);
+  std::vector<std::uint32_t> all(s.hazards.size());
+  for (std::uint32_t k = 0; k < all.size(); ++k) all[k] = k;
+  FormulationOptions o = options_for(s, {20.0, 20.0});
+  o.deadline = Clock::now() + std::chrono::hours(1);
+  BnbSettings settings;
+  settings.tol = 1e-11 * s.d_sr();
+  settings.deadline = o.deadline;
+  MiqpInstance inst;
+  BranchAndBound bnb;
+  ASSERT_TRUE(build_instance(g, o, all, inst));
+  const BnbResult first = bnb.run(inst, settings);
+  o.target = {12.0, 30.0};
+  const long before_build = test::allocation_count();
+  ASSERT_TRUE(build_instance(g, o, all, inst));
+  EXPECT_EQ(test::allocation_count(), before_build);
+  const long before_run = test::allocation_count();
+  const BnbResult second = bnb.run(inst, settings);
+  EXPECT_EQ(test::allocation_count(), before_run);
+  EXPECT_GT(first.nodes, 0);
+  EXPECT_GT(second.nodes, 0);
+  // The interruptible sort orders the levels as std::sort does.
+  MiqpInstance untimed;
+  FormulationOptions plain = o;
+  plain.deadline = Clock::time_point::max();
+  ASSERT_TRUE(build_instance(g, plain, all, untimed));
+  EXPECT_EQ(inst.levels, untimed.levels);
 }
 
 // The contract on a map large enough that one reference angle's instance and node QPs outlast
