@@ -6,14 +6,18 @@
 #include <cpl_conv.h>
 #include <cpl_error.h>
 #include <cpl_string.h>
+#include <cpl_vsi.h>
 #include <fmt/format.h>
 #include <gdal.h>
 #include <ogr_srs_api.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <mutex>
+
+#include "io/raster_memory.hpp"
 
 namespace landsite {
 namespace {
@@ -117,16 +121,10 @@ std::optional<Error> write_geotiff(const std::filesystem::path& path, const Grid
   return std::nullopt;
 }
 
-}  // namespace
-
-Expected<ElevationGrid> read_raster(const std::filesystem::path& path) {
-  std::error_code ec;
-  if (!std::filesystem::exists(path, ec)) return make_error(ErrorCode::kIo, "", "no such file");
-  if (std::filesystem::is_directory(path, ec)) {
-    return make_error(ErrorCode::kIo, "", "is a directory, not a file");
-  }
+// Band 1 of the dataset GDAL opens under `name` (a file or a /vsimem/ buffer).
+Expected<ElevationGrid> read_dataset(const char* name) {
   QuietGdal quiet;
-  Dataset ds{GDALOpen(path.c_str(), GA_ReadOnly)};
+  Dataset ds{GDALOpen(name, GA_ReadOnly)};
   if (!ds.h)
     return make_error(ErrorCode::kParse, "", "is not a raster GDAL can read" + QuietGdal::last());
   if (GDALGetRasterCount(ds.h) < 1) return invalid("has no raster band");
@@ -166,6 +164,32 @@ Expected<ElevationGrid> read_raster(const std::filesystem::path& path) {
   for (double& z : out.heights) {
     if (!std::isfinite(z) || (has_nodata && z == nodata)) z = std::nan("");
   }
+  return out;
+}
+
+}  // namespace
+
+Expected<ElevationGrid> read_raster(const std::filesystem::path& path) {
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) return make_error(ErrorCode::kIo, "", "no such file");
+  if (std::filesystem::is_directory(path, ec)) {
+    return make_error(ErrorCode::kIo, "", "is a directory, not a file");
+  }
+  return read_dataset(path.c_str());
+}
+
+Expected<ElevationGrid> read_raster_bytes(std::span<const unsigned char> bytes) {
+  register_drivers();
+  // A name of its own for every call, so that concurrent reads never share a buffer.
+  static std::atomic<unsigned long> serial{0};
+  const std::string name = fmt::format("/vsimem/landsite-{}-{}", ::getpid(), serial++);
+  // GDAL only reads the buffer (bTakeOwnership false: it stays ours).
+  VSILFILE* f = VSIFileFromMemBuffer(name.c_str(), const_cast<GByte*>(bytes.data()),
+                                     static_cast<vsi_l_offset>(bytes.size()), FALSE);
+  if (!f) return make_error(ErrorCode::kIo, "", "cannot be held in memory");
+  VSIFCloseL(f);
+  Expected<ElevationGrid> out = read_dataset(name.c_str());
+  VSIUnlink(name.c_str());
   return out;
 }
 

@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "io/json_reader.hpp"
 #include "landsite/options.hpp"
 
 namespace landsite::server {
@@ -22,13 +23,18 @@ Unexpected usage(std::string item, std::string detail) {
   return make_error(ErrorCode::kUsage, std::move(item), std::move(detail));
 }
 
-// nlohmann's message without its "[json.exception.parse_error.101] " prefix.
+// nlohmann's message without its "[json.exception.parse_error.101] " prefix, cut to a
+// bounded length (it quotes the last token read, which may be the whole body).
 std::string reason(const Json::exception& e) {
   std::string what = e.what();
   const auto start = what.find("] ");
   if (start != std::string::npos) what.erase(0, start + 2);
-  return what;
+  return json::printable(what, json::kMaxReason);
 }
+
+// A key of the body as an error's item: a body may hold any bytes, of any length, and the
+// message goes back in the reply (FORMATS.md "Server API").
+std::string quoted_key(const std::string& key) { return json::printable(key); }
 
 // The body as a JSON object; a parse error keeps nlohmann's position and reason.
 Expected<Json> parse_object(std::string_view body) {
@@ -104,8 +110,8 @@ Expected<SolveRequest> parse_solve_request(std::string_view body, const SolveSet
       }
       const auto method = parse_method(value.get<std::string>());
       if (!method) {
-        return usage(
-            key, fmt::format("unknown method '{}' ({})", value.get<std::string>(), method_names()));
+        return usage(key, fmt::format("unknown method '{}' ({})",
+                                      json::printable(value.get<std::string>()), method_names()));
       }
       request.settings.method = *method;
     } else if (const OptionInfo* option = find_solve_option(key)) {
@@ -113,10 +119,12 @@ Expected<SolveRequest> parse_solve_request(std::string_view body, const SolveSet
       if (!text) return Unexpected{text.error()};
       if (auto error = option->set(request.settings, *text)) {
         error->item = key;
+        // The option layer quotes the value as given: cut it for the reply.
+        error->detail = json::printable(error->detail, json::kMaxReason);
         return Unexpected{std::move(*error)};
       }
     } else {
-      return usage(key, "unknown field");
+      return usage(quoted_key(key), "unknown field");
     }
   }
   // The option layer: an option the method does not use is refused, as on the command line.
@@ -129,7 +137,7 @@ Expected<Pose2> parse_verify_request(std::string_view body) {
   if (!j) return Unexpected{j.error()};
   std::optional<Pose2> pose;
   for (const auto& [key, value] : j->items()) {
-    if (key != "pose") return usage(key, "unknown field");
+    if (key != "pose") return usage(quoted_key(key), "unknown field");
     auto v = finite_numbers(value, key, 3);
     if (!v) return Unexpected{v.error()};
     pose = Pose2{{(*v)[0], (*v)[1]}, (*v)[2]};

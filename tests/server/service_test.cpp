@@ -130,6 +130,28 @@ TEST_F(ServiceTest, BadSolveRequestsAre400WithAMessageNamingTheField) {
   }
 }
 
+TEST_F(ServiceTest, AMessageQuotesAtMostAShortPieceOfTheBody) {
+  // Found by tests/fuzz/fuzz_request_parser: an unknown key, an unknown method and a bad
+  // option value were quoted whole, so a 3 kB body gave a 3 kB error (now cut, with "...").
+  const std::string long_text(3000, 'k');
+  for (const std::string& body :
+       {R"({")" + long_text + R"(": 1})", R"({"method": ")" + long_text + R"("})",
+        R"({"margin": ")" + long_text + R"("})",
+        R"({"pose": [1, 2, 3], ")" + long_text + R"(": 1})",
+        R"({"target": [1, 2], "margin": )" + long_text + "}"}) {
+    for (const char* path : {"/api/solve", "/api/verify"}) {
+      const Reply r = post(path, body);
+      EXPECT_EQ(r.status, 400) << path << " " << body.substr(0, 40);
+      const std::string message = error_of(r);
+      EXPECT_LE(message.size(), 400u) << path << " " << message.substr(0, 200);
+      EXPECT_FALSE(message.empty());
+    }
+  }
+  // A key of control bytes is escaped, not copied.
+  const Reply r = post("/api/solve", "{\"\\u0001x\": 1}");
+  EXPECT_NE(error_of(r).find("\\x01x: unknown field"), std::string::npos) << r.body;
+}
+
 TEST_F(ServiceTest, DeeplyNestedBodyIsAnErrorNotACrash) {
   const std::string body = std::string(100000, '[') + std::string(100000, ']');
   EXPECT_EQ(post("/api/solve", body).status, 400);
