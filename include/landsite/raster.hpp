@@ -16,9 +16,13 @@
 
 namespace landsite {
 
+/// Largest raster read, in cells: 2^27 (11585 x 11585), 1 GB of heights as doubles.
+inline constexpr long long kMaxRasterCells = 1LL << 27;
+
 /// Reads band 1 of a raster as heights (or hazard values) in map units. Nodata and non-finite
 /// values become NaN. Refused (item names what is wrong): a file GDAL cannot read, fewer than
-/// 2 x 2 cells, no geotransform, a rotated or mirrored geotransform, a geographic CRS (degrees).
+/// 2 x 2 cells, more than kMaxRasterCells cells, no geotransform, a rotated or mirrored
+/// geotransform, a geographic CRS (degrees).
 Expected<ElevationGrid> read_raster(const std::filesystem::path& path);
 
 /// Writes heights as a Float32 GeoTIFF (NaN as nodata) with a local metric CRS, atomically

@@ -133,6 +133,14 @@ Expected<ElevationGrid> read_dataset(const char* name) {
   if (w < 2 || h < 2) {
     return invalid(fmt::format("is {} x {} cells; at least 2 x 2 are needed", w, h));
   }
+  // A few bytes of header can declare any size (a sparse GeoTIFF of 5 MB said 200000 x 200000,
+  // 320 GB of heights): refuse before allocating (docs/terrain.md "Input").
+  if (static_cast<double>(w) * static_cast<double>(h) > static_cast<double>(kMaxRasterCells)) {
+    return invalid(
+        fmt::format("is {} x {} cells; at most {} cells are read (1 GB of heights): "
+                    "cut or resample it first (gdal_translate -srcwin or -tr)",
+                    w, h, kMaxRasterCells));
+  }
   double gt[6];
   if (GDALGetGeoTransform(ds.h, gt) != CE_None) {
     return make_error(ErrorCode::kInvalid, "geotransform",

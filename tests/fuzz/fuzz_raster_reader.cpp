@@ -4,7 +4,8 @@
 // shape docs/terrain.md "Input" promises (at least 2 x 2 cells, a north-up grid with a positive
 // cell width, one height per cell, every height finite or NaN); and writing it as a GeoTIFF
 // (write_dem_geotiff, Float32) and reading that back gives the same grid and the same heights
-// rounded to float (NaN where a height was NaN or beyond float's range).
+// rounded to float (NaN where a height was NaN or beyond float's range), for rasters of up to
+// 2^18 cells.
 
 #include <unistd.h>
 
@@ -80,6 +81,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     return 0;
   }
   fuzz::check_grid(*grid);
-  fuzz::check_round_trip(*grid);
+  // The round trip writes a compressed GeoTIFF: kept to rasters small enough to do it at the
+  // fuzzer's pace (the reader's limit itself is 2^27 cells, kMaxRasterCells).
+  if (grid->geometry.cells() <= (std::size_t{1} << 18)) fuzz::check_round_trip(*grid);
   return 0;
 }

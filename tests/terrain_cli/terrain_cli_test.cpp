@@ -252,6 +252,16 @@ TEST_F(TerrainCli, BadRastersAreRefusedAndNothingIsWritten) {
   expect_refused(*this, run(missing), missing, {"no such file"}, 5);
 }
 
+TEST_F(TerrainCli, ARasterDeclaringMoreCellsThanTheLimitIsRefusedBeforeAllocating) {
+  // Found by tests/fuzz/fuzz_raster_reader: a sparse GeoTIFF of a few kilobytes declares
+  // 20000 x 20000 cells (3.2 GB of heights); one of 200000 x 200000 crashed the reader.
+  const std::string huge =
+      (source_dir() / "tests/fuzz/corpus/fuzz_raster_reader/declared_huge.tif").string();
+  const ProcessResult r = run_landsite({"terrain", huge, "-o", path("out.json")});
+  expect_rejected(r, huge, {"20000 x 20000 cells", "at most 134217728 cells", "gdal_translate"});
+  EXPECT_TRUE(entries().empty());
+}
+
 TEST_F(TerrainCli, AbsurdSettingsAreUsageErrorsAndNothingIsWritten) {
   const std::string in = path("flat.tif");
   write_raster(in, RasterSpec{}, [](int, int) { return 0.0; });  // 20 m x 15 m, 0.5 m cells
