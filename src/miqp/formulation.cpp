@@ -14,6 +14,77 @@ double extent_along(std::span<const Vec2> vertices, Vec2 centroid, Vec2 n) noexc
   return support(vertices, n) - dot(n, centroid);
 }
 
+// How many pairs, binaries and rows the pairs of `g`'s pieces with the hazards `which` add.
+struct InstanceSize {
+  std::size_t pairs = 0, binaries = 0, rows = 0;
+};
+
+void count_pairs(const MiqpGeometry& g, std::span<const std::uint32_t> which, bool keep_out,
+                 const FormulationOptions& options, InstanceSize& size) noexcept {
+  const bool coarse = options.search_set == SearchSet::kCoarse && !keep_out;
+  for (const PieceGeometry& piece : g.pieces) {
+    const std::size_t rows_per_binary = options.vertex_form ? piece.vertices.size() : 1;
+    const std::size_t axes = options.complete_axes ? piece.normals.size() : 0;
+    for (std::uint32_t k : which) {
+      const std::size_t directions =
+          (coarse ? kCoarseDirections.size() : g.hazards[k].normals.size()) + axes;
+      size.binaries += directions;
+      size.rows += directions * rows_per_binary;
+    }
+    size.pairs += which.size();
+  }
+}
+
+// Room for the whole instance before it is filled: growing a vector of a large map's rows
+// copies tens of megabytes in one step, which no clock read inside the loop can interrupt
+// (docs/miqp.md "Time limit"). Reserving only maps the memory; pages are touched as rows come.
+void reserve_instance(const MiqpGeometry& geometry, std::span<const std::uint32_t> hazards,
+                      const KeepOutPairs& keep_outs, const FormulationOptions& options,
+                      MiqpInstance& out) {
+  InstanceSize size;
+  count_pairs(geometry, hazards, false, options, size);
+  if (keep_outs.geometry != nullptr) {
+    count_pairs(*keep_outs.geometry, keep_outs.hazards, true, options, size);
+  }
+  out.rows.reserve(size.rows);
+  out.binaries.reserve(size.binaries);
+  out.lateral.reserve(size.binaries);
+  out.pairs.reserve(size.pairs);
+  out.levels.reserve(size.pairs);
+  out.levels_scratch.reserve(size.pairs);
+}
+
+// std::sort's result (the order is total: ties go by index), in steps that each end with a
+// reading of the clock: sorted runs of kSortRun, then passes that merge neighbouring runs into
+// `scratch` and swap the two. Sorting the levels of a map of thousands of hazards takes about a
+// millisecond, more than a short limit's allowance (docs/miqp.md "Time limit"). False when the
+// deadline passed first.
+template <class Less>
+bool sort_before(std::vector<std::uint32_t>& v, std::vector<std::uint32_t>& scratch, Less less,
+                 std::chrono::steady_clock::time_point deadline) {
+  constexpr std::size_t kSortRun = 1024;
+  const std::size_t n = v.size();
+  const auto passed = [deadline] { return std::chrono::steady_clock::now() > deadline; };
+  for (std::size_t i = 0; i < n; i += kSortRun) {
+    if (passed()) return false;
+    std::sort(v.begin() + static_cast<std::ptrdiff_t>(i),
+              v.begin() + static_cast<std::ptrdiff_t>(std::min(n, i + kSortRun)), less);
+  }
+  scratch.resize(n);
+  for (std::size_t width = kSortRun; width < n; width *= 2) {
+    for (std::size_t i = 0; i < n; i += 2 * width) {
+      if (passed()) return false;
+      const auto at = [&v](std::size_t k) { return v.begin() + static_cast<std::ptrdiff_t>(k); };
+      const std::size_t mid = std::min(n, i + width);
+      const std::size_t end = std::min(n, i + 2 * width);
+      std::merge(at(i), at(mid), at(mid), at(end), scratch.begin() + static_cast<std::ptrdiff_t>(i),
+                 less);
+    }
+    v.swap(scratch);
+  }
+  return true;
+}
+
 }  // namespace
 
 HazardGeometry hazard_geometry(const ConvexPolygon& hazard) {
@@ -69,6 +140,7 @@ bool build_instance(const MiqpGeometry& geometry, const FormulationOptions& opti
   out.pairs.clear();
   out.lateral.clear();
   out.levels.clear();
+  reserve_instance(geometry, hazards, keep_outs, options, out);
   out.target = options.target;
   out.weights = options.weights;
   out.big_m = options.big_m;
@@ -114,8 +186,10 @@ bool build_instance(const MiqpGeometry& geometry, const FormulationOptions& opti
       const PieceGeometry& piece = g.pieces[h];
       const Vec2 centroid_s = p_alpha(piece.centroid);
       for (std::uint32_t k : which) {
-        // One clock read per 64 pairs (a pair costs well under a microsecond).
-        if (timed && (out.pairs.size() & 63) == 0 &&
+        // One clock read per 16 pairs: a pair costs well under a microsecond, but the first
+        // build touches fresh pages (some 3 KB a pair, microseconds a page on a virtual
+        // machine), and 64 pairs of them overran a 1 ms limit by 0.3 ms.
+        if (timed && (out.pairs.size() & 15) == 0 &&
             std::chrono::steady_clock::now() > options.deadline) {
           return false;
         }
@@ -205,11 +279,15 @@ bool build_instance(const MiqpGeometry& geometry, const FormulationOptions& opti
   // Alg. 2 line 20: the depth order, Gamma descending: the hazard farthest from L first.
   for (std::uint32_t p = 0; p < out.pairs.size(); ++p) out.levels.push_back(p);
   const auto& pairs = out.pairs;
-  std::sort(out.levels.begin(), out.levels.end(), [&pairs](std::uint32_t i, std::uint32_t j) {
+  const auto deeper_first = [&pairs](std::uint32_t i, std::uint32_t j) {
     return pairs[i].big_gamma != pairs[j].big_gamma ? pairs[i].big_gamma > pairs[j].big_gamma
                                                     : i < j;
-  });
-  return true;
+  };
+  if (!timed) {
+    std::sort(out.levels.begin(), out.levels.end(), deeper_first);
+    return true;
+  }
+  return sort_before(out.levels, out.levels_scratch, deeper_first, options.deadline);
 }
 
 MiqpMatrices assemble_matrices(const MiqpInstance& inst) {
