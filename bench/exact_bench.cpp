@@ -2,15 +2,19 @@
 // paper's target, random targets (median per target, the figure of docs/scale.md), and its two
 // kernels, the exact per-heading solve and the interval bound. Every answer is checked before
 // anything is timed: each pose passes verify, each status is `optimal` with a bound within the
-// tolerance, and the optimum is never worse than a dense sweep (720 exact headings).
+// tolerance, and the optimum is never worse than a dense sweep (720 exact headings). Also the tail
+// over the 1000 Monte Carlo targets (intervals and time per target, p50 / p90 / p99 / max) and the
+// large polygons of docs/scale.md.
 //
 // Machine of the figures in docs/: 2-core x86_64, Debian 12, GCC 12, Release.
 
 #include <benchmark/benchmark.h>
+#include <fmt/core.h>
 #include <time.h>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <random>
@@ -19,6 +23,7 @@
 
 #include "core/hazard_index.hpp"
 #include "exact/heading_solver.hpp"
+#include "experiments/trials.hpp"
 #include "landsite/scenario.hpp"
 #include "landsite/solve.hpp"
 #include "landsite/verify.hpp"
@@ -182,6 +187,108 @@ void BM_ExactIntervalKernels(benchmark::State& state) {
   state.SetLabel("half-width pi/4 / 2^" + std::to_string(state.range(0)));
 }
 BENCHMARK(BM_ExactIntervalKernels)->Arg(0)->Arg(8)->Arg(16)->Unit(benchmark::kMicrosecond);
+
+// The tail of the certified solve (docs/scale.md "Intervals per target on the Monte Carlo
+// set"): the 1000 uniform targets of `landsite montecarlo` (seed 1) on the paper map, each solved
+// once. Counters: p50 / p90 / p99 / max of the intervals (`nodes`) per target, a count that does
+// not depend on the machine's load, and of the CPU time per target. Every answer is checked
+// first: `optimal`, the bound within the tolerance, the pose through verify.
+// LANDSITE_TAIL_CSV=FILE also writes one line per target (index, status, offset, bound, nodes,
+// cpu ms, pose) so that two builds can be compared target by target; the histogram of
+// docs/scale.md goes to stderr.
+// Targets per power-of-two bin of intervals, as in docs/scale.md.
+void print_histogram(const std::vector<double>& nodes) {
+  std::vector<int> bins(16, 0);
+  for (double n : nodes) {
+    const int b = n <= 1 ? 0 : std::min(15, static_cast<int>(std::floor(std::log2(n))));
+    ++bins[static_cast<std::size_t>(b)];
+  }
+  for (std::size_t b = 0; b < bins.size(); ++b) {
+    if (bins[b] == 0) continue;
+    const int lo = b == 0 ? 1 : 1 << b;
+    const int hi = (2 << b) - 1;
+    fmt::print(stderr, "{:>10} {:>5} {}\n",
+               b == 0 ? std::string("1") : fmt::format("{}-{}", lo, hi), bins[b],
+               std::string(static_cast<std::size_t>(bins[b] / 10), '#'));
+  }
+}
+
+void BM_ExactMonteCarloTail(benchmark::State& state) {
+  const Scenario s = load_example("paper_map.json");
+  Planner planner(s);
+  const SolveSettings settings;  // exact, tolerance 1e-6 D_sr
+  const std::vector<Vec2> targets = experiments::uniform_targets(s.region, 1000, 1);
+  std::vector<double> nodes;
+  std::vector<double> ms;
+  std::ofstream csv;
+  if (const char* path = std::getenv("LANDSITE_TAIL_CSV")) csv.open(path);
+  for (auto _ : state) {
+    nodes.clear();
+    ms.clear();
+    for (std::size_t i = 0; i < targets.size(); ++i) {
+      const double c0 = cpu_ms();
+      const SolveResult r = planner.solve(targets[i], settings);
+      ms.push_back(cpu_ms() - c0);
+      nodes.push_back(r.counter("nodes").value_or(0.0));
+      const double tol = 1e-6 * s.d_sr();
+      const bool ok = r.status == Status::kOptimal && r.pose && r.bound <= r.offset &&
+                      r.offset - r.bound <= tol * (1 + 1e-9) && verify(s, *r.pose).safe &&
+                      verify(s, *r.pose).in_region;
+      if (!ok) {
+        state.SkipWithError(fmt::format("target {}: not a verified optimum", i).c_str());
+        return;
+      }
+      if (csv) {
+        csv << fmt::format("{},{},{:.17g},{:.17g},{},{:.4f},{:.17g},{:.17g},{:.17g}\n", i,
+                           to_string(r.status), r.offset, r.bound, nodes.back(), ms.back(),
+                           r.pose->t.x, r.pose->t.y, r.pose->theta);
+      }
+    }
+    if (csv) csv.close();
+  }
+  print_histogram(nodes);
+  for (const auto& [name, q] : {std::pair{"p50", 0.5}, {"p90", 0.9}, {"p99", 0.99}, {"max", 1.0}}) {
+    state.counters[std::string("nodes_") + name] = percentile(nodes, q);
+    state.counters[std::string(name) + "_ms"] = percentile(ms, q);
+  }
+}
+BENCHMARK(BM_ExactMonteCarloTail)->Iterations(1)->Unit(benchmark::kMillisecond);
+
+ConvexPolygon regular_polygon(Vec2 centre, double radius, int sides) {
+  std::vector<Vec2> pts;
+  for (int i = 0; i < sides; ++i) {
+    pts.push_back(centre + rotate(Vec2{radius, 0.0}, 2.0 * kPi * i / sides));
+  }
+  return *ConvexPolygon::from_points(pts);
+}
+
+// 0: the paper map plus a 10,000-gon hazard, at its own target; 1: the grid map with a lander
+// that is one 2,000-gon.
+void BM_ExactLargePolygon(benchmark::State& state) {
+  Scenario s;
+  if (state.range(0) == 0) {
+    s = load_example("paper_map.json");
+    s.hazards.push_back(regular_polygon({5.945, 7.852}, 0.614, 10000));
+  } else {
+    s = load_example("grid_map.json");
+    s.lander = {regular_polygon({0.0, 0.0}, 0.9, 2000)};
+  }
+  Planner planner(s);
+  SolveSettings settings;
+  settings.time_limit_s = 60.0;
+  SolveResult r;
+  for (auto _ : state) {
+    const double c0 = cpu_ms();
+    r = planner.solve(*s.target, settings);
+    state.counters["cpu_ms"] = cpu_ms() - c0;
+  }
+  if (r.pose && !verify(s, *r.pose).safe) state.SkipWithError("unsafe pose");
+  state.counters["nodes"] = r.counter("nodes").value_or(0.0);
+  state.counters["optimal"] = r.status == Status::kOptimal ? 1 : 0;
+  state.counters["gap"] = r.pose ? r.offset - r.bound : kInf;
+  state.SetLabel(state.range(0) == 0 ? "10,000-gon hazard" : "2,000-gon lander");
+}
+BENCHMARK(BM_ExactLargePolygon)->Arg(0)->Arg(1)->Iterations(1)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace landsite
