@@ -105,21 +105,37 @@ void ExactSolver::evaluate(const Node& node, double parent_lower, Vec2 target, O
   // Both bounds from the same obstacles, built once for points closer than the limit.
   heading_.prepare(node.theta_m, target, std::min(out.best.offset, limit));
   const double bound_limit = std::max(0.0, std::min(cut(), limit));
-  const auto b = heading_.prepared_bound(node.half_width, bound_limit);
-  double lower = kInf;
+  // A relaxed bound as a lower bound with its flag: none below the limit makes the limit itself
+  // a bound (infinite once the limit covers the region).
   bool truncated = false;
-  if (b) {
-    lower = b->distance;
-  } else if (!(covers && bound_limit == limit)) {
-    // No point of the relaxation below the limit: the limit itself is a bound.
-    lower = bound_limit;
-    truncated = bound_limit < cut();
-  }
+  const auto as_lower = [&](const std::optional<FreePoint>& found, bool& cut_short) {
+    cut_short = false;
+    if (found) return found->distance;
+    if (covers && bound_limit == limit) return kInf;
+    cut_short = bound_limit < cut();
+    return bound_limit;
+  };
+  const auto b = heading_.prepared_bound(node.half_width, bound_limit);
   // The parent's bound holds for the child as well.
-  lower = std::max(lower, parent_lower);
+  double lower = std::max(as_lower(b, truncated), parent_lower);
   if (lower >= cut()) return discard(lower);
   improve(heading_.prepared_solve(std::min(out.best.offset, limit)), node.theta_m, out);
   if (lower >= cut()) return discard(lower);
+  // Turning about the crossing of the contact normals at the relaxed optimum makes both
+  // contacts second order in the half-width (docs/certificate.md section 3, "Kind 3"); the
+  // larger of two valid bounds is valid.
+  if (b && b->distance > 0.0) {
+    if (const auto centre = heading_.contact_centre(b->p)) {
+      bool cut_short = false;
+      const double about =
+          as_lower(heading_.prepared_bound_about(*centre, node.half_width, bound_limit), cut_short);
+      if (about > lower) {
+        lower = about;
+        truncated = cut_short;
+      }
+      if (lower >= cut()) return discard(lower);
+    }
+  }
   heap_.push_back(Node{lower, node.theta_m, node.half_width, node.depth, truncated});
   std::push_heap(heap_.begin(), heap_.end(), heap_after<Node>);
 }

@@ -23,17 +23,47 @@ Vec2 clamp_to(const Box2& box, Vec2 p) {
   return {std::clamp(p.x, box.min.x, box.max.x), std::clamp(p.y, box.min.y, box.max.y)};
 }
 
-// Adds the W-projection of the target onto [a, b] and the vertex a as candidates, and keeps the
-// edge for the crossing step, when any of it lies within the limit.
+bool has_sweep(const FreePointQuery& q) noexcept { return q.sweep.x != 0.0 || q.sweep.y != 0.0; }
+
+// A lower estimate of the W-distance from the query's target to a box: to L, less the
+// segment's half-length (the triangle inequality).
+double box_distance(const FreePointQuery& q, const Box2& box) noexcept {
+  const double d = weighted_distance_to_box(q.weights, q.target, box);
+  if (!has_sweep(q)) return d;
+  return d - std::sqrt(q.weights.x * q.sweep.x * q.sweep.x + q.weights.y * q.sweep.y * q.sweep.y);
+}
+
+// Adds the W-closest points of [a, b] to the target and the vertex a as candidates, and keeps
+// the edge for the crossing step, when any of it lies within the limit. For a point target the
+// closest point is the W-projection of L; for a segment target S the distance to S is convex
+// along the edge, and the closest points of two segments are a crossing (distance 0), the
+// projection of an end of S onto [a, b], or an end of [a, b] (a vertex, itself a candidate).
 void add_edge(const FreePointQuery& q, Vec2 a, Vec2 b, std::uint32_t owner,
               FreePointWorkspace& ws) {
   const Box2 box = segment_box(a, b);
-  if (weighted_distance_to_box(q.weights, q.target, box) >= q.limit) return;
-  const Vec2 proj = weighted_projection(q.weights, a, b, q.target);
-  const double d = weighted_offset(q.weights, proj, q.target);
-  if (d >= q.limit) return;
-  ws.candidates.push_back({d, proj});
-  const double da = weighted_offset(q.weights, a, q.target);
+  if (box_distance(q, box) >= q.limit) return;
+  if (!has_sweep(q)) {
+    const Vec2 proj = weighted_projection(q.weights, a, b, q.target);
+    const double d = weighted_offset(q.weights, proj, q.target);
+    if (d >= q.limit) return;
+    ws.candidates.push_back({d, proj});
+  } else {
+    const Vec2 s0 = q.target - q.sweep;
+    const Vec2 s1 = q.target + q.sweep;
+    double nearest = kInf;
+    const auto add = [&](Vec2 p) {
+      const double d = target_distance(q, p);
+      nearest = std::min(nearest, d);
+      if (d < q.limit) ws.candidates.push_back({d, p});
+    };
+    add(weighted_projection(q.weights, a, b, s0));
+    add(weighted_projection(q.weights, a, b, s1));
+    if (const auto x = segment_intersection(a, b, s0, s1)) add(*x);
+    nearest = std::min(nearest, target_distance(q, b));
+    nearest = std::min(nearest, target_distance(q, a));
+    if (nearest >= q.limit) return;
+  }
+  const double da = target_distance(q, a);
   if (da < q.limit) ws.candidates.push_back({da, a});
   ws.edges.push_back({a, b, box, owner});
 }
@@ -42,7 +72,7 @@ void add_crossing(const FreePointQuery& q, const FreePointWorkspace::Edge& e,
                   const FreePointWorkspace::Edge& f, FreePointWorkspace& ws) {
   if (!e.box.intersects(f.box)) return;
   if (const auto x = segment_intersection(e.a, e.b, f.a, f.b)) {
-    const double d = weighted_offset(q.weights, *x, q.target);
+    const double d = target_distance(q, *x);
     if (d < q.limit) ws.candidates.push_back({d, *x});
   }
 }
@@ -144,6 +174,12 @@ void add_crossings(const FreePointQuery& q, FreePointWorkspace& ws) {
 }
 
 }  // namespace
+
+double target_distance(const FreePointQuery& q, Vec2 p) noexcept {
+  if (!has_sweep(q)) return weighted_offset(q.weights, p, q.target);
+  const Vec2 s = weighted_projection(q.weights, q.target - q.sweep, q.target + q.sweep, p);
+  return weighted_offset(q.weights, p, s);
+}
 
 double weighted_distance_to_box(Vec2 weights, Vec2 target, const Box2& box) noexcept {
   const double dx = std::max({0.0, box.min.x - target.x, target.x - box.max.x});
@@ -250,7 +286,7 @@ std::optional<FreePoint> nearest_free_point(const ObstacleSet& obstacles, const 
   ws.candidates.clear();
   ws.edges.clear();
   for (std::size_t i = 0; i < obstacles.size(); ++i) {
-    if (weighted_distance_to_box(q.weights, q.target, obstacles.box(i)) >= q.limit) continue;
+    if (box_distance(q, obstacles.box(i)) >= q.limit) continue;
     const auto v = obstacles.vertices(i);
     for (std::size_t j = 0; j < v.size(); ++j) {
       add_edge(q, v[j], v[(j + 1) % v.size()], static_cast<std::uint32_t>(i), ws);
@@ -274,7 +310,7 @@ std::optional<FreePoint> nearest_free_point(const ObstacleSet& obstacles, const 
     if (!is_free_hinted(obstacles, q, end->p, hint, &ws)) continue;
     // Clamping moves the point by at most inside_tol (it passed the region test with it).
     const Vec2 p = clamp_to(q.region, end->p);
-    return FreePoint{p, weighted_offset(q.weights, p, q.target)};
+    return FreePoint{p, target_distance(q, p)};
   }
   return std::nullopt;
 }

@@ -4,11 +4,12 @@
 // |d|_W = sqrt(qx dx^2 + qy dy^2). This is the kernel of the exact solver at one heading
 // (docs/certificate.md, section 2).
 //
-// Why the candidates suffice: let p* be the answer. If p* = L we test L first. Otherwise p*
-// lies on the boundary of the free set, which is made of pieces of obstacle edges and box
-// edges. On such a piece (a segment) the W-distance to L is convex, so its minimum is either the
-// W-projection of L onto the piece's supporting segment or an end of the piece; an end is an
-// obstacle vertex, a box corner, or a crossing of two edges. We generate all of those within
+// Why the candidates suffice (a target point L; a target segment S in the comment of
+// FreePointQuery::sweep and docs/certificate.md section 3): let p* be the answer. If p* = L we test
+// L first. Otherwise p* lies on the boundary of the free set, which is made of pieces of obstacle
+// edges and box edges. On such a piece (a segment) the W-distance to L is convex, so its minimum is
+// either the W-projection of L onto the piece's supporting segment or an end of the piece; an end
+// is an obstacle vertex, a box corner, or a crossing of two edges. We generate all of those within
 // the limit, sort them by distance and return the first that is free: no free point is closer,
 // because the closest one is among the candidates.
 
@@ -21,7 +22,10 @@
 namespace landsite {
 
 struct FreePointQuery {
-  Vec2 target;             ///< L
+  Vec2 target;  ///< L
+  /// The target is the segment [L - sweep, L + sweep] (docs/certificate.md section 3, "Kind 3"):
+  /// distances are W-distances to that segment. Zero (the default): the point L.
+  Vec2 sweep{0.0, 0.0};
   Vec2 weights{1.0, 1.0};  ///< qx, qy of the W-norm
   Box2 region;             ///< the point must lie in this box
   double limit = kInf;     ///< only points with W-distance < limit are of interest
@@ -70,6 +74,9 @@ class FreePointWorkspace {
 /// Obstacles with more vertices are tested against their erosion by inside_tol with a binary
 /// search (O(log n)); smaller ones edge by edge.
 inline constexpr std::size_t kBinarySearchVertices = 32;
+
+/// W-distance from p to the query's target (the point L, or the segment when q.sweep != 0).
+double target_distance(const FreePointQuery& q, Vec2 p) noexcept;
 
 /// W-distance from `target` to a box (0 inside).
 double weighted_distance_to_box(Vec2 weights, Vec2 target, const Box2& box) noexcept;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include "exact/polygon_offset.hpp"
 
@@ -92,7 +93,7 @@ void HeadingSolver::build_obstacles(double theta_rad, const Box2& query_box, Vec
 }
 
 void HeadingSolver::erode_obstacles(const ObstacleSet& from, double half_width, double extra,
-                                    ObstacleSet& to) {
+                                    Vec2 centre, ObstacleSet& to) {
   to.clear();
   // Dropping near-duplicate vertices of an eroded obstacle only shrinks it (see erode_convex);
   // 1e-12 D_sr is far below any length that matters and far above rounding.
@@ -103,13 +104,16 @@ void HeadingSolver::erode_obstacles(const ObstacleSet& from, double half_width, 
     const auto v = from.vertices(i);
     if (tag < kKeepOutTag) {
       relax_obstacle(v, from.normals(i), tag / hazard_count, tag % hazard_count, tag, half_width,
-                     extra, to);
+                     extra, centre, to);
       continue;
     }
+    // A keep-out does not turn; about F + centre it moves by R(delta) centre - centre, at most
+    // |centre| 2 sin(w / 2) (docs/certificate.md section 3, "Kind 3").
+    const double moved = norm(centre) * 2.0 * std::sin(0.5 * std::min(std::abs(half_width), kPi));
     if (clip_.size() < 2 * v.size()) clip_.resize(2 * v.size());  // keep-outs: 64 vertices
     const std::span<Vec2> slot = to.reserve_vertices(2 * v.size());
-    const std::size_t m =
-        erode_convex(v, from.normals(i), extra, merge_tol, slot, {clip_.data(), 2 * v.size()});
+    const std::size_t m = erode_convex(v, from.normals(i), extra + moved, merge_tol, slot,
+                                       {clip_.data(), 2 * v.size()});
     if (m == 0) {
       to.cancel();
     } else {
@@ -141,6 +145,40 @@ double arc_support(Vec2 u, Vec2 a, double ra, double sin_w, double cos_w,
   return std::max(ua * one_minus_cos + std::abs(cross(u, a)) * sin_w, 0.0);
 }
 
+// Kind 2b (docs/certificate.md section 3): the foot z of the perpendicular from the turning
+// point (the origin of A' = A + centre) onto the line of edge v -> v + 1 of A', when the disc of
+// radius `margin` about z lies in R(delta) A' for every |delta| <= w, i.e. for every edge
+// (outward normal m, offset d = m . a) the arc R(-delta) z keeps m . R(-delta) z + margin <= d.
+// The largest m . R(-delta) z over the arc is |z| when the angle beta from m to z is at most w,
+// else (m . z) cos w + |m x z| sin w. Then hazard vertex + z - centre lies in every C'(delta).
+std::optional<Vec2> edge_foot_point(std::span<const Vec2> av, std::size_t v, Vec2 centre,
+                                    double sin_w, double cos_w, double margin) noexcept {
+  const std::size_t na = av.size();
+  const Vec2 a0 = av[v] + centre;
+  const Vec2 e = av[(v + 1) % na] - av[v];
+  const double len = norm(e);
+  if (!(len > 0.0)) return std::nullopt;
+  const Vec2 m{e.y / len, -e.x / len};  // outward for CCW
+  // On the edge's line moved in by the margin; a turning point outside that line (d < 0) needs
+  // the foot pushed out to d / cos w, where the tangent lines at +/- w cross.
+  const double d = dot(m, a0) - margin;
+  const double t = d > 0.0 ? d : d / cos_w;
+  const Vec2 z = m * t;
+  const double zn = std::abs(t);
+  for (std::size_t i = 0; i < na; ++i) {
+    if (i == v) continue;  // holds by construction: the largest m . R(-delta) z is d
+    const Vec2 ai = av[i] + centre;
+    const Vec2 ei = av[(i + 1) % na] - av[i];
+    const double li = norm(ei);
+    if (!(li > 0.0)) continue;
+    const Vec2 mi{ei.y / li, -ei.x / li};
+    const double mz = dot(mi, z);
+    const double reach = mz >= zn * cos_w ? zn : mz * cos_w + std::abs(cross(mi, z)) * sin_w;
+    if (!(reach + margin <= dot(mi, ai))) return std::nullopt;
+  }
+  return z;
+}
+
 // True when the CCW vertex list is strictly convex and winds once: every turn is left (and so
 // less than pi), and the edge directions pass the direction +x exactly once (from below the
 // x axis to above it), i.e. they make one revolution.
@@ -161,7 +199,7 @@ bool strictly_convex(std::span<const Vec2> p) noexcept {
 
 void HeadingSolver::relax_obstacle(std::span<const Vec2> exact, std::span<const Vec2> exact_normals,
                                    std::size_t h, std::size_t k, std::uint32_t tag,
-                                   double half_width, double extra, ObstacleSet& to) {
+                                   double half_width, double extra, Vec2 centre, ObstacleSet& to) {
   const double merge_tol = 1e-3 * scenario_.tolerance();
   const double w = std::min(std::abs(half_width), kPi);
   const double chord = 2.0 * std::sin(0.5 * w);
@@ -175,7 +213,7 @@ void HeadingSolver::relax_obstacle(std::span<const Vec2> exact, std::span<const 
   const double* gap = &vertex_gap_[gap_begin_[k]];
   const std::span<const Vec2> av = rotated_[h];
   const std::size_t na = av.size();
-  const std::size_t need = 2 * exact.size() + nh + na;
+  const std::size_t need = 3 * exact.size() + nh + 2 * na;
   if (points_.size() < need + 1) points_.resize(need + 1);
   if (clip_.size() < 4 * exact.size()) clip_.resize(4 * exact.size());
 
@@ -204,7 +242,8 @@ void HeadingSolver::relax_obstacle(std::span<const Vec2> exact, std::span<const 
     const std::size_t hj = (ih0 + i) % nh;
     const std::size_t v = (ia0 + j) % na;
     const std::size_t prev = hj == 0 ? nh - 1 : hj - 1;
-    const Vec2 a = av[v];
+    // The arc of the vertex about the turning point F + centre (kind 3; centre 0: kind 2).
+    const Vec2 a = av[v] + centre;
     const Vec2 n0 = hn[prev];
     const Vec2 n1 = hn[hj];
     const double det = cross(n0, n1);
@@ -228,12 +267,19 @@ void HeadingSolver::relax_obstacle(std::span<const Vec2> exact, std::span<const 
           inside = dot(hn[e], p - hv[e]) <= -se + slack;
         }
       }
-      if (inside) points_[count++] = hv[hj] + d + a;
+      if (inside) points_[count++] = hv[hj] + d + av[v];
     }
     // Advance as the Minkowski merge does (minkowski_sum in the geometry kernels).
     const Vec2 eh = hv[(hj + 1) % nh] - hv[hj];
-    const Vec2 ea = av[(v + 1) % na] - a;
+    const Vec2 ea = av[(v + 1) % na] - av[v];
     const double c = (i < nh && j < na) ? cross(eh, ea) : (i < nh ? 1.0 : -1.0);
+    // The lander edge v -> v + 1 comes next at hazard vertex hj: its kind-2b point.
+    if (c <= 0.0 && j < na && na <= kMaxTestedVertices) {
+      if (const auto z = edge_foot_point(av, v, centre, sin_w, cos_w, extra + slack)) {
+        points_[count++] = hv[hj] + *z - centre;
+        ++pairs;
+      }
+    }
     if (c > 0.0) {
       ++i;
     } else if (c < 0.0) {
@@ -255,8 +301,13 @@ void HeadingSolver::relax_obstacle(std::span<const Vec2> exact, std::span<const 
   {
     const std::span<Vec2> out{clip_.data(), 2 * exact.size()};
     const std::span<Vec2> scratch{clip_.data() + out.size(), out.size()};
-    const std::size_t m1 = erode_convex(exact, exact_normals, piece_radius_[h] * chord + extra,
-                                        merge_tol, out, scratch);
+    double radius = piece_radius_[h];
+    if (centre.x != 0.0 || centre.y != 0.0) {
+      radius = 0.0;
+      for (const Vec2 a : av) radius = std::max(radius, norm(a + centre));
+    }
+    const std::size_t m1 =
+        erode_convex(exact, exact_normals, radius * chord + extra, merge_tol, out, scratch);
     for (std::size_t m = 0; m < m1; ++m) points_[count++] = out[m];
   }
   if (count < 3) return;
@@ -269,8 +320,8 @@ void HeadingSolver::relax_obstacle(std::span<const Vec2> exact, std::span<const 
   }
 }
 
-std::optional<FreePoint> HeadingSolver::free_point(const ObstacleSet& obstacles, bool /*bound*/,
-                                                   Vec2 target, double limit) {
+std::optional<FreePoint> HeadingSolver::free_point(const ObstacleSet& obstacles, Vec2 target,
+                                                   double limit, Vec2 sweep, double grow) {
   const double tol = scenario_.tolerance();
   FreePointQuery q;
   q.target = target;
@@ -280,7 +331,8 @@ std::optional<FreePoint> HeadingSolver::free_point(const ObstacleSet& obstacles,
   // the bound's free set larger at zero width (as when it also admitted verify's whole
   // tolerance), poses in the difference would keep every bound finite while the exact solve
   // never finds them, and intervals would split without end.
-  q.region = scenario_.region;
+  q.region = grow > 0.0 ? scenario_.region.inflated(grow) : scenario_.region;
+  q.sweep = sweep;
   q.limit = limit;
   // A tenth of verify's tolerance: a point accepted here is deeper than verify allows by no
   // more than rounding (~1e-15 D_sr) plus the region clamp (also <= this), so verify passes it.
@@ -292,9 +344,9 @@ std::optional<FreePoint> HeadingSolver::free_point(const ObstacleSet& obstacles,
 std::optional<FreePoint> HeadingSolver::solve_within(double theta_rad, double half_width,
                                                      Vec2 target, double limit) {
   build_obstacles(theta_rad, reach_box(target, limit), target, limit, obstacles_);
-  if (half_width < 0.0) return free_point(obstacles_, false, target, limit);
-  erode_obstacles(obstacles_, half_width, bound_slack_, eroded_);
-  return free_point(eroded_, true, target, limit);
+  if (half_width < 0.0) return free_point(obstacles_, target, limit);
+  erode_obstacles(obstacles_, half_width, bound_slack_, {0.0, 0.0}, eroded_);
+  return free_point(eroded_, target, limit);
 }
 
 std::optional<FreePoint> HeadingSolver::search(double theta_rad, double half_width, Vec2 target,
@@ -332,12 +384,102 @@ void HeadingSolver::prepare(double theta_rad, Vec2 target, double limit) {
 }
 
 std::optional<FreePoint> HeadingSolver::prepared_bound(double half_width, double limit) {
-  erode_obstacles(obstacles_, std::abs(half_width), bound_slack_, eroded_);
-  return free_point(eroded_, true, prepared_target_, limit);
+  erode_obstacles(obstacles_, std::abs(half_width), bound_slack_, {0.0, 0.0}, eroded_);
+  return free_point(eroded_, prepared_target_, limit);
 }
 
 std::optional<FreePoint> HeadingSolver::prepared_solve(double limit) {
-  return free_point(obstacles_, false, prepared_target_, limit);
+  return free_point(obstacles_, prepared_target_, limit);
+}
+
+// Kind 3 (docs/certificate.md section 3): with the lander turning about F + c, the pose
+// (F, theta_m + delta) places every piece where (G, theta_m + delta) turned about G + c does,
+// G = F + u(delta), u(delta) = R(delta) c - c. The relaxed obstacles about c contain G for no
+// safe pose; G lies in the region grown by |u| <= |c| 2 sin(w / 2); and |F - L|_W is the
+// W-distance from G to L + u(delta), a point of an arc that lies within |c| (1 - cos w) of the
+// segment L +/- sin(w) perp(c). So the distance from the free set to that segment, less
+// sqrt(max q) |c| (1 - cos w), bounds every safe pose of the interval.
+std::optional<FreePoint> HeadingSolver::prepared_bound_about(Vec2 centre, double half_width,
+                                                             double limit) {
+  const double w = std::min(std::abs(half_width), kPi);
+  const double c = norm(centre);
+  if (c == 0.0) return prepared_bound(half_width, limit);
+  erode_obstacles(obstacles_, w, bound_slack_, centre, eroded_);
+  const double w_max = std::sqrt(std::max(scenario_.weights.x, scenario_.weights.y));
+  const double sag = w_max * c * 2.0 * std::sin(0.5 * w) * std::sin(0.5 * w) * (1.0 + 1e-12);
+  const double grow = c * 2.0 * std::sin(0.5 * w) * (1.0 + 1e-12);
+  auto found = free_point(eroded_, prepared_target_, limit + sag, perp(centre) * std::sin(w), grow);
+  if (!found) return std::nullopt;
+  found->distance = std::max(0.0, found->distance - sag);
+  return found;
+}
+
+std::optional<Vec2> HeadingSolver::contact_centre(Vec2 p) const {
+  // The two obstacles whose boundary is nearest to p, with the edge that is nearest.
+  struct Contact {
+    double gap = kInf;
+    std::size_t obstacle = 0;
+    std::size_t edge = 0;
+  };
+  Contact first;
+  Contact second;
+  for (std::size_t i = 0; i < obstacles_.size(); ++i) {
+    if (obstacles_.tag(i) >= kKeepOutTag) continue;
+    const auto v = obstacles_.vertices(i);
+    const auto n = obstacles_.normals(i);
+    double best = -kInf;
+    std::size_t edge = 0;
+    for (std::size_t e = 0; e < v.size(); ++e) {
+      const double s = dot(n[e], p - v[e]);
+      if (s > best) {
+        best = s;
+        edge = e;
+      }
+    }
+    const Contact c{std::abs(best), i, edge};
+    if (c.gap < first.gap) {
+      second = first;
+      first = c;
+    } else if (c.gap < second.gap) {
+      second = c;
+    }
+  }
+  if (!std::isfinite(second.gap)) return std::nullopt;
+  const std::uint32_t hazard_count = static_cast<std::uint32_t>(scenario_.hazards.size());
+  // The contact point relative to F and the contact normal of one C_hk edge: a hazard edge
+  // against a lander vertex a (the point -a), or a lander edge against a hazard vertex.
+  const auto contact = [&](const Contact& c, Vec2& point, Vec2& normal) {
+    const std::uint32_t tag = obstacles_.tag(c.obstacle);
+    normal = obstacles_.normals(c.obstacle)[c.edge];
+    const ConvexPolygon& hazard = scenario_.hazards[tag % hazard_count];
+    const std::span<const Vec2> av = rotated_[tag / hazard_count];
+    double facing = -kInf;
+    for (const Vec2 hn : hazard.normals()) facing = std::max(facing, dot(hn, normal));
+    if (facing > 1.0 - 1e-9) {
+      std::size_t best = 0;
+      for (std::size_t i = 1; i < av.size(); ++i) {
+        if (dot(av[i], normal) > dot(av[best], normal)) best = i;
+      }
+      point = -av[best];
+    } else {
+      const auto hv = hazard.vertices();
+      std::size_t best = 0;
+      for (std::size_t i = 1; i < hv.size(); ++i) {
+        if (dot(hv[i], normal) > dot(hv[best], normal)) best = i;
+      }
+      point = hv[best] - p;
+    }
+  };
+  Vec2 r1, n1, r2, n2;
+  contact(first, r1, n1);
+  contact(second, r2, n2);
+  const double det = cross(n1, n2);
+  if (std::abs(det) < 1e-3) return std::nullopt;
+  // r1 + t n1 = r2 + s n2: cross with n2.
+  const double t = cross(r2 - r1, n2) / det;
+  const Vec2 centre = r1 + n1 * t;
+  if (!(norm(centre) <= 100.0 * lander_radius_)) return std::nullopt;
+  return centre;
 }
 
 }  // namespace landsite

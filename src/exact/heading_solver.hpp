@@ -8,8 +8,11 @@
 // (docs/certificate.md): for the interval |theta - theta_m| <= w it builds, per C_hk, a convex
 // set contained in C_hk(theta) for every theta of the interval (relax_obstacle in the .cpp:
 // C_hk(theta_m) eroded by r_h * 2 sin(w / 2), r_h = the largest vertex radius of piece h about
-// F, joined with tighter per-vertex erosions of the hazard); the nearest point outside those
-// sets is no farther than the nearest safe F at any heading of the interval.
+// F, joined with tighter per-vertex erosions of the hazard and points at the feet of the lander's
+// edges); the nearest point outside those sets is no farther than the nearest safe F at any
+// heading of the interval. The same with the turn taken about another point F + c
+// (prepared_bound_about) bounds the interval too, second order where two contacts hold the
+// optimum (docs/certificate.md section 3, kinds 2b and 3).
 
 #include <cstdint>
 #include <optional>
@@ -53,6 +56,19 @@ class HeadingSolver {
   std::optional<FreePoint> prepared_bound(double half_width, double limit);
   std::optional<FreePoint> prepared_solve(double limit);
 
+  /// The interval bound of prepared_bound() with the lander's turn taken about the point
+  /// F + centre (surface frame; docs/certificate.md section 3, "Kind 3"): the same proven
+  /// lower bound for every centre, second order in the half-width for the contacts whose
+  /// normals pass through F + centre. centre = 0 is prepared_bound().
+  std::optional<FreePoint> prepared_bound_about(Vec2 centre, double half_width, double limit);
+
+  /// The instantaneous centre of rotation, relative to F, of the two contacts nearest to the
+  /// position p among the prepared exact obstacles: the crossing of the two contact normals
+  /// (hazard edge against lander vertex, or lander edge against hazard vertex). nullopt when
+  /// fewer than two obstacles are near p or their normals are nearly parallel. A heuristic
+  /// choice for prepared_bound_about(), which is a valid bound for any centre.
+  [[nodiscard]] std::optional<Vec2> contact_centre(Vec2 p) const;
+
   /// Extra erosion of the interval bound's obstacles (a length >= 0; default 0), for callers
   /// whose relaxation needs it (the symmetry mismatch of the lander).
   void set_bound_slack(double slack) noexcept { bound_slack_ = slack; }
@@ -90,18 +106,22 @@ class HeadingSolver {
   // Writes the obstacles `from` (built at the heading of rotated_) relaxed for the interval
   // bound of half-width w into `to`; keep-outs are eroded by `extra`, C_hk as in
   // relax_obstacle.
-  void erode_obstacles(const ObstacleSet& from, double half_width, double extra, ObstacleSet& to);
+  void erode_obstacles(const ObstacleSet& from, double half_width, double extra, Vec2 centre,
+                       ObstacleSet& to);
   // Appends to `to` a convex subset of every C_hk(theta), |theta - theta_m| <= w (see the
-  // comment in the .cpp file); `exact` is C_hk(theta_m), A = rotated_[h].
+  // comment in the .cpp file); `exact` is C_hk(theta_m), A = rotated_[h]. The lander turns
+  // about F + centre, and the set is a subset of C_hk(theta) + R(theta - theta_m) centre - centre.
   void relax_obstacle(std::span<const Vec2> exact, std::span<const Vec2> exact_normals,
                       std::size_t h, std::size_t k, std::uint32_t tag, double half_width,
-                      double extra, ObstacleSet& to);
+                      double extra, Vec2 centre, ObstacleSet& to);
   // half_width < 0: the exact per-heading solve; >= 0: the interval bound.
   std::optional<FreePoint> solve_within(double theta_rad, double half_width, Vec2 target,
                                         double limit);
   std::optional<FreePoint> search(double theta_rad, double half_width, Vec2 target, double limit);
-  std::optional<FreePoint> free_point(const ObstacleSet& obstacles, bool bound, Vec2 target,
-                                      double limit);
+  // The nearest free point to the target (or to the segment target +/- sweep), in the region
+  // grown by `grow` in each axis.
+  std::optional<FreePoint> free_point(const ObstacleSet& obstacles, Vec2 target, double limit,
+                                      Vec2 sweep = {0.0, 0.0}, double grow = 0.0);
 
   const Scenario& scenario_;
   const HazardIndex& index_;

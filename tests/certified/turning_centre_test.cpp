@@ -1,0 +1,164 @@
+// Kind 3 of the interval bound (docs/certificate.md section 3): the lander turning about a point
+// F + c other than F, and the nearest free point to a target segment that it needs. Each is
+// checked against independent code: a separating-axis overlap test of the placed pieces, dense
+// sampling of the headings of an interval and of the target segment.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+#include <vector>
+
+#include "core/hazard_index.hpp"
+#include "exact/free_point.hpp"
+#include "exact/heading_solver.hpp"
+#include "support/maps.hpp"
+
+namespace landsite {
+namespace {
+
+using testing::lopsided_lander;
+using testing::paper_lander;
+using testing::random_map;
+
+// Largest separation of the polygons a and b along the edge normals of both (negative: they
+// overlap by that much on every axis), computed from the vertices alone.
+double separation(const std::vector<Vec2>& a, const std::vector<Vec2>& b) {
+  double best = -kInf;
+  for (const auto* p : {&a, &b}) {
+    const auto& q = p == &a ? b : a;
+    for (std::size_t i = 0; i < p->size(); ++i) {
+      const Vec2 e = (*p)[(i + 1) % p->size()] - (*p)[i];
+      const Vec2 n = Vec2{e.y, -e.x} / std::hypot(e.x, e.y);  // outward for CCW
+      double lo = kInf;
+      for (const Vec2 v : q) lo = std::min(lo, dot(n, v - (*p)[i]));
+      best = std::max(best, lo);
+    }
+  }
+  return best;
+}
+
+std::vector<Vec2> placed(const ConvexPolygon& piece, Vec2 f, double theta) {
+  std::vector<Vec2> out;
+  for (const Vec2 v : piece.vertices()) out.push_back(f + rotate(v, theta));
+  return out;
+}
+
+// Every vertex G of a relaxed obstacle about c (c = 0: the plain interval bound), moved back to F =
+// G - (R(delta) c - c), puts its piece against its hazard (closed overlap) at every sampled heading
+// theta_m + delta.
+TEST(TurningCentre, RelaxedObstaclesHoldAtEveryHeadingAboutAnyCentre) {
+  for (unsigned seed = 31; seed < 35; ++seed) {
+    const Scenario s =
+        random_map(seed, 12, 10.0, 0.2, 1.5, seed % 2 ? lopsided_lander() : paper_lander());
+    const HazardIndex index(s.hazards);
+    HeadingSolver solver(s, index);
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    const std::uint32_t hazards = static_cast<std::uint32_t>(s.hazards.size());
+    for (const double w : {0.3, 0.05, 1e-3, 1e-5}) {
+      const double theta_m = -kPi + 2.0 * kPi * unit(rng);
+      // A random centre, and F itself (kinds 1, 2 and 2b alone).
+      const Vec2 random_centre{6.0 * unit(rng) - 3.0, 6.0 * unit(rng) - 3.0};
+      for (const Vec2 c : {random_centre, Vec2{0.0, 0.0}}) {
+        solver.prepare(theta_m, *s.target, 3.0);
+        solver.prepared_bound_about(c, w, 3.0);
+        const ObstacleSet& r = solver.bound_obstacles();
+        ASSERT_GT(r.size(), 0u);
+        for (int j = 0; j < 12; ++j) {
+          const double delta = w * (2.0 * unit(rng) - 1.0);
+          const Vec2 u = rotate(c, delta) - c;
+          for (std::size_t i = 0; i < r.size(); ++i) {
+            const ConvexPolygon& piece = s.lander[r.tag(i) / hazards];
+            const ConvexPolygon& hazard = s.hazards[r.tag(i) % hazards];
+            const std::vector<Vec2> hv(hazard.vertices().begin(), hazard.vertices().end());
+            for (const Vec2 g : r.vertices(i)) {
+              EXPECT_LE(separation(placed(piece, g - u, theta_m + delta), hv), 1e-12)
+                  << "seed " << seed << " w " << w << " delta " << delta;
+            }
+          }
+        }
+      }
+    }
+  }
+}
+
+// The bound about any centre (random ones, and the contact centre the search uses) is never
+// above the exact nearest safe F at any sampled heading of the interval.
+TEST(TurningCentre, BoundAboutAnyCentreIsNeverAboveTheExactAnswerInTheInterval) {
+  const Scenario s = random_map(41, 20);
+  const HazardIndex index(s.hazards);
+  HeadingSolver solver(s, index);
+  HeadingSolver exact(s, index);
+  std::mt19937 rng(41);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  int contact_centres = 0;
+  for (int i = 0; i < 60; ++i) {
+    const Vec2 target{10.0 * unit(rng), 10.0 * unit(rng)};
+    const double theta_m = -kPi + 2.0 * kPi * unit(rng);
+    const double w = std::pow(10.0, -4.0 * unit(rng));
+    const double limit = 2.0 * s.d_sr();
+    solver.prepare(theta_m, target, limit);
+    const auto plain = solver.prepared_bound(w, limit);
+    Vec2 c{4.0 * unit(rng) - 2.0, 4.0 * unit(rng) - 2.0};
+    if (plain) {
+      if (const auto contact = solver.contact_centre(plain->p)) {
+        c = *contact;
+        ++contact_centres;
+      }
+    }
+    const auto b = solver.prepared_bound_about(c, w, limit);
+    for (int j = 0; j < 8; ++j) {
+      const double theta = theta_m + w * (2.0 * unit(rng) - 1.0);
+      const auto f = exact.solve(theta, target);
+      if (!f) continue;
+      ASSERT_TRUE(b) << "a safe pose exists in the interval, so the bound must find a point";
+      EXPECT_LE(b->distance, f->distance + 1e-12) << "target " << i << " theta " << theta;
+    }
+  }
+  EXPECT_GT(contact_centres, 10);
+}
+
+// The nearest free point to a segment target against the nearest free points to dense samples
+// of the segment: never farther than any sample's answer, never closer than the samples allow,
+// and itself free at the distance it reports.
+TEST(TurningCentre, NearestFreePointToASegmentAgainstSampledPoints) {
+  const Scenario s = random_map(51, 16);
+  const HazardIndex index(s.hazards);
+  HeadingSolver solver(s, index);
+  std::mt19937 rng(51);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  for (int i = 0; i < 30; ++i) {
+    const Vec2 target{10.0 * unit(rng), 10.0 * unit(rng)};
+    solver.prepare(-kPi + 2.0 * kPi * unit(rng), target, 2.0 * s.d_sr());
+    const ObstacleSet& obstacles = solver.obstacles();
+    FreePointQuery q;
+    q.target = target;
+    q.weights = i % 2 ? Vec2{1.0, 2.5} : Vec2{1.0, 1.0};
+    q.region = s.region;
+    q.inside_tol = 1e-10;
+    q.sweep = Vec2{unit(rng) - 0.5, unit(rng) - 0.5} * (i % 3 == 0 ? 4.0 : 0.4);
+    FreePointWorkspace ws;
+    const auto seg = nearest_free_point(obstacles, q, ws);
+    ASSERT_TRUE(seg);
+    EXPECT_TRUE(is_free(obstacles, q, seg->p));
+    EXPECT_NEAR(seg->distance, target_distance(q, seg->p), 1e-12);
+    constexpr int kSamples = 400;
+    double sampled = kInf;
+    for (int k = 0; k <= kSamples; ++k) {
+      FreePointQuery p = q;
+      p.sweep = {0.0, 0.0};
+      p.target = q.target + q.sweep * (2.0 * k / kSamples - 1.0);
+      const auto f = nearest_free_point(obstacles, p, ws);
+      ASSERT_TRUE(f);
+      sampled = std::min(sampled, f->distance);
+    }
+    const double spacing = 2.0 * std::hypot(q.sweep.x, q.sweep.y) / kSamples *
+                           std::sqrt(std::max(q.weights.x, q.weights.y));
+    EXPECT_LE(seg->distance, sampled + 1e-12) << "target " << i;
+    EXPECT_GE(seg->distance, sampled - spacing - 1e-12) << "target " << i;
+  }
+}
+
+}  // namespace
+}  // namespace landsite
