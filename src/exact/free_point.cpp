@@ -254,10 +254,99 @@ bool inside(const ObstacleSet& obstacles, std::size_t i, const FreePointQuery& q
 // is_free, testing first the obstacle that blocked the previous candidate: candidates come in
 // order of distance and the nearest ones mostly lie inside the same few obstacles around the
 // target, so a blocked candidate usually costs one test instead of one per obstacle.
+// Above this many obstacles a query builds the grid of FreePointWorkspace.
+constexpr std::size_t kGridObstacles = 24;
+
+// The grid over the obstacles' boxes shrunk by inside_tol (a point deeper than inside_tol in an
+// obstacle lies in that box, so the obstacles listed in its cell are the only ones to test).
+void build_grid(const ObstacleSet& obstacles, const FreePointQuery& q, FreePointWorkspace& ws) {
+  ws.grid_n = 0;
+  if (obstacles.size() <= kGridObstacles) return;
+  Box2 all;
+  for (std::size_t i = 0; i < obstacles.size(); ++i) {
+    const Box2 b = obstacles.box(i).inflated(-q.inside_tol);
+    if (b.min.x > b.max.x || b.min.y > b.max.y) continue;
+    all.expand(b.min);
+    all.expand(b.max);
+  }
+  if (!(all.max.x > all.min.x && all.max.y > all.min.y)) return;
+  const int n =
+      std::clamp(static_cast<int>(std::sqrt(static_cast<double>(obstacles.size()))), 4, 64);
+  ws.grid_box = all;
+  ws.grid_n = n;
+  ws.grid_cell_x = (all.max.x - all.min.x) / n;
+  ws.grid_cell_y = (all.max.y - all.min.y) / n;
+  const std::size_t cells = static_cast<std::size_t>(n) * static_cast<std::size_t>(n);
+  ws.cell_begin.assign(cells + 1, 0);
+  const auto cell_range = [&](const Box2& b, int& x0, int& x1, int& y0, int& y1) {
+    const auto cx = [&](double x) {
+      return std::clamp(static_cast<int>(std::floor((x - all.min.x) / ws.grid_cell_x)), 0, n - 1);
+    };
+    const auto cy = [&](double y) {
+      return std::clamp(static_cast<int>(std::floor((y - all.min.y) / ws.grid_cell_y)), 0, n - 1);
+    };
+    x0 = cx(b.min.x);
+    x1 = cx(b.max.x);
+    y0 = cy(b.min.y);
+    y1 = cy(b.max.y);
+  };
+  // Two passes (count, then fill) over the cells each box covers, one past the cell on each side
+  // so that rounding in the cell of a point can never miss an obstacle.
+  for (int pass = 0; pass < 2; ++pass) {
+    if (pass == 1) {
+      for (std::size_t c = 0; c < cells; ++c) ws.cell_begin[c + 1] += ws.cell_begin[c];
+      ws.cell_items.resize(ws.cell_begin[cells]);
+      ws.cell_fill.assign(ws.cell_begin.begin(), ws.cell_begin.end() - 1);
+    }
+    for (std::size_t i = 0; i < obstacles.size(); ++i) {
+      const Box2 b = obstacles.box(i).inflated(-q.inside_tol);
+      if (b.min.x > b.max.x || b.min.y > b.max.y) continue;
+      int x0, x1, y0, y1;
+      cell_range(b, x0, x1, y0, y1);
+      x0 = std::max(0, x0 - 1);
+      y0 = std::max(0, y0 - 1);
+      x1 = std::min(n - 1, x1 + 1);
+      y1 = std::min(n - 1, y1 + 1);
+      for (int y = y0; y <= y1; ++y) {
+        for (int x = x0; x <= x1; ++x) {
+          const std::size_t c = static_cast<std::size_t>(y) * n + static_cast<std::size_t>(x);
+          if (pass == 0) {
+            ++ws.cell_begin[c + 1];
+          } else {
+            ws.cell_items[ws.cell_fill[c]++] = static_cast<std::uint32_t>(i);
+          }
+        }
+      }
+    }
+  }
+}
+
+// is_free, testing first the obstacle that blocked the previous candidate: candidates come in
+// order of distance and the nearest ones mostly lie inside the same few obstacles around the
+// target, so a blocked candidate usually costs one test instead of one per obstacle. With a
+// grid only the obstacles listed in p's cell are tested (no other one can contain p).
 bool is_free_hinted(const ObstacleSet& obstacles, const FreePointQuery& q, Vec2 p,
                     std::size_t& hint, FreePointWorkspace* ws) {
   if (!q.region.contains(p, q.inside_tol)) return false;
   if (hint < obstacles.size() && inside(obstacles, hint, q, p, ws)) return false;
+  if (ws != nullptr && ws->grid_n > 0) {
+    const Box2& g = ws->grid_box;
+    if (!(p.x >= g.min.x && p.x <= g.max.x && p.y >= g.min.y && p.y <= g.max.y)) return true;
+    const int n = ws->grid_n;
+    const int x =
+        std::clamp(static_cast<int>(std::floor((p.x - g.min.x) / ws->grid_cell_x)), 0, n - 1);
+    const int y =
+        std::clamp(static_cast<int>(std::floor((p.y - g.min.y) / ws->grid_cell_y)), 0, n - 1);
+    const std::size_t c = static_cast<std::size_t>(y) * n + static_cast<std::size_t>(x);
+    for (std::uint32_t k = ws->cell_begin[c]; k < ws->cell_begin[c + 1]; ++k) {
+      const std::size_t i = ws->cell_items[k];
+      if (i != hint && inside(obstacles, i, q, p, ws)) {
+        hint = i;
+        return false;
+      }
+    }
+    return true;
+  }
   for (std::size_t i = 0; i < obstacles.size(); ++i) {
     if (i != hint && inside(obstacles, i, q, p, ws)) {
       hint = i;
@@ -279,6 +368,7 @@ std::optional<FreePoint> nearest_free_point(const ObstacleSet& obstacles, const 
   ws.core.clear();
   ws.core_begin.assign(obstacles.size(), -1);
   ws.core_size.resize(obstacles.size());
+  build_grid(obstacles, q, ws);
   std::size_t target_hint = obstacles.size();
   if (q.limit > 0.0 && is_free_hinted(obstacles, q, q.target, target_hint, &ws)) {
     return FreePoint{q.target, 0.0};

@@ -69,6 +69,14 @@ class FreePointWorkspace {
   std::vector<std::uint32_t> core_size;
   std::vector<Vec2> core;
   std::vector<Vec2> core_scratch;
+  // A uniform grid over the obstacles' boxes, so that a candidate is tested only against the
+  // obstacles whose box meets its cell (built when there are many obstacles).
+  Box2 grid_box;
+  int grid_n = 0;  // cells per side; 0: no grid, every obstacle is tested
+  double grid_cell_x = 0.0, grid_cell_y = 0.0;
+  std::vector<std::uint32_t> cell_begin;  // grid_n * grid_n + 1 offsets into cell_items
+  std::vector<std::uint32_t> cell_items;
+  std::vector<std::uint32_t> cell_fill;
 };
 
 /// Obstacles with more vertices are tested against their erosion by inside_tol with a binary
