@@ -9,8 +9,10 @@
 //   U(I) = the exact nearest safe F at theta_m (HeadingSolver::prepared_solve): an upper bound
 //          on the optimum and, when it improves, the incumbent `best`;
 //   B(I) = the nearest F outside every C_hk(theta_m) eroded by r_h 2 sin(w / 2)
-//          (HeadingSolver::prepared_bound): no pose with theta in I is closer (the proof is in
-//          docs/certificate.md).
+//          (HeadingSolver::prepared_bound, with the tighter per-vertex and per-edge sets of
+//          docs/certificate.md section 3), and the larger of that and the same bound with the
+//          turn taken about the two contacts' instantaneous centre (prepared_bound_about, kind 3):
+//          no pose with theta in I is closer (the proof is in docs/certificate.md).
 // Best first on B: the interval with the lowest bound is split in two halves until
 // best - min B <= tolerance x D_sr (status optimal, `bound` = min B), or every interval is
 // proven empty (infeasible), or the time limit stops the search (the incumbent as feasible,
