@@ -81,8 +81,7 @@ TEST(Termination, HazardCoveringTheRegionWithATinyMargin) {
   expect_verified(planner, r);
 }
 
-// The sweep over a 10,000-vertex hazard completes every heading (the certified search on it
-// does not yet end within a test's budget: docs/scale.md).
+// The sweep over a 10,000-vertex hazard completes every heading.
 TEST(Termination, SweepOverATenThousandVertexHazard) {
   Scenario s = example("paper_map");
   s.hazards.push_back(regular_polygon({5.945, 7.852}, 0.614, 10000));
@@ -92,6 +91,24 @@ TEST(Termination, SweepOverATenThousandVertexHazard) {
   const SolveResult swept = planner.solve(*s.target, sweep);
   ASSERT_EQ(swept.counter("headings").value_or(0), 8);
   expect_verified(planner, swept);
+}
+
+// The certified search over the same map ends with a proof (82 intervals, about 2 s of CPU:
+// docs/scale.md "Large polygons"), its pose through verify and never beaten by a sweep.
+TEST(Termination, ExactOverATenThousandVertexHazardIsCertified) {
+  Scenario s = example("paper_map");
+  s.hazards.push_back(regular_polygon({5.945, 7.852}, 0.614, 10000));
+  Planner planner(s);
+  const SolveResult r = planner.solve(*s.target, with_limit(Method::kExact, 300.0));
+  ASSERT_EQ(r.status, Status::kOptimal);
+  expect_verified(planner, r);
+  EXPECT_LE(r.bound, r.offset);
+  EXPECT_LE(r.offset - r.bound, 1e-6 * s.d_sr() * (1.0 + 1e-9));
+  SolveSettings sweep = with_limit(Method::kSweep);
+  sweep.headings = 8;
+  const SolveResult swept = planner.solve(*s.target, sweep);
+  ASSERT_TRUE(swept.pose.has_value());
+  EXPECT_GE(swept.offset, r.bound);
 }
 
 }  // namespace
