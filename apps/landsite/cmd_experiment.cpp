@@ -1,9 +1,11 @@
-// `landsite experiment grid|table1|paper`: the paper's hand-picked experiments and the whole of
-// its Sec. IV in one run.
+// `landsite experiment grid|table1|paper|dispersion`: the paper's hand-picked experiments, the
+// whole of its Sec. IV in one run, and the price of safety under touchdown errors.
 //   grid    Fig. 7: on the grid map the conforming footprint lands where its circle cannot.
 //   table1  Table 1 / Fig. 8: three targets on the 20 x 20 map, drawn, with every offset.
 //   paper   the Monte Carlo run, grid and table1 together, and the results document beside the
 //           paper's numbers (docs/results.md, through scripts/reproduce-results).
+//   dispersion  mean offset against a guaranteed probability of a safe touchdown, conforming
+//           footprint and circle (docs/certificate.md section 8.5).
 // Every subcommand writes its folder (--out) as a whole, only when everything succeeded.
 
 #include <fmt/core.h>
@@ -16,11 +18,13 @@
 
 #include "cli_common.hpp"
 #include "commands.hpp"
+#include "experiments/dispersion.hpp"
 #include "experiments/folder.hpp"
 #include "experiments/hand_picked.hpp"
 #include "experiments/paper_run.hpp"
 #include "experiments/report_markdown.hpp"
 #include "landsite/io.hpp"
+#include "robust_options.hpp"
 
 namespace landsite::cli {
 namespace {
@@ -254,13 +258,113 @@ int run_paper_command(const PaperOptions& o) {
   return kExitOk;
 }
 
+// ---- dispersion ------------------------------------------------------------------------------
+
+struct DispersionOptions {
+  std::string scenario_path = bundled_example("paper_map.json");
+  std::string methods = "exact,circle";
+  std::string probabilities = "0.5,0.8,0.9,0.95,0.99,0.999";
+  std::size_t targets = ex::DispersionConfig{}.targets;
+  std::uint64_t samples = ex::DispersionConfig{}.samples;
+  std::string seed = "1";
+  unsigned jobs = ex::default_jobs();
+  bool quick = false;
+  std::string out;
+  std::string doc;
+  ErrorOptionText error_text;
+};
+
+// --quick: a run of seconds for tests and a first look (4 targets, 3 probabilities, 2000
+// samples per pose), for each of these options that was not given.
+void apply_quick(const CLI::App& cmd, DispersionOptions& o) {
+  if (cmd.count("--targets") == 0) o.targets = 4;
+  if (cmd.count("--probabilities") == 0) o.probabilities = "0.5,0.9,0.99";
+  if (cmd.count("--samples") == 0) o.samples = 2000;
+}
+
+bool dispersion_config_or_report(const DispersionOptions& o, ex::DispersionConfig& config) {
+  const auto methods = methods_or_report(o.methods);
+  if (!methods) return false;
+  const auto seed = seed_or_report(o.seed);
+  if (!seed) return false;
+  const auto p = parse_numbers(o.probabilities);
+  if (!p || p->empty()) {
+    report_usage(fmt::format("--probabilities: '{}' is not a list of numbers", o.probabilities));
+    return false;
+  }
+  std::optional<ErrorModel> model;
+  if (!finish_error_model(o.error_text, model)) return false;
+  config.scenario_path = o.scenario_path;
+  config.methods = *methods;
+  config.seed = *seed;
+  config.probabilities = *p;
+  config.targets = o.targets;
+  config.samples = o.samples;
+  config.jobs = o.jobs;
+  if (model) config.model = *model;
+  if (auto err = ex::check_dispersion_config(config)) {
+    report_usage(err->message());
+    return false;
+  }
+  return true;
+}
+
+int run_dispersion_command(const CLI::App& cmd, DispersionOptions& o) {
+  if (o.quick) apply_quick(cmd, o);
+  ex::DispersionConfig config;
+  if (!dispersion_config_or_report(o, config)) return kExitBadInput;
+  if (auto err = ex::check_output_folder(o.out)) {
+    report_error("--out", *err);
+    return kExitBadInput;
+  }
+  if (!o.doc.empty() && !fs::is_regular_file(o.doc)) {
+    report_usage(fmt::format("--doc: '{}' is not an existing file", o.doc));
+    return kExitBadInput;
+  }
+  const auto scenario = load_scenario_or_report(o.scenario_path);
+  if (!scenario) return kExitBadInput;
+  const bool tty = ::isatty(STDERR_FILENO) == 1;
+  const auto run = ex::run_dispersion(*scenario, config, [&](std::size_t done, std::size_t total) {
+    if (!tty) return;
+    fmt::print(stderr, "\rdispersion: {}/{} target solves{}", done, total,
+               done == total ? "\n" : "");
+    std::fflush(stderr);
+  });
+  if (!run) {
+    report_error(o.scenario_path, run.error());
+    return kExitBadInput;
+  }
+  if (auto err = ex::write_folder_atomically(o.out, [&](const fs::path& dir) {
+        return ex::write_dispersion_files(*scenario, config, *run, dir);
+      })) {
+    report_error("--out", *err);
+    return kExitBadInput;
+  }
+  if (!o.doc.empty()) {
+    const auto old = read_file(o.doc);
+    if (!old) {
+      report_error(o.doc, old.error());
+      return kExitBadInput;
+    }
+    const std::string section =
+        ex::dispersion_markdown(*scenario, config, *run, link_prefix(o.doc, o.out));
+    if (auto err = write_file_atomically(o.doc, ex::splice_dispersion_section(*old, section))) {
+      report_error(o.doc, *err);
+      return kExitBadInput;
+    }
+  }
+  fmt::print("{}", ex::dispersion_markdown(*scenario, config, *run, ""));
+  fmt::print("\nwritten to {}{}\n", o.out, o.doc.empty() ? "" : " and " + o.doc);
+  return kExitOk;
+}
+
 }  // namespace
 
 void register_experiment(CLI::App& root, int& exit_code) {
   CLI::App* cmd = root.add_subcommand(
       "experiment",
       "the paper's experiments: grid (Fig. 7), table1 (Table 1), paper (all of Sec. "
-      "IV and the results document)");
+      "IV and the results document); dispersion (offset against P(safe touchdown))");
   cmd->require_subcommand(1);
 
   auto g = std::make_shared<GridOptions>();
@@ -310,6 +414,39 @@ void register_experiment(CLI::App& root, int& exit_code) {
   paper->add_option("--source-label", p->source_label,
                     "what was built (a commit), named in the document");
   paper->callback([p, &exit_code] { exit_code = run_paper_command(*p); });
+
+  auto d = std::make_shared<DispersionOptions>();
+  CLI::App* dispersion = cmd->add_subcommand(
+      "dispersion",
+      "mean offset against a guaranteed probability of a safe touchdown, conforming footprint "
+      "(exact) and circle, on random targets");
+  dispersion->add_option("scenario", d->scenario_path, "scenario JSON (default: the paper map)");
+  dispersion->add_option("--targets", d->targets, "random targets (uniform in the region)")
+      ->check(CLI::Range(std::size_t{1}, std::size_t{1000000}))
+      ->capture_default_str();
+  dispersion->add_option("--seed", d->seed, "seed of the targets and of the assess samples")
+      ->capture_default_str();
+  dispersion
+      ->add_option("--probabilities", d->probabilities,
+                   "guaranteed probabilities P, increasing, each in (0, 1)")
+      ->capture_default_str();
+  dispersion->add_option("--methods", d->methods, "comma-separated methods")->capture_default_str();
+  add_error_model_options(dispersion, d->error_text);
+  dispersion->add_option("--samples", d->samples, "assess samples per pose")
+      ->check(CLI::Range(std::uint64_t{1}, std::uint64_t{100000000}))
+      ->capture_default_str();
+  dispersion->add_option("--jobs", d->jobs, "threads, one Planner each")
+      ->check(CLI::Range(1U, 4096U))
+      ->capture_default_str();
+  dispersion->add_flag("--quick", d->quick,
+                       "a run of seconds: 4 targets, P = 0.5, 0.9, 0.99, 2000 samples per pose "
+                       "(each unless given)");
+  dispersion->add_option("--out", d->out, "output folder, written as a whole")->required();
+  dispersion->add_option("--doc", d->doc,
+                         "also put the results section into this Markdown file (replaced there "
+                         "on a new run), linking into --out");
+  dispersion->callback(
+      [d, dispersion, &exit_code] { exit_code = run_dispersion_command(*dispersion, *d); });
 }
 
 }  // namespace landsite::cli

@@ -1,6 +1,9 @@
-// `landsite montecarlo [SCENARIO] --trials N --seed S --methods M,... --out DIR [--jobs J]`: the
-// paper's Monte Carlo experiment (Sec. IV.C): uniform random targets, each solved by every
-// method; writes trials.csv, summary.json, the figures and report.md into DIR, all or nothing.
+// `landsite montecarlo [SCENARIO] --trials N --seed S --methods M,... --out DIR [--jobs J]
+//  [--sigma SX,SY[,RHO] --sigma-heading DEG]`: the paper's Monte Carlo experiment (Sec. IV.C):
+// uniform random targets, each solved by every method; with the error model, one touchdown
+// error per trial applied to every pose and the actual touchdown checked exactly
+// (docs/certificate.md section 8.5). Writes trials.csv, summary.json, the figures and report.md
+// into DIR, all or nothing.
 
 #include <fmt/core.h>
 #include <unistd.h>
@@ -17,6 +20,7 @@
 #include "experiments/montecarlo_report.hpp"
 #include "experiments/report_markdown.hpp"
 #include "landsite/solve.hpp"
+#include "robust_options.hpp"
 
 namespace landsite::cli {
 namespace {
@@ -31,6 +35,7 @@ struct MonteCarloOptions {
   std::size_t draw = 8;
   bool quiet = false;
   SolveSettings settings;
+  ErrorOptionText error_text;
 };
 
 // A one-line bar, redrawn in place; only on a terminal, so that logs and pipes stay clean.
@@ -68,6 +73,8 @@ int run_montecarlo(MonteCarloOptions& o) {
     return kExitBadInput;
   }
   if (!finish_solver_options(*methods, o.settings)) return kExitBadInput;
+  std::optional<ErrorModel> touchdown_errors;
+  if (!finish_error_model(o.error_text, touchdown_errors)) return kExitBadInput;
   // Checked before the trials run: a bad --out is found in milliseconds, not after minutes.
   if (auto err = experiments::check_output_folder(o.out)) {
     report_error("--out", *err);
@@ -84,6 +91,7 @@ int run_montecarlo(MonteCarloOptions& o) {
   config.settings = o.settings;
   config.jobs = o.jobs;
   config.drawn_trials = o.draw;
+  config.touchdown_errors = touchdown_errors;
   ProgressBar bar;
   const auto run = experiments::run_monte_carlo(
       *scenario, config, [&bar](std::size_t done, std::size_t total) { bar.update(done, total); });
@@ -99,6 +107,10 @@ int run_montecarlo(MonteCarloOptions& o) {
   }
   if (!o.quiet) {
     fmt::print("{}", experiments::summary_tables_markdown(run->summary));
+    if (run->touchdowns) {
+      fmt::print("\n{}",
+                 experiments::touchdown_table_markdown(*run->touchdowns, run->touchdown_summary));
+    }
     fmt::print("\n{} trials x {} methods in {:.1f} s on {} threads; written to {}\n", o.trials,
                methods->size(), run->wall_s, o.jobs, o.out);
   }
@@ -133,6 +145,8 @@ void register_montecarlo(CLI::App& root, int& exit_code) {
   cmd->add_flag("--quiet", o->quiet, "print nothing on success");
   // The settings of `landsite solve`, each for the methods of the run that honour it.
   add_solver_options(cmd, o->settings);
+  // One touchdown error per trial, drawn with --seed, applied to every method's pose.
+  add_error_model_options(cmd, o->error_text);
   cmd->callback([o, &exit_code] { exit_code = run_montecarlo(*o); });
 }
 

@@ -19,6 +19,10 @@ Expected<MonteCarloRun> run_monte_carlo(const Scenario& scenario, const MonteCar
   run.load_average = load;
   run.summary = summarize(*grid, scenario.d_sr(), 100.0 * config.settings.tolerance_or_default());
   run.grid = std::move(*grid);
+  if (config.touchdown_errors) {
+    run.touchdowns = sample_touchdowns(scenario, run.grid, *config.touchdown_errors, config.seed);
+    run.touchdown_summary = summarize_touchdowns(run.grid, *run.touchdowns);
+  }
   return run;
 }
 

@@ -6,10 +6,12 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "experiments/summary.hpp"
+#include "experiments/touchdowns.hpp"
 #include "experiments/trials.hpp"
 #include "landsite/expected.hpp"
 #include "landsite/scenario.hpp"
@@ -26,14 +28,18 @@ struct MonteCarloConfig {
   SolveSettings settings;        ///< `method` is set per method
   unsigned jobs = 1;             ///< threads
   std::size_t drawn_trials = 8;  ///< at most this many trials drawn like the paper's Fig. 8
+  /// --sigma/--sigma-heading: one touchdown error per trial (touchdowns.hpp), drawn with `seed`.
+  std::optional<ErrorModel> touchdown_errors;
 };
 
 /// What a run produced.
 struct MonteCarloRun {
   TrialGrid grid;
   Summary summary;
-  double wall_s = 0.0;       ///< the whole run, all threads
-  std::string load_average;  ///< of the machine when the run started (folder.hpp)
+  double wall_s = 0.0;                     ///< the whole run, all threads
+  std::string load_average;                ///< of the machine when the run started (folder.hpp)
+  std::optional<TouchdownRun> touchdowns;  ///< with config.touchdown_errors only
+  std::vector<TouchdownSummary> touchdown_summary;  ///< per method, with touchdowns only
 };
 
 /// Generates the targets, solves them, and summarises. Fails (kUsage) on zero trials, no

@@ -21,7 +21,11 @@ std::string method_name(Method m) { return std::string(to_string(m)); }
 std::optional<Error> write_monte_carlo_files(const Scenario& scenario,
                                              const MonteCarloConfig& config,
                                              const MonteCarloRun& run, const fs::path& folder) {
-  if (auto err = write_file_atomically(folder / "trials.csv", trials_csv(run.grid))) return err;
+  if (auto err = write_file_atomically(
+          folder / "trials.csv",
+          trials_csv(run.grid, run.touchdowns ? &*run.touchdowns : nullptr))) {
+    return err;
+  }
   if (auto err =
           write_file_atomically(folder / "summary.json", summary_json(scenario, config, run))) {
     return err;
@@ -67,6 +71,10 @@ std::optional<Error> write_monte_carlo_files(const Scenario& scenario,
   md += settings_markdown(config.settings);
   md += "\n## Results\n\n";
   md += summary_tables_markdown(run.summary);
+  if (run.touchdowns) {
+    md += "\n## Touchdown errors\n\n";
+    md += touchdown_table_markdown(*run.touchdowns, run.touchdown_summary);
+  }
   md += "\n## Figures\n\n";
   for (const Figure& f : *figures)
     md += fmt::format("{}\n\n![{}]({})\n\n", f.caption, f.file, f.file);

@@ -463,4 +463,132 @@ std::optional<Error> write_interval_plot_png(const std::filesystem::path& path,
   return finish_png(cr, surface.get(), path);
 }
 
+namespace {
+
+// Text for SVG: the five characters XML reserves, escaped.
+std::string xml_escape(const std::string& text) {
+  std::string out;
+  for (const char c : text) {
+    switch (c) {
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      case '\'':
+        out += "&apos;";
+        break;
+      default:
+        out += c;
+    }
+  }
+  return out;
+}
+
+std::string colour(unsigned rgb) { return fmt::format("#{:06x}", rgb & 0xffffffU); }
+
+}  // namespace
+
+Expected<std::string> line_plot_svg(const std::string& title, const std::string& x_label,
+                                    const std::string& y_label, std::span<const AxisTick> x_ticks,
+                                    std::span<const LineSeries> series) {
+  if (x_ticks.empty() || series.empty()) {
+    return make_error(ErrorCode::kUsage, "plot", "a line plot needs ticks and a series");
+  }
+  double x_lo = x_ticks.front().at;
+  double x_hi = x_ticks.front().at;
+  for (const AxisTick& t : x_ticks) {
+    x_lo = std::min(x_lo, t.at);
+    x_hi = std::max(x_hi, t.at);
+  }
+  double top = 0.0;
+  for (const LineSeries& s : series) {
+    if (s.x.size() != s.y.size()) {
+      return make_error(ErrorCode::kUsage, "plot", "a series needs as many x as y");
+    }
+    for (std::size_t i = 0; i < s.x.size(); ++i) {
+      if (!std::isfinite(s.y[i])) continue;
+      top = std::max(top, s.y[i]);
+      x_lo = std::min(x_lo, s.x[i]);
+      x_hi = std::max(x_hi, s.x[i]);
+    }
+  }
+  if (x_hi <= x_lo) x_hi = x_lo + 1.0;
+  const double step = nice_step(top > 0.0 ? top / 5.0 : 0.2);
+  top = step * std::ceil(top / step + 1e-9);
+  if (top <= 0.0) top = step;
+  constexpr double kWidth = 760.0, kHeight = 480.0;
+  constexpr double kLeft = 80.0, kRight = 30.0, kTop = 70.0, kBottom = 70.0;
+  const double plot_w = kWidth - kLeft - kRight;
+  const double plot_h = kHeight - kTop - kBottom;
+  const auto px = [&](double x) { return kLeft + (x - x_lo) / (x_hi - x_lo) * plot_w; };
+  const auto py = [&](double y) { return kTop + plot_h - y / top * plot_h; };
+
+  std::string svg = fmt::format(
+      "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{0}\" height=\"{1}\" "
+      "viewBox=\"0 0 {0} {1}\" font-family=\"sans-serif\" font-size=\"13\">\n"
+      "<rect width=\"{0}\" height=\"{1}\" fill=\"white\"/>\n"
+      "<text x=\"{2}\" y=\"28\" text-anchor=\"middle\" font-size=\"16\">{3}</text>\n",
+      kWidth, kHeight, kWidth / 2.0, xml_escape(title));
+  // Grid lines and tick labels.
+  const int decimals = decimals_for(step);
+  for (double v = 0.0; v <= top + 0.5 * step; v += step) {
+    svg += fmt::format(
+        "<line x1=\"{0:.1f}\" y1=\"{1:.1f}\" x2=\"{2:.1f}\" y2=\"{1:.1f}\" stroke=\"#dddddd\"/>\n"
+        "<text x=\"{3:.1f}\" y=\"{4:.1f}\" text-anchor=\"end\">{5:.{6}f}</text>\n",
+        kLeft, py(v), kLeft + plot_w, kLeft - 6.0, py(v) + 4.0, v, decimals);
+  }
+  for (const AxisTick& t : x_ticks) {
+    svg += fmt::format(
+        "<line x1=\"{0:.1f}\" y1=\"{1:.1f}\" x2=\"{0:.1f}\" y2=\"{2:.1f}\" stroke=\"#dddddd\"/>\n"
+        "<text x=\"{0:.1f}\" y=\"{3:.1f}\" text-anchor=\"middle\">{4}</text>\n",
+        px(t.at), kTop, kTop + plot_h, kTop + plot_h + 18.0, xml_escape(t.label));
+  }
+  svg += fmt::format(
+      "<rect x=\"{0:.1f}\" y=\"{1:.1f}\" width=\"{2:.1f}\" height=\"{3:.1f}\" fill=\"none\" "
+      "stroke=\"black\"/>\n"
+      "<text x=\"{4:.1f}\" y=\"{5:.1f}\" text-anchor=\"middle\">{6}</text>\n"
+      "<text transform=\"translate(22 {7:.1f}) rotate(-90)\" text-anchor=\"middle\">{8}</text>\n",
+      kLeft, kTop, plot_w, plot_h, kLeft + plot_w / 2.0, kHeight - 22.0, xml_escape(x_label),
+      kTop + plot_h / 2.0, xml_escape(y_label));
+  // The curves: one polyline per run of finite points, a marker at each point.
+  for (std::size_t k = 0; k < series.size(); ++k) {
+    const LineSeries& s = series[k];
+    std::string points;
+    const auto flush = [&] {
+      if (!points.empty()) {
+        svg += fmt::format(
+            "<polyline points=\"{}\" fill=\"none\" stroke=\"{}\" stroke-width=\"2\"/>\n", points,
+            colour(s.rgb));
+      }
+      points.clear();
+    };
+    for (std::size_t i = 0; i < s.x.size(); ++i) {
+      if (!std::isfinite(s.y[i])) {
+        flush();
+        continue;
+      }
+      points += fmt::format("{}{:.1f},{:.1f}", points.empty() ? "" : " ", px(s.x[i]), py(s.y[i]));
+      svg += fmt::format("<circle cx=\"{:.1f}\" cy=\"{:.1f}\" r=\"4\" fill=\"{}\"/>\n", px(s.x[i]),
+                         py(s.y[i]), colour(s.rgb));
+    }
+    flush();
+    const double ly = kTop - 18.0;
+    const double lx = kLeft + 10.0 + 260.0 * static_cast<double>(k);
+    svg += fmt::format(
+        "<line x1=\"{0:.1f}\" y1=\"{1:.1f}\" x2=\"{2:.1f}\" y2=\"{1:.1f}\" stroke=\"{3}\" "
+        "stroke-width=\"2\"/>\n<text x=\"{4:.1f}\" y=\"{5:.1f}\">{6}</text>\n",
+        lx, ly, lx + 24.0, colour(s.rgb), lx + 30.0, ly + 4.0, xml_escape(s.label));
+  }
+  svg += "</svg>\n";
+  return svg;
+}
+
 }  // namespace landsite::experiments

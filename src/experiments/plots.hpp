@@ -88,4 +88,26 @@ std::optional<Error> write_interval_plot_png(const std::filesystem::path& path,
                                              std::span<const IntervalSeries> series,
                                              int width_px = 900);
 
+/// One curve of a line plot: points (x[i], y[i]) joined in order; a non-finite y leaves a gap.
+struct LineSeries {
+  std::string label;        ///< legend text
+  unsigned rgb = 0x1f5fd6;  ///< line and marker colour
+  std::vector<double> x;
+  std::vector<double> y;
+};
+
+/// A tick of a line plot's x axis: where it is and what it says.
+struct AxisTick {
+  double at = 0.0;
+  std::string label;
+};
+
+/// A line plot as an SVG document (text, so that it is the same byte for byte for the same
+/// numbers): the x axis spans the ticks, the y axis starts at 0 and covers every finite y, a
+/// marker at each point, a legend. Fails (kUsage) with no ticks, no series, or a series whose
+/// x and y differ in length.
+Expected<std::string> line_plot_svg(const std::string& title, const std::string& x_label,
+                                    const std::string& y_label, std::span<const AxisTick> x_ticks,
+                                    std::span<const LineSeries> series);
+
 }  // namespace landsite::experiments

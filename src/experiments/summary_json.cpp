@@ -90,6 +90,24 @@ Json statistics_json(const Summary& s) {
               {"gap_to_optimum", gaps}};
 }
 
+Json touchdowns_json(const TouchdownRun& run, const std::vector<TouchdownSummary>& summary) {
+  Json per_method = Json::object();
+  for (const TouchdownSummary& t : summary) {
+    per_method[method_name(t.method)] = Json{{"trials", t.trials},
+                                             {"touchdowns", t.given_pose.samples},
+                                             {"safe", t.given_pose.safe},
+                                             {"p_safe", t.given_pose.p_safe},
+                                             {"ci_low", t.given_pose.ci_low},
+                                             {"ci_high", t.given_pose.ci_high},
+                                             {"safe_of_trials", t.safe_of_trials}};
+  }
+  return Json{{"sigma", {run.model.sx, run.model.sy, run.model.rho}},
+              {"sigma_heading", run.model.sigma_heading_rad * 180.0 / kPi},
+              {"seed", run.seed},
+              {"errors", "trial i: sample_error(model, seed, i), the sampler of landsite assess"},
+              {"per_method", per_method}};
+}
+
 std::string summary_json(const Scenario& scenario, const MonteCarloConfig& config,
                          const MonteCarloRun& run) {
   const Summary& s = run.summary;
@@ -118,6 +136,8 @@ std::string summary_json(const Scenario& scenario, const MonteCarloConfig& confi
        Json{{"jobs", config.jobs}, {"wall_s", run.wall_s}, {"load_average", run.load_average}}}};
   const Json statistics = statistics_json(s);  // named: items() refers into it
   for (const auto& [key, value] : statistics.items()) doc[key] = value;
+  if (run.touchdowns)
+    doc["touchdown_errors"] = touchdowns_json(*run.touchdowns, run.touchdown_summary);
   return doc.dump(2) + "\n";
 }
 

@@ -25,6 +25,22 @@ void append_result_fields(std::string& out, const SolveResult& r) {
   out += fmt::format(",{:.3f},{}", r.time_ms, csv_number(r.bound));
 }
 
+namespace {
+
+void append_touchdown_fields(std::string& out, const TouchdownRun& run, std::size_t trial,
+                             std::size_t m, const TrialGrid& grid) {
+  const Pose2& e = run.errors[trial];
+  out += fmt::format(",{},{},{}", csv_number(e.t.x), csv_number(e.t.y), csv_number(e.theta));
+  const Touchdown& t = run.touchdowns[trial * grid.methods.size() + m];
+  if (t.has_pose) {
+    out += fmt::format(",{},{}", t.safe ? 1 : 0, csv_number(t.clearance));
+  } else {
+    out += ",,";
+  }
+}
+
+}  // namespace
+
 std::vector<std::string> counter_names(std::span<const SolveResult> results) {
   std::vector<std::string> counters;
   for (const SolveResult& r : results) {
@@ -37,13 +53,14 @@ std::vector<std::string> counter_names(std::span<const SolveResult> results) {
   return counters;
 }
 
-std::string trials_csv(const TrialGrid& grid) {
+std::string trials_csv(const TrialGrid& grid, const TouchdownRun* touchdowns) {
   const std::vector<std::string> counters = counter_names(grid.results);
   std::string out = fmt::format("trial,target_x,target_y,{}", kResultColumns);
   for (const std::string& c : counters) {
     out += ',';
     out += c;
   }
+  if (touchdowns != nullptr) out += fmt::format(",{}", kTouchdownColumns);
   out += "\n";
   for (std::size_t i = 0; i < grid.targets.size(); ++i) {
     for (std::size_t k = 0; k < grid.methods.size(); ++k) {
@@ -56,6 +73,7 @@ std::string trials_csv(const TrialGrid& grid) {
         out += ',';
         if (v) out += csv_number(*v);
       }
+      if (touchdowns != nullptr) append_touchdown_fields(out, *touchdowns, i, k, grid);
       out += "\n";
     }
   }

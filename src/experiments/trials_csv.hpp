@@ -7,6 +7,7 @@
 #include <string_view>
 #include <vector>
 
+#include "experiments/touchdowns.hpp"
 #include "experiments/trials.hpp"
 #include "landsite/solve.hpp"
 
@@ -28,7 +29,14 @@ std::vector<std::string> counter_names(std::span<const SolveResult> results);
 
 /// trials.csv: a header, then one row per trial and method, in trial then method order:
 /// trial, target_x, target_y, then kResultColumns, then one column per counter name (in order of
-/// first appearance; empty where a method has no such counter).
-std::string trials_csv(const TrialGrid& grid);
+/// first appearance; empty where a method has no such counter). With `touchdowns`
+/// (montecarlo --sigma), then kTouchdownColumns: the trial's error (the same on each of its
+/// rows), and for a row with a pose whether the actual touchdown is safe (1 or 0) and its
+/// clearance (empty without a pose).
+std::string trials_csv(const TrialGrid& grid, const TouchdownRun* touchdowns = nullptr);
+
+/// The columns trials_csv appends with touchdowns, comma-separated.
+inline constexpr std::string_view kTouchdownColumns =
+    "error_x,error_y,error_theta,touchdown_safe,touchdown_clearance";
 
 }  // namespace landsite::experiments
