@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <ctime>
 
 #include "experiments/folder.hpp"
 #include "experiments/plots.hpp"
@@ -126,6 +127,7 @@ Expected<DispersionRun> run_dispersion(const Scenario& scenario, const Dispersio
   DispersionRun run;
   run.load_average = load_average();
   const auto start = std::chrono::steady_clock::now();
+  const std::clock_t cpu_start = std::clock();
   run.targets = uniform_targets(scenario.region, config.targets, config.seed);
   const std::size_t total = config.targets * config.probabilities.size();
   for (std::size_t k = 0; k < config.probabilities.size(); ++k) {
@@ -156,6 +158,7 @@ Expected<DispersionRun> run_dispersion(const Scenario& scenario, const Dispersio
     }
   }
   run.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  run.cpu_s = static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
   return run;
 }
 
@@ -228,26 +231,27 @@ std::string dispersion_json(const Scenario& scenario, const DispersionConfig& co
                         {"mean_time_ms", r.mean_time_ms}});
   }
   const ErrorModel& e = config.model;
-  Json doc{
-      {"generator", "landsite experiment dispersion"},
-      {"scenario", Json{{"file", config.scenario_path},
-                        {"name", scenario.name},
-                        {"d_sr", scenario.d_sr()},
-                        {"hazards", scenario.hazards.size()},
-                        {"lander_radius", scenario.lander_radius()}}},
-      {"targets", config.targets},
-      {"seed", config.seed},
-      {"probabilities", config.probabilities},
-      {"methods", methods},
-      {"sigma", {e.sx, e.sy, e.rho}},
-      {"sigma_heading", e.sigma_heading_rad * kDegPerRad},
-      {"samples", config.samples},
-      {"settings", settings_json(config.settings)},
-      {"common_targets", run.common.size()},
-      {"rows", rows},
-      {"machine", describe_machine()},
-      {"time_measurement",
-       Json{{"jobs", config.jobs}, {"wall_s", run.wall_s}, {"load_average", run.load_average}}}};
+  Json doc{{"generator", "landsite experiment dispersion"},
+           {"scenario", Json{{"file", config.scenario_path},
+                             {"name", scenario.name},
+                             {"d_sr", scenario.d_sr()},
+                             {"hazards", scenario.hazards.size()},
+                             {"lander_radius", scenario.lander_radius()}}},
+           {"targets", config.targets},
+           {"seed", config.seed},
+           {"probabilities", config.probabilities},
+           {"methods", methods},
+           {"sigma", {e.sx, e.sy, e.rho}},
+           {"sigma_heading", e.sigma_heading_rad * kDegPerRad},
+           {"samples", config.samples},
+           {"settings", settings_json(config.settings)},
+           {"common_targets", run.common.size()},
+           {"rows", rows},
+           {"machine", describe_machine()},
+           {"time_measurement", Json{{"jobs", config.jobs},
+                                     {"wall_s", run.wall_s},
+                                     {"cpu_s", run.cpu_s},
+                                     {"load_average", run.load_average}}}};
   return doc.dump(2) + "\n";
 }
 
@@ -281,6 +285,33 @@ Expected<std::string> dispersion_svg(const DispersionConfig& config, const Dispe
       "mean offset from the target, % of D_sr", ticks, series);
 }
 
+// What the table shows, in numbers taken from it: each method's offset at the smallest and the
+// largest P, and how far the estimates lie above the proven bound at the smallest.
+std::string findings_markdown(const DispersionConfig& config, const DispersionRun& run) {
+  if (run.common.empty()) return {};
+  std::string md = "\n";
+  const double p_lo = config.probabilities.front();
+  const double p_hi = config.probabilities.back();
+  for (const Method m : config.methods) {
+    const DispersionRow* lo = nullptr;
+    const DispersionRow* hi = nullptr;
+    for (const DispersionRow& r : run.rows) {
+      if (r.method != m) continue;
+      if (r.p == p_lo) lo = &r;
+      if (r.p == p_hi) hi = &r;
+    }
+    if (lo == nullptr || hi == nullptr) continue;
+    md += fmt::format(
+        "- {}: the mean offset over the common targets goes from {}% of D_sr at P = {:g} to {}% "
+        "at P = {:g}; at P = {:g} the poses' estimated P(safe) averages {} (pooled 95 % "
+        "interval [{}, {}]), against the proven {:g}.\n",
+        to_string(m), format_fixed(lo->common_mean_offset_pct), p_lo,
+        format_fixed(hi->common_mean_offset_pct), p_hi, p_lo, format_fixed(lo->mean_p_safe, 5),
+        format_fixed(lo->pooled.ci_low, 5), format_fixed(lo->pooled.ci_high, 5), p_lo);
+  }
+  return md;
+}
+
 }  // namespace
 
 std::string dispersion_markdown(const Scenario& scenario, const DispersionConfig& config,
@@ -294,7 +325,8 @@ std::string dispersion_markdown(const Scenario& scenario, const DispersionConfig
       "sigma = ({:g}, {:g}), rho = {:g}, heading sigma {:g} deg, by the conforming footprint "
       "(`exact`) and the circle baseline (`circle`). The proven bound comes with each pose "
       "(docs/certificate.md section 8.3); each pose's P(safe) was also estimated by `assess` "
-      "with {} samples (seed {}).\n\n",
+      "with {} samples (seed {}). Why this error model, and why the offset grows with P: "
+      "docs/certificate.md section 8.5.\n\n",
       config.targets, config.scenario_path, config.seed,
       [&] {
         std::string list;
@@ -306,10 +338,11 @@ std::string dispersion_markdown(const Scenario& scenario, const DispersionConfig
       e.sx, e.sy, e.rho, e.sigma_heading_rad * kDegPerRad, config.samples, config.seed);
   md += fmt::format("- machine: {}\n", describe_machine());
   md += fmt::format(
-      "- run: {} threads, {:.1f} s wall time for {} guaranteed-probability solves and their "
-      "assessments; load average {} when it started\n",
-      config.jobs, run.wall_s, config.targets * config.probabilities.size() * config.methods.size(),
-      run.load_average);
+      "- run: {} threads, {:.1f} s wall time ({:.1f} s of processor time) for {} "
+      "guaranteed-probability solves and their assessments; load average {} when it started "
+      "(other processes share the cores)\n",
+      config.jobs, run.wall_s, run.cpu_s,
+      config.targets * config.probabilities.size() * config.methods.size(), run.load_average);
   md += fmt::format("- map: {} hazards, D_sr = {:g}, lander enclosing radius {:.4g}\n\n",
                     scenario.hazards.size(), scenario.d_sr(), scenario.lander_radius());
   md += fmt::format("![mean offset against P]({}dispersion.svg)\n\n", figure_prefix);
@@ -328,11 +361,12 @@ std::string dispersion_markdown(const Scenario& scenario, const DispersionConfig
     md += fmt::format("| {:g} | {} | {} of {} | {} | {} | {} | {} | {} | {} [{}, {}] | {} |\n", r.p,
                       to_string(r.method), r.answered, config.targets,
                       format_fixed(r.common_mean_offset_pct), format_fixed(r.offset_pct.mean),
-                      format_fixed(r.min_bound, 4), format_fixed(r.mean_p_safe, 4),
-                      format_fixed(r.min_ci_high, 4), format_fixed(r.pooled.p_safe, 4),
-                      format_fixed(r.pooled.ci_low, 4), format_fixed(r.pooled.ci_high, 4),
+                      format_fixed(r.min_bound, 5), format_fixed(r.mean_p_safe, 5),
+                      format_fixed(r.min_ci_high, 5), format_fixed(r.pooled.p_safe, 5),
+                      format_fixed(r.pooled.ci_low, 5), format_fixed(r.pooled.ci_high, 5),
                       format_fixed(r.mean_time_ms, 1));
   }
+  md += findings_markdown(config, run);
   md += std::string("\n") + kDispersionEnd + "\n";
   return md;
 }

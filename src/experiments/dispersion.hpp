@@ -64,6 +64,7 @@ struct DispersionRun {
   std::vector<std::size_t> common;  ///< targets that every method answers at every P
   std::vector<DispersionRow> rows;  ///< P-major, then method
   double wall_s = 0.0;
+  double cpu_s = 0.0;  ///< processor time of the process, every thread (std::clock)
   std::string load_average;
 };
 
