@@ -24,7 +24,6 @@
 #include "experiments/paper_run.hpp"
 #include "experiments/report_markdown.hpp"
 #include "landsite/io.hpp"
-#include "robust_options.hpp"
 
 namespace landsite::cli {
 namespace {
@@ -271,7 +270,7 @@ struct DispersionOptions {
   bool quick = false;
   std::string out;
   std::string doc;
-  ErrorOptionText error_text;
+  SolveSettings errors;  ///< only --sigma and --sigma-heading (error_model)
 };
 
 // --quick: a run of seconds for tests and a first look (4 targets, 3 probabilities, 2000
@@ -292,8 +291,7 @@ bool dispersion_config_or_report(const DispersionOptions& o, ex::DispersionConfi
     report_usage(fmt::format("--probabilities: '{}' is not a list of numbers", o.probabilities));
     return false;
   }
-  std::optional<ErrorModel> model;
-  if (!finish_error_model(o.error_text, model)) return false;
+  const std::optional<ErrorModel>& model = o.errors.error_model;
   config.scenario_path = o.scenario_path;
   config.methods = *methods;
   config.seed = *seed;
@@ -431,7 +429,7 @@ void register_experiment(CLI::App& root, int& exit_code) {
                    "guaranteed probabilities P, increasing, each in (0, 1)")
       ->capture_default_str();
   dispersion->add_option("--methods", d->methods, "comma-separated methods")->capture_default_str();
-  add_error_model_options(dispersion, d->error_text);
+  add_solver_options(dispersion, d->errors, {"sigma", "sigma-heading"});
   dispersion->add_option("--samples", d->samples, "assess samples per pose")
       ->check(CLI::Range(std::uint64_t{1}, std::uint64_t{100000000}))
       ->capture_default_str();

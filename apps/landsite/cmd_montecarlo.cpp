@@ -20,7 +20,6 @@
 #include "experiments/montecarlo_report.hpp"
 #include "experiments/report_markdown.hpp"
 #include "landsite/solve.hpp"
-#include "robust_options.hpp"
 
 namespace landsite::cli {
 namespace {
@@ -35,7 +34,6 @@ struct MonteCarloOptions {
   std::size_t draw = 8;
   bool quiet = false;
   SolveSettings settings;
-  ErrorOptionText error_text;
 };
 
 // A one-line bar, redrawn in place; only on a terminal, so that logs and pipes stay clean.
@@ -72,9 +70,11 @@ int run_montecarlo(MonteCarloOptions& o) {
     report_usage(fmt::format("--seed: {}", seed.error().message()));
     return kExitBadInput;
   }
+  // --sigma/--sigma-heading: one touchdown error per trial. The solves use the model only to
+  // guarantee --min-safe-probability.
+  const std::optional<ErrorModel> touchdown_errors = o.settings.error_model;
+  if (!o.settings.min_safe_probability) o.settings.error_model.reset();
   if (!finish_solver_options(*methods, o.settings)) return kExitBadInput;
-  std::optional<ErrorModel> touchdown_errors;
-  if (!finish_error_model(o.error_text, touchdown_errors)) return kExitBadInput;
   // Checked before the trials run: a bad --out is found in milliseconds, not after minutes.
   if (auto err = experiments::check_output_folder(o.out)) {
     report_error("--out", *err);
@@ -143,10 +143,10 @@ void register_montecarlo(CLI::App& root, int& exit_code) {
       ->check(CLI::Range(std::size_t{0}, std::size_t{1000}))
       ->capture_default_str();
   cmd->add_flag("--quiet", o->quiet, "print nothing on success");
-  // The settings of `landsite solve`, each for the methods of the run that honour it.
+  // The settings of `landsite solve`, each for the methods of the run that honour it; among
+  // them --sigma/--sigma-heading: one touchdown error per trial, drawn with --seed, applied to
+  // every method's pose.
   add_solver_options(cmd, o->settings);
-  // One touchdown error per trial, drawn with --seed, applied to every method's pose.
-  add_error_model_options(cmd, o->error_text);
   cmd->callback([o, &exit_code] { exit_code = run_montecarlo(*o); });
 }
 
