@@ -11,7 +11,9 @@
 
 #include "campaign/option_keys.hpp"
 #include "campaign/plan.hpp"
+#include "landsite/gis.hpp"
 #include "landsite/io.hpp"
+#include "landsite/options.hpp"
 
 namespace landsite::campaign {
 namespace {
@@ -91,7 +93,9 @@ const Json& non_empty_array(const Json& v, const std::string& item) {
   return v;
 }
 
-// The scenario of a file named in the plan, relative to the plan's folder.
+// The scenario of a file named in the plan, relative to the plan's folder, with its hazards
+// entries {"file": ...} read as GIS layers (docs/FORMATS.md "GIS layers") from the scenario's
+// folder. Every file read, the layers too, goes into the plan's fingerprint.
 Scenario load_named_scenario(const fs::path& base, const Json& v, const std::string& item,
                              std::string& files_read) {
   if (!v.is_string()) fail(ErrorCode::kInvalid, item, "must be a file name");
@@ -99,7 +103,13 @@ Scenario load_named_scenario(const fs::path& base, const Json& v, const std::str
   auto text = read_file(path);
   if (!text)
     fail(ErrorCode::kIo, item, fmt::format("{}: {}", path.string(), text.error().message()));
-  auto loaded = parse_scenario(*text);
+  LoadOptions options;
+  options.base_dir = path.parent_path();
+  options.read_layer = [&files_read](const fs::path& layer_path, const std::string& layer) {
+    if (auto bytes = read_file(layer_path)) files_read += *bytes;
+    return read_gis_layer(layer_path, layer);
+  };
+  auto loaded = parse_scenario(*text, options);
   if (!loaded) {
     fail(ErrorCode::kInvalid, item, fmt::format("{}: {}", path.string(), loaded.error().message()));
   }
@@ -316,7 +326,13 @@ Plan plan_of(const Json& j, const fs::path& base, std::optional<std::size_t> tar
   }
   const Json& sets = non_empty_array(required(j, "", "option_sets"), "option_sets");
   for (std::size_t i = 0; i < sets.size(); ++i) {
-    plan.option_sets.push_back(option_set_of(sets[i], fmt::format("option_sets[{}]", i)));
+    const std::string item = fmt::format("option_sets[{}]", i);
+    plan.option_sets.push_back(option_set_of(sets[i], item));
+    // The option layer's rules, as on the command line: each option used by one of the
+    // plan's methods, and no combination that means nothing (docs/FORMATS.md "Solve options").
+    if (auto err = check_settings_for_any(plan.option_sets.back().settings, plan.methods)) {
+      fail(ErrorCode::kUsage, item, err->message());
+    }
   }
   check_unique_names(plan.option_sets, "option_sets");
   const Json& targets = required(j, "", "targets");

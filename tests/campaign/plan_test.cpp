@@ -68,6 +68,59 @@ TEST(Plan, ExpandsToCellsMapsAndChunks) {
   EXPECT_EQ(chunks[3].map, 1U);
 }
 
+// Landing errors are solve options like any other: a plan names them, lists as JSON arrays.
+TEST(Plan, OptionSetsCarryLandingErrors) {
+  std::string text = kPlan;
+  const std::string from = R"({"name": "plain"})";
+  text.replace(text.find(from), from.size(),
+               R"({"name": "robust", "dispersion": [0.2, 0.1, 90], "heading-error": 3},
+                  {"name": "guaranteed", "sigma": "0.1,0.1", "min-safe-probability": 0.99})");
+  const auto plan = read_plan(write_plan("robust.json", text));
+  ASSERT_TRUE(plan) << plan.error().message();
+  ASSERT_EQ(plan->option_sets.size(), 3U);
+  const SolveSettings& robust = plan->option_sets[0].settings;
+  ASSERT_TRUE(robust.error_bounds.has_value());
+  EXPECT_EQ(robust.error_bounds->dispersion.a, 0.2);
+  EXPECT_NEAR(robust.error_bounds->dispersion.angle_rad, kPi / 2.0, 1e-15);
+  EXPECT_NEAR(robust.error_bounds->heading_error_rad, 3.0 * kPi / 180.0, 1e-15);
+  const SolveSettings& guaranteed = plan->option_sets[1].settings;
+  ASSERT_TRUE(guaranteed.error_model.has_value());
+  EXPECT_EQ(guaranteed.error_model->sx, 0.1);
+  EXPECT_EQ(guaranteed.min_safe_probability, 0.99);
+  // A model without its probability means nothing to a solve: refused, naming the item.
+  text = kPlan;
+  text.replace(text.find(from), from.size(), R"({"name": "half", "sigma": [0.1, 0.1]})");
+  const auto bad = read_plan(write_plan("half.json", text));
+  ASSERT_FALSE(bad);
+  EXPECT_NE(bad.error().message().find("option_sets[0]"), std::string::npos)
+      << bad.error().message();
+}
+
+// A map may be a scenario whose hazards come from a GIS layer; the layer is part of the plan's
+// fingerprint, so --resume refuses a folder made before the layer changed.
+TEST(Plan, MapsMayReadGisLayersWhichTheHashCovers) {
+  const char* layer = R"({"type": "FeatureCollection", "features": [
+    {"type": "Feature", "properties": {},
+     "geometry": {"type": "Polygon", "coordinates": [[[4, 4], [6, 4], [6, 6], [4, 6], [4, 4]]]}}]})";
+  write_plan("rocks.geojson", layer);
+  write_plan("gis_map.json", R"({"region": {"min": [0, 0], "max": [20, 20]},
+    "lander": [[[-0.5, -0.5], [0.5, -0.5], [0.5, 0.5], [-0.5, 0.5]]],
+    "hazards": [[[0, 18], [1, 18], [1, 19]], {"file": "rocks.geojson"}]})");
+  const std::string text = R"({"name": "gis", "maps": [{"name": "m", "scenario": "gis_map.json"}],
+    "landers": [{"name": "map", "from": "map"}], "methods": ["exact"],
+    "option_sets": [{"name": "plain"}], "targets": {"per_map": 3, "seed": 1}})";
+  const auto plan = read_plan(write_plan("gis_plan.json", text));
+  ASSERT_TRUE(plan) << plan.error().message();
+  ASSERT_TRUE(plan->maps[0].scenario.has_value());
+  EXPECT_EQ(plan->maps[0].scenario->hazard_shapes.size(), 2U);
+  const std::string before = plan->hash;
+  write_plan("rocks.geojson",
+             std::string(layer).replace(std::string(layer).find("[6, 6]"), 6, "[6, 7]"));
+  const auto changed = read_plan(write_plan("gis_plan.json", text));
+  ASSERT_TRUE(changed) << changed.error().message();
+  EXPECT_NE(changed->hash, before);
+}
+
 TEST(Plan, TargetsDependOnTheTrialIdentityOnly) {
   const auto plan = read_plan(write_plan("unit.json", kPlan));
   ASSERT_TRUE(plan);
