@@ -2,6 +2,7 @@
 // options that mean the same for every method (docs/design.md "The option layer") once, here:
 // the deadline, the margin and the ranked alternatives; and dispatches to the method's solver.
 
+#include <algorithm>
 #include <chrono>
 
 #include "circle/circle_solver.hpp"
@@ -109,6 +110,10 @@ void Planner::Impl::add_alternatives(Vec2 target, const SolveSettings& settings,
     keep_outs.push_back(keep_out_about(p.t, separation));
   }
   if (alternative_nodes > 0.0) result.set_counter("alternative_nodes", alternative_nodes);
+  // Ranked: fine, coarse and circle may find a closer pose in a later round (FORMATS.md
+  // "Alternatives"); every pair stays separated whatever the order.
+  std::stable_sort(result.alternatives.begin(), result.alternatives.end(),
+                   [](const Alternative& a, const Alternative& b) { return a.offset < b.offset; });
 }
 
 Planner::Planner(Scenario scenario, PlannerOptions options)

@@ -22,6 +22,10 @@ void expect_ranked_and_separated(const Scenario& s, const SolveResult& r, double
     EXPECT_NEAR(a.offset, weighted_offset(s.weights, a.pose.t, r.target), 1e-9);
     poses.push_back(a.pose);
   }
+  // Ranked: listed by increasing offset (FORMATS.md "Alternatives").
+  for (std::size_t k = 1; k < r.alternatives.size(); ++k) {
+    EXPECT_LE(r.alternatives[k - 1].offset, r.alternatives[k].offset) << k;
+  }
   for (std::size_t i = 0; i < poses.size(); ++i) {
     for (std::size_t j = i + 1; j < poses.size(); ++j) {
       EXPECT_GE(norm(poses[i].t - poses[j].t), separation - s.tolerance()) << i << " " << j;
