@@ -37,7 +37,7 @@ std::filesystem::path geopackage_100k() {
   static const std::filesystem::path path = [] {
     const std::filesystem::path dir = std::filesystem::temp_directory_path() / "landsite_bench";
     std::filesystem::create_directories(dir);
-    const std::filesystem::path gpkg = dir / "rocks_100k.gpkg";
+    const std::filesystem::path gpkg = dir / "rocks_100k_utm.gpkg";
     if (std::filesystem::exists(gpkg)) return gpkg;
     const std::filesystem::path geojson = dir / "rocks_100k.geojson";
     std::ofstream out(geojson);
@@ -59,7 +59,10 @@ std::filesystem::path geopackage_100k() {
     }
     out << "]}\n";
     out.close();
-    const std::string cmd = "ogr2ogr -q -f GPKG '" + gpkg.string() + "' '" + geojson.string() + "'";
+    // A metric CRS (a UTM zone): converted GeoJSON would get RFC 7946's WGS 84, in degrees,
+    // which the reader refuses (docs/FORMATS.md "GIS layers").
+    const std::string cmd =
+        "ogr2ogr -q -f GPKG -a_srs EPSG:32633 '" + gpkg.string() + "' '" + geojson.string() + "'";
     if (std::system(cmd.c_str()) != 0) std::abort();
     return gpkg;
   }();
