@@ -9,8 +9,6 @@
 namespace landsite {
 namespace {
 
-constexpr double kBig = std::numeric_limits<double>::infinity();
-
 // Directions shorter than this fraction of the objective's gradient are zero: below it the
 // LP objective could still grow by at most 1e-13 |c| times the box diameter, far below `tol`.
 constexpr double kDirectionRel = 1e-13;

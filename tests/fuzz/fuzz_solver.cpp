@@ -106,10 +106,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (validate(s)) return 0;  // no lander piece survived: not a scenario
   const Vec2 target{in.ConsumeFloatingPointInRange(0.0, fuzz::kSide),
                     in.ConsumeFloatingPointInRange(0.0, fuzz::kSide)};
-  constexpr Method kMethods[] = {Method::kExact, Method::kSweep, Method::kFine, Method::kCoarse,
-                                 Method::kCircle};
+  constexpr Method kSolved[] = {Method::kExact, Method::kSweep, Method::kFine, Method::kCoarse,
+                                Method::kCircle};
   SolveSettings settings;
-  settings.method = kMethods[in.ConsumeIntegralInRange(0, 4)];
+  settings.method = kSolved[in.ConsumeIntegralInRange(0, 4)];
   constexpr double kMargins[] = {0.0, 0.0, 1e-9, 1e-3, 0.1};
   settings.margin = kMargins[in.ConsumeIntegralInRange(0, 4)];
   settings.headings = 36;
