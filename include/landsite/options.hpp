@@ -28,6 +28,10 @@ struct OptionInfo {
   std::optional<Error> (*set)(SolveSettings& settings, std::string_view text);
 
   [[nodiscard]] bool is_flag() const noexcept { return value_name.empty(); }
+  /// A list of numbers ("A,B[,ANGLE_DEG]"): a request or plan may give it as a JSON array.
+  [[nodiscard]] bool takes_list() const noexcept {
+    return value_name.find(',') != std::string_view::npos;
+  }
 };
 
 /// Every solve option except `method`, which selects the row of the method table.

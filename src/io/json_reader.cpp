@@ -228,6 +228,31 @@ Unexpected invalid(std::string item, std::string detail) {
   return make_error(ErrorCode::kInvalid, std::move(item), std::move(detail));
 }
 
+Expected<std::string> read_option_text(const Json& j, const std::string& item, bool takes_list) {
+  const auto finite = [](const Json& v) {
+    return v.is_number() && (!v.is_number_float() || std::isfinite(v.get<double>()));
+  };
+  if (j.is_boolean()) return std::string(j.get<bool>() ? "true" : "false");
+  if (j.is_string()) return j.get<std::string>();
+  if (j.is_number()) {
+    if (!finite(j)) return invalid(item, "not a finite number");
+    return j.dump();  // integers as written, floats in their shortest round-trip form
+  }
+  if (takes_list && j.is_array() && !j.empty()) {
+    std::string text;
+    for (const Json& v : j) {
+      if (!finite(v)) return invalid(item, "expected a list of finite numbers");
+      if (!text.empty()) text += ',';
+      text += v.dump();
+    }
+    return text;
+  }
+  return invalid(item, std::string(takes_list ? "expected a list of numbers, a string, a number "
+                                                "or a boolean, got "
+                                              : "expected a number, a string or a boolean, got ") +
+                           j.type_name());
+}
+
 std::string member_path(std::string_view parent, std::string_view key) {
   std::string out(parent);
   if (!out.empty()) out += '.';

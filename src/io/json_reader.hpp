@@ -52,6 +52,11 @@ Expected<Vec2> read_pair(const Json& j, const std::string& item, double max_magn
 /// A string.
 Expected<std::string> read_string(const Json& j, const std::string& item);
 
+/// A solve option's value (a request's or a plan's field) as the text the command line would
+/// take: a string as is, a boolean as true/false, a finite number in its shortest round-trip
+/// form, and, for a list option (`takes_list`: dispersion, sigma), a non-empty array of finite
+/// numbers as comma-separated numbers. Anything else is kInvalid naming `item`.
+Expected<std::string> read_option_text(const Json& j, const std::string& item, bool takes_list);
 /// Appends a warning "path.key: unknown key, ignored" for every key of `object` not in `known`;
 /// `path` is the object's own path ("" at the top level).
 void warn_unknown(const Json& object, std::initializer_list<std::string_view> known,

@@ -133,6 +133,20 @@ void MiqpSolver::solve_angles(Vec2 target, const SolveSettings& settings, const 
   }
 }
 
+bool MiqpSolver::repair_reference_headings(Vec2 target, const MiqpSettings& settings,
+                                           Clock::time_point deadline, SolveResult& result) {
+  double best_offset = kInf;
+  for (int j = 0; j < reference_count(settings); ++j) {
+    if (Clock::now() > deadline) break;
+    const double heading = wrap_angle(reference_angle(settings, j));
+    const auto fixed = heading_.solve(heading, target, best_offset);
+    if (fixed && accept_if_verified(result, scenario_, Pose2{fixed->p, heading})) {
+      best_offset = result.offset;
+    }
+  }
+  return result.pose.has_value();
+}
+
 SolveResult MiqpSolver::solve(Vec2 target, const SolveSettings& settings, const SolveContext& ctx) {
   const auto start = Clock::now();
   SolveResult result;
@@ -234,6 +248,15 @@ SolveResult MiqpSolver::solve(Vec2 target, const SolveSettings& settings, const 
     }
   }
 
+  // A ranked alternative that the branch and bound could not reach: each reference heading is
+  // repaired as a failed candidate is, by the exact nearest safe F at that heading outside the
+  // keep-outs (docs/FORMATS.md "Alternatives"). Only for keep-out rounds: the method's own
+  // answer (and the paper's failure rate) stays the branch and bound's.
+  bool reached_by_repair = false;
+  if (!result.pose && !ctx.keep_outs.empty()) {
+    reached_by_repair = repair_reference_headings(target, m, bnb.deadline, result);
+    repaired = reached_by_repair;
+  }
   heading_.set_keep_outs({});
   result.status = result.pose ? Status::kFeasible : Status::kNoSolution;
   result.time_limit_reached = Clock::now() > bnb.deadline;
@@ -247,6 +270,7 @@ SolveResult MiqpSolver::solve(Vec2 target, const SolveSettings& settings, const 
   result.set_counter("qp_solves", static_cast<double>(totals.qp_solves));
   result.set_counter("depth", totals.depth);
   result.set_counter("repaired", repaired ? 1.0 : 0.0);
+  if (reached_by_repair) result.set_counter("reference_repair", 1.0);
   if (chosen) result.set_counter("linearised_clearance", linearised_clearance);
   if (totals.qp_limits > 0) result.set_counter("qp_limits", static_cast<double>(totals.qp_limits));
   result.time_ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();

@@ -93,6 +93,11 @@ class MiqpSolver {
 
   void solve_angles(Vec2 target, const SolveSettings& settings, const Box2& box,
                     std::span<const std::uint32_t> hazards, const BnbSettings& bnb, Totals& totals);
+  /// The closest verified pose among the exact nearest safe F at each reference heading (the
+  /// repair of a failed candidate, applied to every reference heading); false if none.
+  bool repair_reference_headings(Vec2 target, const MiqpSettings& settings,
+                                 std::chrono::steady_clock::time_point deadline,
+                                 SolveResult& result);
 
   const Scenario& scenario_;
   const HazardIndex& index_;

@@ -77,35 +77,6 @@ Expected<std::vector<double>> finite_numbers(const Json& j, const std::string& i
   return values;
 }
 
-// A solve option's JSON value as the text the command line would have been given.
-Expected<std::string> option_text(const Json& j, const std::string& item, bool is_list) {
-  if (j.is_boolean()) return std::string(j.get<bool>() ? "true" : "false");
-  if (j.is_string()) return j.get<std::string>();
-  if (j.is_number()) {
-    if (j.is_number_float() && !std::isfinite(j.get<double>())) {
-      return usage(item, "not a finite number");
-    }
-    return j.dump();  // integers as written, floats in their shortest round-trip form
-  }
-  if (is_list && j.is_array() && !j.empty()) {
-    // A list option (dispersion, sigma) as the command line's comma-separated numbers.
-    std::string text;
-    for (const Json& v : j) {
-      if (!v.is_number() || (v.is_number_float() && !std::isfinite(v.get<double>()))) {
-        return usage(item, "expected a list of finite numbers");
-      }
-      text += (text.empty() ? "" : ",") + v.dump();
-    }
-    return text;
-  }
-  return usage(item, std::string(is_list ? "expected a list of numbers, a string, a number or a "
-                                           "boolean, got "
-                                         : "expected a number, a string or a boolean, got ") +
-                         j.type_name());
-}
-
-// ---- The solve options by command-line name, parsed from text as the command line does. ----
-
 }  // namespace
 
 Expected<SolveRequest> parse_solve_request(std::string_view body, const SolveSettings& defaults) {
@@ -130,7 +101,7 @@ Expected<SolveRequest> parse_solve_request(std::string_view body, const SolveSet
       request.settings.method = *method;
     } else if (const OptionInfo* option = find_solve_option(key)) {
       // A list option's value name is comma-separated ("A,B[,ANGLE_DEG]").
-      auto text = option_text(value, key, option->value_name.find(',') != std::string_view::npos);
+      auto text = json::read_option_text(value, key, option->takes_list());
       if (!text) return Unexpected{text.error()};
       if (auto error = option->set(request.settings, *text)) {
         error->item = key;

@@ -95,9 +95,11 @@ void Planner::Impl::add_alternatives(Vec2 target, const SolveSettings& settings,
   keep_outs.clear();
   keep_outs.push_back(keep_out_about(result.pose->t, separation));
   double alternative_nodes = 0.0;
+  double reached_by_repair = 0.0;
   for (int k = 0; k < settings.alternatives && !deadline.passed(); ++k) {
     const SolveResult alt = dispatch(target, settings, SolveContext{deadline, keep_outs});
     alternative_nodes += alt.counter("nodes").value_or(0.0);
+    reached_by_repair += alt.counter("reference_repair").value_or(0.0);
     result.time_limit_reached = result.time_limit_reached || alt.time_limit_reached;
     if (!alt.pose) break;
     const Pose2 p = *alt.pose;
@@ -106,14 +108,17 @@ void Planner::Impl::add_alternatives(Vec2 target, const SolveSettings& settings,
       separated = separated && norm(p.t - ko.centre) >= separation - tol;
     }
     if (!separated) break;
-    result.alternatives.push_back(Alternative{p, alt.offset, alt.clearance});
+    // Ranked: fine, coarse and circle may find a closer pose in a later round (FORMATS.md
+    // "Alternatives"), so each goes in at its place by offset (after equal ones: stable); every
+    // pair stays separated whatever the order.
+    const auto at =
+        std::upper_bound(result.alternatives.begin(), result.alternatives.end(), alt.offset,
+                         [](double offset, const Alternative& a) { return offset < a.offset; });
+    result.alternatives.insert(at, Alternative{p, alt.offset, alt.clearance});
     keep_outs.push_back(keep_out_about(p.t, separation));
   }
   if (alternative_nodes > 0.0) result.set_counter("alternative_nodes", alternative_nodes);
-  // Ranked: fine, coarse and circle may find a closer pose in a later round (FORMATS.md
-  // "Alternatives"); every pair stays separated whatever the order.
-  std::stable_sort(result.alternatives.begin(), result.alternatives.end(),
-                   [](const Alternative& a, const Alternative& b) { return a.offset < b.offset; });
+  if (reached_by_repair > 0.0) result.set_counter("alternatives_repaired", reached_by_repair);
 }
 
 Planner::Planner(Scenario scenario, PlannerOptions options)

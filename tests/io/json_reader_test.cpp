@@ -60,6 +60,26 @@ TEST(JsonReader, ReadersNameTheItemAndTheTypeFound) {
   EXPECT_EQ(read_string(j["p"], "p").error().detail, "must be a string, got a list");
 }
 
+TEST(JsonReader, OptionTextIsWhatTheCommandLineWouldTake) {
+  const Json j =
+      Json::parse(R"({"s": "0.5,0.3", "b": true, "i": 12, "f": 0.1, "l": [0.5, 0.3, 30], "e": [], )"
+                  R"("m": [1, "2"], "o": {}})");
+  EXPECT_EQ(*read_option_text(j["s"], "s", false), "0.5,0.3");
+  EXPECT_EQ(*read_option_text(j["b"], "b", false), "true");
+  EXPECT_EQ(*read_option_text(j["i"], "i", false), "12");
+  EXPECT_EQ(*read_option_text(j["f"], "f", false), "0.1");  // shortest round trip
+  EXPECT_EQ(*read_option_text(j["l"], "l", true), "0.5,0.3,30");
+  // A list only where the option takes one; never empty, numbers only.
+  EXPECT_EQ(read_option_text(j["l"], "l", false).error().detail,
+            "expected a number, a string or a boolean, got array");
+  const Expected<std::string> empty = read_option_text(j["e"], "e", true);
+  ASSERT_FALSE(empty);
+  EXPECT_EQ(empty.error().item, "e");
+  EXPECT_EQ(read_option_text(j["m"], "m", true).error().detail,
+            "expected a list of finite numbers");
+  EXPECT_EQ(read_option_text(j["o"], "o", true).error().code, ErrorCode::kInvalid);
+}
+
 TEST(JsonReader, PathsAndUnknownKeys) {
   EXPECT_EQ(member_path("", "a"), "a");
   EXPECT_EQ(member_path("a[2]", "b"), "a[2].b");

@@ -35,10 +35,6 @@ void expect_ranked_and_separated(const Scenario& s, const SolveResult& r, double
 
 class PlannerEveryMethod : public ::testing::TestWithParam<Method> {};
 
-// The MIQP's coarse search set finds the third keep-out-separated pose on the paper map only
-// with more budget than its retries give (docs/FORMATS.md "Alternatives"): two are asked there.
-std::size_t alternatives_reached(Method m) { return m == Method::kCoarse ? 2 : 3; }
-
 TEST_P(PlannerEveryMethod, VerifiedSeparatedAlternatives) {
   const Scenario s = testing::load_example("paper_map");
   ASSERT_FALSE(s.lander.empty());
@@ -47,14 +43,35 @@ TEST_P(PlannerEveryMethod, VerifiedSeparatedAlternatives) {
   settings.method = GetParam();
   settings.alternatives = 3;
   const SolveResult r = planner.solve(*s.target, settings);
-  ASSERT_GE(r.alternatives.size(), alternatives_reached(GetParam())) << to_string(GetParam());
+  ASSERT_EQ(r.alternatives.size(), 3u) << to_string(GetParam());
   expect_ranked_and_separated(s, r, 2.0 * s.lander_radius());
   // With a separation given, that one.
   settings.separation = 3.0;
   const SolveResult wide = planner.solve(*s.target, settings);
-  ASSERT_GE(wide.alternatives.size(), alternatives_reached(GetParam()) - 1)
-      << to_string(GetParam());
+  ASSERT_EQ(wide.alternatives.size(), 3u) << to_string(GetParam());
   expect_ranked_and_separated(s, wide, 3.0);
+}
+
+// The coarse search set's branch and bound reaches no leaf in the third round on the paper map
+// (docs/miqp.md "Never an unsafe answer"): that round is the exact repair at the reference
+// headings, counted in the record; the method's own answer is still the branch and bound's.
+TEST(Planner, CoarseAlternativeBeyondTheBudgetIsRepairedAndCounted) {
+  const Scenario s = testing::load_example("paper_map");
+  Planner planner(s);
+  SolveSettings settings;
+  settings.method = Method::kCoarse;
+  const SolveResult alone = planner.solve(*s.target, settings);
+  ASSERT_TRUE(alone.pose.has_value());
+  EXPECT_FALSE(alone.counter("reference_repair").has_value());
+  EXPECT_FALSE(alone.counter("alternatives_repaired").has_value());
+  settings.alternatives = 3;
+  const SolveResult r = planner.solve(*s.target, settings);
+  ASSERT_EQ(r.alternatives.size(), 3u);
+  EXPECT_GE(r.counter("alternatives_repaired").value_or(0.0), 1.0);
+  // The answer itself is unchanged by asking for alternatives.
+  EXPECT_EQ(r.pose->t.x, alone.pose->t.x);
+  EXPECT_EQ(r.pose->t.y, alone.pose->t.y);
+  for (const Alternative& a : r.alternatives) EXPECT_TRUE(verify(s, a.pose).safe);
 }
 
 TEST_P(PlannerEveryMethod, MarginKeepsEveryPieceThatFarFromEveryHazard) {
@@ -93,7 +110,7 @@ TEST_P(PlannerEveryMethod, AnExpiredDeadlineAnswersHonestly) {
 INSTANTIATE_TEST_SUITE_P(Methods, PlannerEveryMethod,
                          ::testing::Values(Method::kSweep, Method::kExact, Method::kFine,
                                            Method::kCoarse, Method::kCircle),
-                         [](const auto& info) { return std::string(to_string(info.param)); });
+                         [](const auto& p) { return std::string(to_string(p.param)); });
 
 TEST(Planner, EveryMethodOfTheTableIsTested) {
   EXPECT_EQ(kMethods.size(), 5u) << "add the new method to PlannerEveryMethod";
