@@ -15,13 +15,6 @@ CircleSolver::CircleSolver(const Scenario& scenario, const HazardIndex& index)
 std::optional<circle::FreeCentre> CircleSolver::nearest_centre(
     Vec2 target, double r, const Deadline& deadline, std::span<const ConvexPolygon> keep_outs) {
   stats_ = Stats{};
-  // Keep-outs follow the hazards in one list, so that index k < hazard count is hazard k.
-  std::span<const ConvexPolygon> obstacles = scenario_.hazards;
-  if (!keep_outs.empty()) {
-    obstacles_.assign(scenario_.hazards.begin(), scenario_.hazards.end());
-    obstacles_.insert(obstacles_.end(), keep_outs.begin(), keep_outs.end());
-    obstacles = obstacles_;
-  }
   const Box2& region = scenario_.region;
   const Vec2 w = scenario_.weights;
   double cover = 0.0;  // W-distance from the target to the farthest region corner
@@ -51,10 +44,9 @@ std::optional<circle::FreeCentre> CircleSolver::nearest_centre(
     const double rx = q.limit / std::sqrt(w.x) + r;
     const double ry = q.limit / std::sqrt(w.y) + r;
     index_.query({{target.x - rx, target.y - ry}, {target.x + rx, target.y + ry}}, near_);
-    for (std::size_t j = 0; j < keep_outs.size(); ++j) {
-      near_.push_back(static_cast<std::uint32_t>(scenario_.hazards.size() + j));
-    }
-    const auto found = circle::nearest_free_centre(obstacles, near_, q, ws_);
+    const auto found = keep_outs.empty()
+                           ? circle::nearest_free_centre(scenario_.hazards, near_, q, ws_)
+                           : nearest_centre_outside(keep_outs, q);
     ++stats_.rounds;
     stats_.hazards = ws_.live.size();
     stats_.candidates = ws_.candidates.size();
@@ -69,6 +61,20 @@ std::optional<circle::FreeCentre> CircleSolver::nearest_centre(
     }
     radius *= 2.0;
   }
+}
+
+std::optional<circle::FreeCentre> CircleSolver::nearest_centre_outside(
+    std::span<const ConvexPolygon> keep_outs, const circle::CentreQuery& q) {
+  // Ranked alternatives only: the hazards within reach of this round and the keep-outs, in one
+  // list of their own (a copy of the near hazards, not of the map).
+  obstacles_.clear();
+  for (std::uint32_t k : near_) obstacles_.push_back(scenario_.hazards[k]);
+  obstacles_.insert(obstacles_.end(), keep_outs.begin(), keep_outs.end());
+  obstacle_index_.resize(obstacles_.size());
+  for (std::size_t i = 0; i < obstacles_.size(); ++i) {
+    obstacle_index_[i] = static_cast<std::uint32_t>(i);
+  }
+  return circle::nearest_free_centre(obstacles_, obstacle_index_, q, ws_);
 }
 
 double CircleSolver::hazard_distance(Vec2 p) {

@@ -68,7 +68,12 @@ class CircleSolver {
   const Scenario& scenario_;
   const HazardIndex& index_;
   std::vector<std::uint32_t> near_;
-  std::vector<ConvexPolygon> obstacles_;  // hazards and keep-outs, when there are keep-outs
+  /// nearest_free_centre over the hazards of near_ and the keep-outs.
+  std::optional<circle::FreeCentre> nearest_centre_outside(std::span<const ConvexPolygon> keep_outs,
+                                                           const circle::CentreQuery& q);
+
+  std::vector<ConvexPolygon> obstacles_;       // near hazards and keep-outs (alternatives)
+  std::vector<std::uint32_t> obstacle_index_;  // 0, 1, ... over obstacles_
   circle::CentreWorkspace ws_;
   Stats stats_;
 };
