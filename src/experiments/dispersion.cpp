@@ -163,10 +163,10 @@ Expected<DispersionRun> run_dispersion(const Scenario& scenario, const Dispersio
 }
 
 std::string dispersion_csv(const DispersionConfig& config, const DispersionRun& run) {
-  std::string out =
-      "p_min,target,target_x,target_y,method,status,x,y,theta,offset,offset_pct,clearance,"
-      "safe_probability_bound,split_alpha,dispersion_a,dispersion_b,dispersion_angle_deg,"
-      "heading_error_deg,p_safe,ci_low,ci_high,samples,time_ms\n";
+  std::string out = fmt::format(
+      "p_min,target,target_x,target_y,method,status,x,y,theta,offset,offset_pct,"
+      "clearance,split_alpha,{},p_safe,ci_low,ci_high,samples,time_ms\n",
+      kRobustColumns);
   for (std::size_t k = 0; k < run.grids.size(); ++k) {
     const TrialGrid& g = run.grids[k];
     for (std::size_t i = 0; i < g.targets.size(); ++i) {
@@ -176,23 +176,15 @@ std::string dispersion_csv(const DispersionConfig& config, const DispersionRun& 
                            csv_number(g.targets[i].x), csv_number(g.targets[i].y),
                            to_string(r.method), to_string(r.status));
         if (r.pose) {
-          out +=
-              fmt::format(",{},{},{},{},{},{},{}", csv_number(r.pose->t.x), csv_number(r.pose->t.y),
-                          csv_number(r.pose->theta), csv_number(r.offset), csv_number(r.offset_pct),
-                          csv_number(r.clearance), csv_number(r.safe_probability_bound));
+          out += fmt::format(",{},{},{},{},{},{}", csv_number(r.pose->t.x), csv_number(r.pose->t.y),
+                             csv_number(r.pose->theta), csv_number(r.offset),
+                             csv_number(r.offset_pct), csv_number(r.clearance));
         } else {
-          out += ",,,,,,,";
+          out += ",,,,,,";
         }
         const auto alpha = r.counter("split_alpha");
-        out += fmt::format(",{}", alpha ? csv_number(*alpha) : "");
-        if (r.error_bounds) {
-          const Dispersion& d = r.error_bounds->dispersion;
-          out += fmt::format(",{},{},{},{}", csv_number(d.a), csv_number(d.b),
-                             csv_number(d.angle_rad * kDegPerRad),
-                             csv_number(r.error_bounds->heading_error_rad * kDegPerRad));
-        } else {
-          out += ",,,,";
-        }
+        out += fmt::format(",{},", alpha ? csv_number(*alpha) : "");
+        append_robust_fields(out, r);
         const auto& a = run.assessments[k][i * g.methods.size() + m];
         if (a) {
           out += fmt::format(",{},{},{},{}", csv_number(a->p_safe), csv_number(a->ci_low),

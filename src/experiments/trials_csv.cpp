@@ -6,6 +6,9 @@
 #include <cmath>
 
 namespace landsite::experiments {
+namespace {
+constexpr double kDegPerRad = 180.0 / kPi;
+}  // namespace
 
 std::string csv_number(double v) {
   if (std::isnan(v)) return "";
@@ -23,6 +26,18 @@ void append_result_fields(std::string& out, const SolveResult& r) {
     out += ",,,,,,";
   }
   out += fmt::format(",{:.3f},{}", r.time_ms, csv_number(r.bound));
+}
+
+void append_robust_fields(std::string& out, const SolveResult& r) {
+  if (r.error_bounds) {
+    const Dispersion& d = r.error_bounds->dispersion;
+    out += fmt::format("{},{},{},{}", csv_number(d.a), csv_number(d.b),
+                       csv_number(d.angle_rad * kDegPerRad),
+                       csv_number(r.error_bounds->heading_error_rad * kDegPerRad));
+  } else {
+    out += ",,,";
+  }
+  out += fmt::format(",{}", csv_number(r.safe_probability_bound));
 }
 
 namespace {
@@ -55,11 +70,14 @@ std::vector<std::string> counter_names(std::span<const SolveResult> results) {
 
 std::string trials_csv(const TrialGrid& grid, const TouchdownRun* touchdowns) {
   const std::vector<std::string> counters = counter_names(grid.results);
+  const bool robust = std::any_of(grid.results.begin(), grid.results.end(),
+                                  [](const SolveResult& r) { return r.error_bounds.has_value(); });
   std::string out = fmt::format("trial,target_x,target_y,{}", kResultColumns);
   for (const std::string& c : counters) {
     out += ',';
     out += c;
   }
+  if (robust) out += fmt::format(",{}", kRobustColumns);
   if (touchdowns != nullptr) out += fmt::format(",{}", kTouchdownColumns);
   out += "\n";
   for (std::size_t i = 0; i < grid.targets.size(); ++i) {
@@ -72,6 +90,10 @@ std::string trials_csv(const TrialGrid& grid, const TouchdownRun* touchdowns) {
         const auto v = r.counter(c);
         out += ',';
         if (v) out += csv_number(*v);
+      }
+      if (robust) {
+        out += ',';
+        append_robust_fields(out, r);
       }
       if (touchdowns != nullptr) append_touchdown_fields(out, *touchdowns, i, k, grid);
       out += "\n";

@@ -268,10 +268,45 @@ TEST_F(DispersionCli, TouchdownsDoNotDependOnJobs) {
   EXPECT_EQ(ja.at("touchdown_errors"), jb.at("touchdown_errors"));
 }
 
+TEST_F(DispersionCli, MontecarloWithAGuaranteedProbabilitySolvesRobustPoses) {
+  // --min-safe-probability with the same model as the sampled errors: every pose carries its
+  // proven bound and the error bounds it absorbs, and the sampled touchdowns agree with it.
+  const fs::path folder = out("guaranteed");
+  const ProcessResult r = montecarlo(
+      folder, {"--sigma", "0.1,0.08,0.3", "--sigma-heading", "3", "--min-safe-probability", "0.9"},
+      "12");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const Csv csv = read_csv(folder / "trials.csv");
+  ASSERT_EQ(csv.rows.size(), 24u);
+  const Scenario scenario = paper_scenario();
+  std::map<std::string, std::pair<int, int>> counts;  // method -> (touchdowns, safe)
+  for (std::size_t i = 0; i < csv.rows.size(); ++i) {
+    ASSERT_FALSE(csv.at(i, "x").empty()) << "row " << i;
+    EXPECT_GE(csv.number(i, "safe_probability_bound"), 0.9) << "row " << i;
+    EXPECT_GT(csv.number(i, "dispersion_a"), 0.0) << "row " << i;
+    EXPECT_GT(csv.number(i, "dispersion_b"), 0.0) << "row " << i;
+    EXPECT_GT(csv.number(i, "heading_error_deg"), 0.0) << "row " << i;
+    const Pose2 pose{{csv.number(i, "x"), csv.number(i, "y")}, csv.number(i, "theta")};
+    EXPECT_TRUE(verify(scenario, pose).safe) << "row " << i;
+    auto& c = counts[csv.at(i, "method")];
+    ++c.first;
+    c.second += csv.at(i, "touchdown_safe") == "1" ? 1 : 0;
+  }
+  const auto summary = nlohmann::json::parse(slurp(folder / "summary.json"));
+  for (const std::string m : {"exact", "circle"}) {
+    const auto& s = summary.at("touchdown_errors").at("per_method").at(m);
+    EXPECT_EQ(s.at("touchdowns").get<int>(), counts[m].first) << m;
+    EXPECT_EQ(s.at("safe").get<int>(), counts[m].second) << m;
+    // Each touchdown is safe with probability >= 0.9: the interval must not lie below it.
+    EXPECT_GE(s.at("ci_high").get<double>(), 0.9) << m;
+  }
+}
+
 TEST_F(DispersionCli, WithoutSigmaNothingChanges) {
   ASSERT_EQ(montecarlo(out("plain"), {}).exit_code, 0);
   const Csv csv = read_csv(out("plain") / "trials.csv");
-  for (const std::string c : {"error_x", "touchdown_safe", "touchdown_clearance"}) {
+  for (const std::string c : {"error_x", "touchdown_safe", "touchdown_clearance",
+                              "safe_probability_bound", "dispersion_a"}) {
     EXPECT_EQ(std::count(csv.header.begin(), csv.header.end(), c), 0) << c;
   }
   const auto summary = nlohmann::json::parse(slurp(out("plain") / "summary.json"));
