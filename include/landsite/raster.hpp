@@ -25,6 +25,11 @@ inline constexpr long long kMaxRasterCells = 1LL << 27;
 /// geotransform, a geographic CRS (degrees).
 Expected<ElevationGrid> read_raster(const std::filesystem::path& path);
 
+/// Every file GDAL reads for the raster at `path`: the file itself first, then the sidecars its
+/// driver opens (a GeoTIFF's .aux.xml or world file, an ASCII grid's .prj, an ENVI header).
+/// Empty when GDAL cannot open it as a raster. For fingerprints of inputs (a campaign plan's).
+std::vector<std::filesystem::path> raster_files(const std::filesystem::path& path);
+
 /// Writes heights as a Float32 GeoTIFF (NaN as nodata) with a local metric CRS, atomically
 /// (a temporary file in the same folder, then rename).
 std::optional<Error> write_dem_geotiff(const std::filesystem::path& path, const ElevationGrid& dem);

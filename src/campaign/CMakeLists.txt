@@ -18,6 +18,7 @@ target_include_directories(landsite_campaign PUBLIC ${PROJECT_SOURCE_DIR}/includ
                                              PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(landsite_campaign
   PUBLIC landsite_experiments landsite_generate landsite_solve landsite_io landsite_gis
+         landsite_raster
   PRIVATE fmt::fmt nlohmann_json::nlohmann_json Threads::Threads)
 if(LANDSITE_MPI AND MPI_CXX_FOUND)
   target_link_libraries(landsite_campaign PRIVATE MPI::MPI_CXX)

@@ -21,16 +21,27 @@
 
 namespace landsite::campaign {
 
-/// One entry of "maps": a scenario file (one map) or boulder-field settings with a seed range
-/// (one map per seed).
+/// What a terrain map entry was made from (docs/campaigns.md "Terrain maps"): the raster is
+/// vectorised once, when the plan is read, into the entry's `scenario`.
+struct TerrainMap {
+  std::filesystem::path input;  ///< the raster, as found from the plan's folder
+  double lander_radius = 0.0;   ///< of the lander it was vectorised for (region, window)
+  std::size_t hazard_cells = 0;
+  std::size_t polygons = 0;
+  std::size_t pieces = 0;  ///< convex pieces the solvers see
+};
+
+/// One entry of "maps": a scenario file or a terrain raster (one map each) or boulder-field
+/// settings with a seed range (one map per seed).
 struct MapSource {
   std::string name;
-  std::optional<Scenario> scenario;           ///< a scenario file, loaded when the plan is read
+  std::optional<Scenario> scenario;   ///< a scenario file or a vectorised raster, made at reading
+  std::optional<TerrainMap> terrain;  ///< set for a terrain raster
   std::optional<BoulderFieldSettings> field;  ///< generated maps; the seed is set per map
   std::uint64_t first_seed = 0;               ///< generated maps: seeds first..last (inclusive)
   std::uint64_t last_seed = 0;
 
-  /// How many maps the entry stands for: 1 for a scenario file, the seeds otherwise.
+  /// How many maps the entry stands for: 1 for a scenario file or a raster, the seeds otherwise.
   [[nodiscard]] std::size_t map_count() const noexcept;
   /// The region of its maps (the targets are drawn in it).
   [[nodiscard]] Box2 region() const noexcept;
@@ -78,7 +89,7 @@ std::vector<Cell> cells_of(const Plan& plan);
 /// The text of a cell for tables: "map / lander / option set".
 std::string cell_name(const Plan& plan, const Cell& cell);
 
-/// The seed of map `map` of a map entry (its first seed + map), 0 for a scenario file.
+/// The seed of map `map` of a map entry (its first seed + map), 0 for a scenario file or raster.
 std::uint64_t map_seed(const MapSource& source, std::size_t map) noexcept;
 
 /// The target of trial (cell, map, target): uniform in the map entry's region (x then y, by
@@ -94,7 +105,9 @@ Expected<Scenario> cell_scenario(const Plan& plan, const Cell& cell, std::size_t
 /// Reads and checks a plan file. Paths in it are relative to the plan's folder. Every error is
 /// kUsage or kIo with the item named (`maps[2].seeds`, `option_sets[0].margin`), found before
 /// any trial runs: unknown keys, empty lists, missing or bad files, an empty seed range, unknown
-/// methods or options. `targets_per_map` overrides the plan's own number when given.
+/// methods or options, terrain options `landsite terrain` would refuse, a raster its reader
+/// refuses. Terrain rasters are vectorised here, once. `targets_per_map` overrides the plan's
+/// own number when given.
 Expected<Plan> read_plan(const std::filesystem::path& path,
                          std::optional<std::size_t> targets_per_map = std::nullopt);
 

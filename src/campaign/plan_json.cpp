@@ -4,7 +4,10 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
+#include <cctype>
 #include <cmath>
+#include <fstream>
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <set>
@@ -14,6 +17,7 @@
 #include "landsite/gis.hpp"
 #include "landsite/io.hpp"
 #include "landsite/options.hpp"
+#include "landsite/raster.hpp"
 
 namespace landsite::campaign {
 namespace {
@@ -54,6 +58,56 @@ const Json& required(const Json& object, const std::string& item, const char* ke
 
 std::string join(const std::string& item, const std::string& key) {
   return item.empty() ? key : item + "." + key;
+}
+
+// FNV-1a, 64 bits: a plan's fingerprint, not a security measure.
+std::uint64_t fnv1a(std::string_view text, std::uint64_t h = 0xcbf29ce484222325ULL) {
+  for (const char c : text) {
+    h ^= static_cast<unsigned char>(c);
+    h *= 0x100000001b3ULL;
+  }
+  return h;
+}
+
+// The FNV-1a of a file's bytes, read in blocks (a raster may be large); nullopt when it cannot
+// be read.
+std::optional<std::uint64_t> file_digest(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return std::nullopt;
+  std::uint64_t h = fnv1a({});
+  std::array<char, 1 << 16> block{};
+  while (in) {
+    in.read(block.data(), block.size());
+    h = fnv1a(std::string_view(block.data(), static_cast<std::size_t>(in.gcount())), h);
+  }
+  if (in.bad()) return std::nullopt;
+  return h;
+}
+
+// The sidecars that make up a Shapefile's content beside the .shp: the index, the attributes,
+// the CRS and the attributes' code page. GDAL (shapelib's SHPOpen and DBFOpen, the OGR
+// driver's .prj lookup) tries each extension in lower case, then in upper case, and reads the
+// first that exists; so does this, so that the fingerprint covers exactly the files GDAL read.
+void append_shapefile_sidecars(const fs::path& shp, std::string& files_read) {
+  std::string ext = shp.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  if (ext != ".shp") return;
+  for (const char* sidecar : {"shx", "dbf", "prj", "cpg"}) {
+    std::string upper = sidecar;
+    std::transform(upper.begin(), upper.end(), upper.begin(),
+                   [](unsigned char c) { return static_cast<char>(std::toupper(c)); });
+    for (const std::string& e : {std::string(sidecar), upper}) {
+      fs::path candidate = shp;
+      candidate.replace_extension(e);
+      std::error_code ec;
+      if (!fs::is_regular_file(candidate, ec)) continue;
+      // Labelled, so that bytes moved from one sidecar to another change the fingerprint.
+      files_read += fmt::format("|shapefile .{}|", sidecar);
+      if (auto bytes = read_file(candidate)) files_read += *bytes;
+      break;
+    }
+  }
 }
 
 // Names appear in CSV fields and file names of the report: printable, no separators.
@@ -107,6 +161,7 @@ Scenario load_named_scenario(const fs::path& base, const Json& v, const std::str
   options.base_dir = path.parent_path();
   options.read_layer = [&files_read](const fs::path& layer_path, const std::string& layer) {
     if (auto bytes = read_file(layer_path)) files_read += *bytes;
+    append_shapefile_sidecars(layer_path, files_read);
     return read_gis_layer(layer_path, layer);
   };
   auto loaded = parse_scenario(*text, options);
@@ -157,20 +212,175 @@ BoulderFieldSettings field_of(const Json& g, const std::string& item) {
   return s;
 }
 
+std::vector<ConvexPolygon> pieces_of(const Json& v, const std::string& item) {
+  if (!v.is_array() || v.empty())
+    fail(ErrorCode::kInvalid, item, "must be a non-empty list of polygons");
+  std::vector<ConvexPolygon> pieces;
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    const std::string pi = fmt::format("{}[{}]", item, i);
+    if (!v[i].is_array()) fail(ErrorCode::kInvalid, pi, "must be a list of [x, y] points");
+    std::vector<Vec2> points;
+    for (std::size_t k = 0; k < v[i].size(); ++k) {
+      const Json& p = v[i][k];
+      const std::string pk = fmt::format("{}[{}]", pi, k);
+      if (!p.is_array() || p.size() != 2) fail(ErrorCode::kInvalid, pk, "must be [x, y]");
+      points.push_back({number_of(p[0], pk + "[0]"), number_of(p[1], pk + "[1]")});
+    }
+    auto polygon = ConvexPolygon::from_points(points);
+    if (!polygon) fail(ErrorCode::kInvalid, pi, polygon.error().message());
+    pieces.push_back(std::move(*polygon));
+  }
+  return pieces;
+}
+
+// The lander of a terrain map entry, read as `landsite terrain --lander FILE` reads it: a
+// scenario or lander JSON ({"lander": [...], ...}, only "lander" is read) or a bare list of
+// convex polygons.
+std::vector<ConvexPolygon> terrain_lander_of(const fs::path& base, const Json& v,
+                                             const std::string& item, std::string& files_read) {
+  if (!v.is_string()) fail(ErrorCode::kInvalid, item, "must be a file name (scenario or lander)");
+  const fs::path path = base / v.get<std::string>();
+  auto text = read_file(path);
+  if (!text) {
+    fail(ErrorCode::kIo, item, fmt::format("{}: {}", path.string(), text.error().message()));
+  }
+  const Json j = Json::parse(*text, nullptr, false);
+  if (j.is_discarded()) fail(ErrorCode::kParse, item, path.string() + ": is not valid JSON");
+  const Json* pieces = &j;
+  if (j.is_object()) {
+    if (!j.contains("lander")) fail(ErrorCode::kInvalid, item, path.string() + ": no \"lander\"");
+    pieces = &j["lander"];
+  }
+  try {
+    auto lander = pieces_of(*pieces, "lander");
+    files_read += *text;
+    return lander;
+  } catch (const PlanError& e) {
+    fail(e.error.code, item, fmt::format("{}: {}", path.string(), e.error.message()));
+  }
+}
+
+double lander_radius(const std::vector<ConvexPolygon>& lander) {
+  double r = 0.0;
+  for (const ConvexPolygon& p : lander) r = std::max(r, p.radius_about({0.0, 0.0}));
+  return r;
+}
+
+// The keys of a terrain entry: the raster and the options of `landsite terrain` that decide
+// the hazards and the region, by their command-line names (docs/terrain.md). Its outputs
+// (--output, --hazard-raster, --svg), --name and --target have no meaning in a campaign.
+TerrainJob terrain_job_of(const Json& t, const std::string& item, const fs::path& base,
+                          std::string& files_read) {
+  for (const char* output : {"output", "hazard-raster", "svg", "name", "target"}) {
+    if (t.is_object() && t.contains(output)) {
+      fail(ErrorCode::kInvalid, join(item, output),
+           "is an option of landsite terrain that a campaign does not take: a campaign writes "
+           "no per-map files and draws its own targets (docs/campaigns.md \"Terrain maps\")");
+    }
+  }
+  check_keys(t, item,
+             {"input", "max-slope", "max-roughness", "window", "mask", "threshold", "lander",
+              "margin", "simplify"});
+  TerrainJob job;
+  const Json& input = required(t, item, "input");
+  if (!input.is_string()) fail(ErrorCode::kInvalid, join(item, "input"), "must be a file name");
+  job.input = base / input.get<std::string>();
+  if (t.contains("max-slope")) {
+    job.detection.max_slope_deg = number_of(t["max-slope"], join(item, "max-slope"));
+  }
+  if (t.contains("max-roughness")) {
+    job.detection.max_roughness = number_of(t["max-roughness"], join(item, "max-roughness"));
+  }
+  if (t.contains("window")) {
+    // As on the command line: an unset window is the lander's diameter, a given one positive.
+    job.detection.window = number_of(t["window"], join(item, "window"));
+    if (!(job.detection.window > 0.0)) {
+      fail(ErrorCode::kUsage, join(item, "window"),
+           fmt::format("{} is not a positive length", job.detection.window));
+    }
+  }
+  if (t.contains("mask")) {
+    if (!t["mask"].is_boolean())
+      fail(ErrorCode::kInvalid, join(item, "mask"), "must be true or false");
+    job.mask = t["mask"].get<bool>();
+  }
+  if (t.contains("threshold")) job.threshold = number_of(t["threshold"], join(item, "threshold"));
+  if (t.contains("margin")) job.margin = number_of(t["margin"], join(item, "margin"));
+  if (t.contains("simplify")) job.simplify = number_of(t["simplify"], join(item, "simplify"));
+  job.lander = t.contains("lander")
+                   ? terrain_lander_of(base, t["lander"], join(item, "lander"), files_read)
+                   : paper_lander();
+  return job;
+}
+
+// The raster and every sidecar GDAL reads for it (a .aux.xml, a world file, a .prj), each by
+// its name in the raster's folder and the digest of its bytes.
+void append_raster_files(const fs::path& raster, const std::string& item, std::string& files_read) {
+  for (const fs::path& file : raster_files(raster)) {
+    const auto digest = file_digest(file);
+    if (!digest) fail(ErrorCode::kIo, item, fmt::format("{}: cannot be read", file.string()));
+    files_read += fmt::format("|raster file {}|{:016x}|", file.filename().string(), *digest);
+  }
+}
+
+// A terrain raster vectorised as `landsite terrain` does (run_terrain), and read back through
+// the scenario text it would write: the map is the scenario `landsite terrain` writes, number
+// for number (shortest round-trip form), whatever the reader does with it.
+MapSource terrain_map_of(const Json& t, const std::string& item, const fs::path& base,
+                         std::string& files_read) {
+  const TerrainJob job = terrain_job_of(t, item, base, files_read);
+  const std::string input_item = join(item, "input");
+  std::error_code ec;
+  if (!fs::is_regular_file(job.input, ec)) {
+    fail(ErrorCode::kIo, input_item, fmt::format("{}: no such file", job.input.string()));
+  }
+  auto out = run_terrain(job);
+  if (!out) {
+    const Error& e = out.error();
+    if (e.code == ErrorCode::kUsage) {
+      std::string key = e.item;
+      std::replace(key.begin(), key.end(), '_', '-');
+      fail(ErrorCode::kUsage, join(item, key), e.detail);
+    }
+    fail(e.code, input_item, fmt::format("{}: {}", job.input.string(), e.message()));
+  }
+  auto loaded = parse_scenario(terrain_scenario_to_json(out->scenario));
+  if (!loaded) {
+    fail(ErrorCode::kInvalid, input_item,
+         fmt::format("{}: the vectorised scenario is refused: {}", job.input.string(),
+                     loaded.error().message()));
+  }
+  append_raster_files(job.input, input_item, files_read);
+  MapSource source;
+  source.scenario = std::move(loaded->scenario);
+  const TerrainReport& report = out->report;
+  source.terrain = TerrainMap{job.input, lander_radius(job.lander), report.hazard_cells,
+                              report.polygons, report.pieces};
+  return source;
+}
+
 MapSource map_of(const Json& m, const std::string& item, const fs::path& base,
                  std::string& files_read) {
-  check_keys(m, item, {"name", "scenario", "generate", "seeds"});
-  MapSource source;
-  source.name = name_of(required(m, item, "name"), join(item, "name"));
+  check_keys(m, item, {"name", "scenario", "terrain", "generate", "seeds"});
+  const std::string name = name_of(required(m, item, "name"), join(item, "name"));
   const bool file = m.contains("scenario");
+  const bool raster = m.contains("terrain");
   const bool generated = m.contains("generate");
-  if (file == generated) {
-    fail(ErrorCode::kInvalid, item, "needs exactly one of \"scenario\" and \"generate\"");
+  if (int{file} + int{raster} + int{generated} != 1) {
+    fail(ErrorCode::kInvalid, item,
+         "needs exactly one of \"scenario\", \"terrain\" and \"generate\"");
   }
+  if (!generated && m.contains("seeds")) {
+    fail(ErrorCode::kInvalid, join(item, "seeds"), "only a generated map has seeds");
+  }
+  MapSource source;
+  if (raster) {
+    source = terrain_map_of(m["terrain"], join(item, "terrain"), base, files_read);
+    source.name = name;
+    return source;
+  }
+  source.name = name;
   if (file) {
-    if (m.contains("seeds")) {
-      fail(ErrorCode::kInvalid, join(item, "seeds"), "only a generated map has seeds");
-    }
     source.scenario = load_named_scenario(base, m["scenario"], join(item, "scenario"), files_read);
     return source;
   }
@@ -197,27 +407,6 @@ MapSource map_of(const Json& m, const std::string& item, const fs::path& base,
     fail(ErrorCode::kInvalid, join(item, "generate." + field.error().item), field.error().detail);
   }
   return source;
-}
-
-std::vector<ConvexPolygon> pieces_of(const Json& v, const std::string& item) {
-  if (!v.is_array() || v.empty())
-    fail(ErrorCode::kInvalid, item, "must be a non-empty list of polygons");
-  std::vector<ConvexPolygon> pieces;
-  for (std::size_t i = 0; i < v.size(); ++i) {
-    const std::string pi = fmt::format("{}[{}]", item, i);
-    if (!v[i].is_array()) fail(ErrorCode::kInvalid, pi, "must be a list of [x, y] points");
-    std::vector<Vec2> points;
-    for (std::size_t k = 0; k < v[i].size(); ++k) {
-      const Json& p = v[i][k];
-      const std::string pk = fmt::format("{}[{}]", pi, k);
-      if (!p.is_array() || p.size() != 2) fail(ErrorCode::kInvalid, pk, "must be [x, y]");
-      points.push_back({number_of(p[0], pk + "[0]"), number_of(p[1], pk + "[1]")});
-    }
-    auto polygon = ConvexPolygon::from_points(points);
-    if (!polygon) fail(ErrorCode::kInvalid, pi, polygon.error().message());
-    pieces.push_back(std::move(*polygon));
-  }
-  return pieces;
 }
 
 LanderSpec lander_of(const Json& l, const std::string& item, const fs::path& base,
@@ -285,13 +474,23 @@ void check_unique_names(const std::vector<T>& list, const std::string& item) {
   }
 }
 
-// FNV-1a, 64 bits: a plan's fingerprint, not a security measure.
-std::uint64_t fnv1a(std::string_view text, std::uint64_t h = 0xcbf29ce484222325ULL) {
-  for (const char c : text) {
-    h ^= static_cast<unsigned char>(c);
-    h *= 0x100000001b3ULL;
+// A raster's region keeps the radius of the lander it was vectorised for from the raster's edge
+// (docs/terrain.md "Scenario written"); a larger lander could stand partly beyond the raster,
+// on terrain nothing is known of, so a cell may not put one there.
+void check_landers_fit_terrain(const Plan& plan) {
+  for (std::size_t i = 0; i < plan.maps.size(); ++i) {
+    const auto& terrain = plan.maps[i].terrain;
+    if (!terrain) continue;
+    for (std::size_t l = 0; l < plan.landers.size(); ++l) {
+      const double r = lander_radius(plan.landers[l].pieces);
+      if (r <= terrain->lander_radius) continue;
+      fail(ErrorCode::kInvalid, fmt::format("maps[{}].terrain.lander", i),
+           fmt::format("landers[{}] ('{}') reaches {:g} from its origin, farther than the lander "
+                       "the raster is vectorised for ({:g}), whose radius the region keeps from "
+                       "the raster's edge: name the largest lander here",
+                       l, plan.landers[l].name, r, terrain->lander_radius));
+    }
   }
-  return h;
 }
 
 Plan plan_of(const Json& j, const fs::path& base, std::optional<std::size_t> targets_override) {
@@ -309,6 +508,7 @@ Plan plan_of(const Json& j, const fs::path& base, std::optional<std::size_t> tar
     plan.landers.push_back(lander_of(landers[i], fmt::format("landers[{}]", i), base, files_read));
   }
   check_unique_names(plan.landers, "landers");
+  check_landers_fit_terrain(plan);
   const Json& methods = non_empty_array(required(j, "", "methods"), "methods");
   for (std::size_t i = 0; i < methods.size(); ++i) {
     const std::string mi = fmt::format("methods[{}]", i);

@@ -193,6 +193,12 @@ std::string campaign_summary_json(const Plan& plan, const CampaignResults& resul
                {"r_max", m.field->r_max}, {"first_seed", m.first_seed}, {"last_seed", m.last_seed}};
     } else {
       entry["hazards"] = m.scenario->hazards.size();
+      if (m.terrain) {
+        entry["terrain"] = Json{{"input", m.terrain->input.filename().string()},
+                                {"hazard_cells", m.terrain->hazard_cells},
+                                {"polygons", m.terrain->polygons},
+                                {"pieces", m.terrain->pieces}};
+      }
     }
     maps.push_back(std::move(entry));
   }

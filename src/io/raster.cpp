@@ -186,6 +186,17 @@ Expected<ElevationGrid> read_raster(const std::filesystem::path& path) {
   return read_dataset(path.c_str());
 }
 
+std::vector<std::filesystem::path> raster_files(const std::filesystem::path& path) {
+  QuietGdal quiet;
+  std::vector<std::filesystem::path> files;
+  const Dataset ds{GDALOpen(path.c_str(), GA_ReadOnly)};
+  if (!ds.h) return files;
+  char** list = GDALGetFileList(ds.h);
+  for (char** name = list; name && *name; ++name) files.emplace_back(*name);
+  CSLDestroy(list);
+  return files;
+}
+
 Expected<ElevationGrid> read_raster_bytes(std::span<const unsigned char> bytes) {
   register_drivers();
   // A name of its own for every call, so that concurrent reads never share a buffer.

@@ -21,6 +21,7 @@
 #include <thread>
 #include <vector>
 
+#include "campaign/tables.hpp"
 #include "cli/process.hpp"
 
 extern char** environ;
@@ -32,13 +33,8 @@ using landsite::testing::lines_of;
 using landsite::testing::ProcessResult;
 using landsite::testing::run_landsite;
 using landsite::testing::run_process;
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using landsite::testing::slurp;
+using landsite::testing::without_timing;
 
 // Two option sets x two generated maps, 24 targets each, chunks of 3: 32 chunks, 96 trials.
 const char* kSmallPlan = R"({
@@ -51,32 +47,6 @@ const char* kSmallPlan = R"({
   "targets": {"per_map": 24, "seed": 3},
   "chunk": 3
 })";
-
-// The table without its timing column (time_ms), which is the only one allowed to differ.
-std::string without_timing(const std::string& csv) {
-  std::string out;
-  std::size_t time_column = 0;
-  bool header = true;
-  for (const std::string& line : lines_of(csv)) {
-    std::vector<std::string> fields;
-    std::stringstream s(line);
-    for (std::string f; std::getline(s, f, ',');) fields.push_back(f);
-    if (!line.empty() && line.back() == ',') fields.emplace_back();
-    if (header) {
-      for (std::size_t i = 0; i < fields.size(); ++i) {
-        if (fields[i] == "time_ms") time_column = i;
-      }
-      header = false;
-    }
-    for (std::size_t i = 0; i < fields.size(); ++i) {
-      if (i == time_column) continue;
-      out += fields[i];
-      out += i + 1 < fields.size() ? "," : "";
-    }
-    out += "\n";
-  }
-  return out;
-}
 
 class CampaignCli : public ::testing::Test {
  protected:
