@@ -70,7 +70,13 @@ Expected<Scenario> cell_scenario(const Plan& plan, const Cell& cell, std::size_t
     scenario = std::move(field->scenario);
   }
   const LanderSpec& lander = plan.landers[cell.lander];
-  if (!lander.pieces.empty()) scenario.lander = lander.pieces;
+  if (!lander.pieces.empty()) {
+    // The cell's pieces replace the map's lander, and with it the map's record of which shape
+    // each piece came from (a scenario file's lander shapes): the pieces are their own shapes.
+    scenario.lander = lander.pieces;
+    scenario.lander_shapes.clear();
+    scenario.lander_shape_of.clear();
+  }
   if (auto err = validate(scenario)) return Unexpected{*err};
   return scenario;
 }

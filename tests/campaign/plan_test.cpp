@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <set>
+#include <sstream>
 
 #include "campaign/chunks.hpp"
 #include "campaign/results.hpp"
@@ -183,6 +184,29 @@ TEST(Plan, CellScenarioHasTheCellsLander) {
   const auto next = cell_scenario(*plan, cells[0], 1);
   ASSERT_TRUE(next);
   EXPECT_NE(paper->hazards[0].vertices()[0].x, next->hazards[0].vertices()[0].x);
+}
+
+// A scenario file's lander comes with the shapes its pieces were cut from; a cell's own lander
+// replaces both, whatever its number of pieces.
+TEST(Plan, CellLanderReplacesAScenarioFilesLanderShapes) {
+  std::ifstream in(fs::path(LANDSITE_SOURCE_ROOT) / "examples" / "paper_map.json");
+  std::stringstream map;
+  map << in.rdbuf();
+  write_plan("paper_map.json", map.str());
+  const auto plan = read_plan(write_plan("box_plan.json", R"({"maps": [
+      {"name": "paper", "scenario": "paper_map.json"}],
+    "landers": [{"name": "own", "from": "map"},
+                {"name": "box", "pieces": [[[-1,-1],[1,-1],[1,1],[-1,1]]]}],
+    "methods": ["circle"], "option_sets": [{"name": "plain"}], "targets": {"per_map": 1, "seed": 1}})"));
+  ASSERT_TRUE(plan) << plan.error().message();
+  const auto cells = cells_of(*plan);
+  const auto own = cell_scenario(*plan, cells[0], 0);
+  ASSERT_TRUE(own) << own.error().message();
+  EXPECT_EQ(own->lander.size(), plan->maps[0].scenario->lander.size());
+  const auto box = cell_scenario(*plan, cells[1], 0);
+  ASSERT_TRUE(box) << box.error().message();
+  ASSERT_EQ(box->lander.size(), 1U);
+  EXPECT_TRUE(box->lander_shapes.empty());
 }
 
 TEST(Plan, TrialRowsReadBack) {

@@ -209,6 +209,30 @@ TEST_F(TerrainPlan, BadTerrainEntriesExit2NamingTheItemBeforeAnyWork) {
   EXPECT_NEAR(ok->maps[0].terrain->lander_radius, 3.0 * std::sqrt(2.0), 1e-12);
 }
 
+// The raster is read once, with the plan: every cell of the entry, whatever its lander, is made
+// from the scenario kept in the plan, even with the raster gone.
+TEST_F(TerrainPlan, RasterIsVectorisedOnceWhenThePlanIsRead) {
+  write("plan.json", R"({"maps": [{"name": "m", "terrain": {"input": "dem.tif"}}],
+      "landers": [{"name": "own", "from": "map"},
+                  {"name": "box", "pieces": [[[-0.5, -0.5], [0.5, -0.5], [0.5, 0.5], [-0.5, 0.5]]]}],
+      "methods": ["circle"], "option_sets": [{"name": "a"}, {"name": "b", "margin": 0.1}],
+      "targets": {"per_map": 2, "seed": 1}})");
+  const auto plan = read_plan(root_ / "plan.json");
+  ASSERT_TRUE(plan) << plan.error().message();
+  ASSERT_TRUE(plan->maps[0].scenario && plan->maps[0].terrain);
+  EXPECT_EQ(plan->maps[0].map_count(), 1U);
+  EXPECT_GT(plan->maps[0].terrain->polygons, 0U);
+  fs::remove(root_ / "dem.tif");
+  const auto cells = cells_of(*plan);
+  ASSERT_EQ(cells.size(), 4U);
+  for (const Cell& cell : cells) {
+    const auto scenario = cell_scenario(*plan, cell, 0);
+    ASSERT_TRUE(scenario) << scenario.error().message();
+    EXPECT_EQ(scenario->hazards.size(), plan->maps[0].scenario->hazards.size());
+    EXPECT_EQ(scenario->lander.size(), cell.lander == 0 ? paper_lander().size() : 1U);
+  }
+}
+
 std::string one_map_plan(const std::string& entry) {
   return R"({"maps": [{"name": "m", )" + entry + R"(}],
       "landers": [{"name": "own", "from": "map"}], "methods": ["circle"],
