@@ -304,7 +304,13 @@ TerrainJob terrain_job_of(const Json& t, const std::string& item, const fs::path
       fail(ErrorCode::kInvalid, join(item, "mask"), "must be true or false");
     job.mask = t["mask"].get<bool>();
   }
-  if (t.contains("threshold")) job.threshold = number_of(t["threshold"], join(item, "threshold"));
+  if (t.contains("threshold")) {
+    job.threshold = number_of(t["threshold"], join(item, "threshold"));
+    if (!job.mask) {
+      fail(ErrorCode::kUsage, join(item, "threshold"),
+           "applies to a hazard raster only: add \"mask\": true");
+    }
+  }
   if (t.contains("margin")) job.margin = number_of(t["margin"], join(item, "margin"));
   if (t.contains("simplify")) job.simplify = number_of(t["simplify"], join(item, "simplify"));
   job.lander = t.contains("lander")

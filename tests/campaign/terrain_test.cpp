@@ -233,6 +233,21 @@ TEST_F(TerrainPlan, RasterIsVectorisedOnceWhenThePlanIsRead) {
   }
 }
 
+// examples/campaign_terrain.json: one DEM under three slope limits. The detector fits the same
+// plane at every cell whatever the limit, so a cell steeper than 15 degrees is steeper than 10
+// and 8: the hazard cells of a higher limit are a subset, their count never larger.
+TEST(TerrainExample, ReadsAndItsHazardsShrinkAsTheSlopeLimitGrows) {
+  const auto plan =
+      read_plan(fs::path(LANDSITE_SOURCE_ROOT) / "examples" / "campaign_terrain.json");
+  ASSERT_TRUE(plan) << plan.error().message();
+  ASSERT_EQ(plan->maps.size(), 3U);
+  for (const MapSource& m : plan->maps) ASSERT_TRUE(m.terrain) << m.name;
+  EXPECT_GT(plan->maps[0].terrain->hazard_cells, plan->maps[1].terrain->hazard_cells);
+  EXPECT_GT(plan->maps[1].terrain->hazard_cells, plan->maps[2].terrain->hazard_cells);
+  // docs/terrain.md "Measurements": the default settings give 10 121 hazard cells.
+  EXPECT_EQ(plan->maps[1].terrain->hazard_cells, 10121U);
+}
+
 std::string one_map_plan(const std::string& entry) {
   return R"({"maps": [{"name": "m", )" + entry + R"(}],
       "landers": [{"name": "own", "from": "map"}], "methods": ["circle"],
