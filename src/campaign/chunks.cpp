@@ -13,7 +13,8 @@ using experiments::csv_number;
 
 const std::string_view kTrialColumns =
     "cell,map,target,map_name,map_seed,lander,option_set,target_x,target_y,method,status,x,y,"
-    "theta,offset,offset_pct,clearance,time_ms,bound,alternatives,counters";
+    "theta,offset,offset_pct,clearance,time_ms,bound,dispersion_a,dispersion_b,"
+    "dispersion_angle_deg,heading_error_deg,safe_probability_bound,alternatives,counters";
 
 std::vector<Chunk> chunks_of(const Plan& plan, const std::vector<Cell>& cells) {
   std::vector<Chunk> chunks;
@@ -39,6 +40,8 @@ void append_trial_row(std::string& out, const Plan& plan, const Cell& cell, std:
                      plan.option_sets[cell.option_set].name, csv_number(r.target.x),
                      csv_number(r.target.y));
   experiments::append_result_fields(out, r);
+  out += ',';
+  experiments::append_robust_fields(out, r);
   out += ',';
   for (std::size_t a = 0; a < r.alternatives.size(); ++a) {
     const Alternative& alt = r.alternatives[a];

@@ -14,6 +14,7 @@
 
 #include "campaign/option_keys.hpp"
 #include "campaign/plan.hpp"
+#include "io/json_reader.hpp"
 #include "landsite/gis.hpp"
 #include "landsite/io.hpp"
 #include "landsite/options.hpp"
@@ -440,20 +441,6 @@ LanderSpec lander_of(const Json& l, const std::string& item, const fs::path& bas
   return spec;
 }
 
-// A JSON option value as the command line would have it.
-std::string option_text(const Json& v, const std::string& item) {
-  if (v.is_string()) return v.get<std::string>();
-  if (v.is_number()) return v.dump();
-  if (v.is_array() && !v.empty() &&
-      std::all_of(v.begin(), v.end(), [](const Json& x) { return x.is_number(); })) {
-    // A list option (dispersion, sigma) as the command line's comma-separated numbers.
-    std::string text;
-    for (const Json& x : v) text += (text.empty() ? "" : ",") + x.dump();
-    return text;
-  }
-  fail(ErrorCode::kInvalid, item, "must be a number, a string or a list of numbers");
-}
-
 OptionSet option_set_of(const Json& o, const std::string& item) {
   if (!o.is_object()) fail(ErrorCode::kInvalid, item, "must be an object");
   OptionSet set;
@@ -461,7 +448,10 @@ OptionSet option_set_of(const Json& o, const std::string& item) {
   for (const auto& [key, value] : o.items()) {
     if (key == "name") continue;
     const std::string ki = join(item, key);
-    const std::string text = option_text(value, ki);
+    const OptionInfo* option = find_solve_option(key);
+    const auto read = json::read_option_text(value, ki, option != nullptr && option->takes_list());
+    if (!read) fail(read.error().code, ki, read.error().detail);
+    const std::string& text = *read;
     if (auto err = set_solve_option(set.settings, key, text))
       fail(ErrorCode::kUsage, ki, err->detail);
     set.given.emplace_back(key, text);

@@ -19,7 +19,7 @@ namespace fs = std::filesystem;
 namespace ex = experiments;
 using Json = ex::OrderedJson;
 
-constexpr std::size_t kColumns = 21;  // of kTrialColumns
+constexpr std::size_t kColumns = 26;  // of kTrialColumns
 
 std::vector<std::string_view> split(std::string_view row, char sep) {
   std::vector<std::string_view> fields;

@@ -10,6 +10,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
@@ -157,6 +158,49 @@ TEST_F(CampaignCli, WritesEveryOutput) {
   const ProcessResult refused = run_landsite({"campaign", plan_.string(), "--out", out.string()});
   EXPECT_EQ(refused.exit_code, 2);
   EXPECT_NE(refused.err.find("--resume"), std::string::npos) << refused.err;
+}
+
+TEST_F(CampaignCli, RobustOptionSetsFillTheRobustColumns) {
+  const fs::path plan = write("robust.json", R"({
+    "name": "robust",
+    "maps": [{"name": "field", "generate": {"region": [0, 0, 20, 20], "count": 20, "r_max": 1.0},
+              "seeds": [1, 1]}],
+    "landers": [{"name": "paper", "from": "paper"}],
+    "methods": ["exact"],
+    "option_sets": [{"name": "bare"},
+                    {"name": "p90", "sigma": [0.1, 0.1], "sigma-heading": 2,
+                     "min-safe-probability": 0.9}],
+    "targets": {"per_map": 4, "seed": 3}
+  })");
+  const fs::path out = root_ / "out";
+  const ProcessResult r = run_landsite({"campaign", plan.string(), "--out", out.string()});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto rows = lines_of(slurp(out / "trials.csv"));
+  ASSERT_EQ(rows.size(), 1U + 8U);
+  const std::vector<std::string> header = landsite::testing::fields_of(rows[0]);
+  const auto column = [&header](const std::string& name) {
+    return static_cast<std::size_t>(std::find(header.begin(), header.end(), name) - header.begin());
+  };
+  const std::size_t set = column("option_set"), x = column("x");
+  const std::size_t bound = column("safe_probability_bound"), a = column("dispersion_a");
+  const std::size_t heading = column("heading_error_deg");
+  ASSERT_LT(heading, header.size());
+  for (std::size_t i = 1; i < rows.size(); ++i) {
+    const std::vector<std::string> f = landsite::testing::fields_of(rows[i]);
+    ASSERT_EQ(f.size(), header.size()) << rows[i];
+    if (f[set] == "bare") {
+      EXPECT_EQ(f[bound], "") << rows[i];
+      EXPECT_EQ(f[a], "") << rows[i];
+    } else if (!f[x].empty()) {
+      EXPECT_GE(std::stod(f[bound]), 0.9) << rows[i];
+      EXPECT_GT(std::stod(f[a]), 0.0) << rows[i];
+      EXPECT_GT(std::stod(f[heading]), 0.0) << rows[i];
+    }
+  }
+  // The table reads back on --resume (its rows keep their column count).
+  const ProcessResult again =
+      run_landsite({"campaign", plan.string(), "--out", out.string(), "--resume"});
+  EXPECT_EQ(again.exit_code, 0) << again.err;
 }
 
 TEST_F(CampaignCli, KilledAndResumedGivesTheSameTable) {
