@@ -550,7 +550,7 @@ PYBIND11_MODULE(landsite, m) {
                      "enclosing diameter")
       .def_property(
           "miqp", [](SolveSettings& s) -> MiqpSettings& { return s.miqp_settings(); },
-          [](SolveSettings& s, std::optional<MiqpSettings> m) { s.miqp = std::move(m); },
+          [](SolveSettings& s, std::optional<MiqpSettings> given) { s.miqp = std::move(given); },
           py::return_value_policy::reference_internal,
           "fine/coarse: MiqpSettings, changed in place (reading it gives the paper's settings "
           "and counts as setting them); assign None to unset");
@@ -760,23 +760,24 @@ PYBIND11_MODULE(landsite, m) {
         job.margin = margin;
         job.simplify = simplify;
         job.name = name;
-        auto result = [&] {
+        auto vectorised = [&] {
           py::gil_scoped_release release;
           return run_terrain(job);
         }();
-        if (!result)
-          raise_error(result.error(),
-                      result.error().code == ErrorCode::kUsage ? std::string() : input.string());
-        const std::string text = terrain_scenario_to_json(result->scenario);
+        if (!vectorised)
+          raise_error(vectorised.error(), vectorised.error().code == ErrorCode::kUsage
+                                              ? std::string()
+                                              : input.string());
+        const std::string text = terrain_scenario_to_json(vectorised->scenario);
         if (hazard_raster) {
-          if (auto err = write_mask_geotiff(*hazard_raster, result->decision)) {
+          if (auto err = write_mask_geotiff(*hazard_raster, vectorised->decision)) {
             raise_error(*err, hazard_raster->string());
           }
         }
         if (output) {
           if (auto err = write_file_atomically(*output, text)) raise_error(*err, output->string());
         }
-        const TerrainReport& r = result->report;
+        const TerrainReport& r = vectorised->report;
         py::dict counts;
         counts["nodata"] = r.counts.nodata;
         counts["no_plane"] = r.counts.no_plane;

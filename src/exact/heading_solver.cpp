@@ -8,14 +8,42 @@
 
 namespace landsite {
 
+namespace {
+
+// The Lipschitz constant in the angle of the support function of `piece` (about the origin):
+// h(phi) = v_i . u(phi) on the normal cone of vertex v_i, whose derivative is u'(phi) . v_i,
+// of magnitude |u x v_i| (docs/certificate.md section 3, "Kind 1"). Its largest value over the
+// cone is |v_i| when a direction perpendicular to v_i lies in the cone, else at the cone's ends.
+double support_lipschitz(const ConvexPolygon& piece) noexcept {
+  const auto v = piece.vertices();
+  const auto nrm = piece.normals();  // nrm[i]: outward normal of edge i -> i + 1
+  const std::size_t n = v.size();
+  double lip = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec2 a = nrm[(i + n - 1) % n];  // the cone of vertex i runs CCW from a to b
+    const Vec2 b = nrm[i];
+    double most = std::max(std::abs(cross(a, v[i])), std::abs(cross(b, v[i])));
+    for (const Vec2 d : {Vec2{-v[i].y, v[i].x}, Vec2{v[i].y, -v[i].x}}) {
+      if (cross(a, d) >= 0.0 && cross(d, b) >= 0.0) most = norm(v[i]);
+    }
+    lip = std::max(lip, most);
+  }
+  // Rounding of the products above is ~1e-16 of |v|: a relative pad keeps it an upper bound.
+  return lip * (1.0 + 1e-12);
+}
+
+}  // namespace
+
 HeadingSolver::HeadingSolver(const Scenario& scenario, const HazardIndex& index)
     : scenario_(scenario), index_(index), lander_radius_(scenario.lander_radius()) {
   rotated_.resize(scenario.lander.size());
   piece_radius_.resize(scenario.lander.size());
+  piece_lipschitz_.resize(scenario.lander.size());
   std::size_t piece_max = 0;
   for (std::size_t h = 0; h < scenario.lander.size(); ++h) {
     rotated_[h].resize(scenario.lander[h].size());
     piece_radius_[h] = scenario.lander[h].radius_about({0.0, 0.0});
+    piece_lipschitz_[h] = std::min(support_lipschitz(scenario.lander[h]), piece_radius_[h]);
     piece_max = std::max(piece_max, scenario.lander[h].size());
   }
   std::size_t hazard_max = 0;
@@ -291,7 +319,13 @@ void HeadingSolver::relax_obstacle(std::span<const Vec2> exact, std::span<const 
   }
   // Complete and convex (the usual case for a small interval): kind 2 alone is the relaxed
   // obstacle, tighter than kind 1 nearly everywhere.
-  if (count == pairs && count >= 3 && strictly_convex({points_.data(), count})) {
+  // A round piece (support Lipschitz constant well below its radius, as for a many-sided
+  // regular polygon) is the exception: its kind 2 points keep a first-order loss |u x a| w at
+  // the vertices turned away from the hazard edges, while kind 1 loses only L_h w, so kind 1
+  // always joins in.
+  const bool centred = centre.x == 0.0 && centre.y == 0.0;
+  const bool round_piece = centred && piece_lipschitz_[h] <= 0.5 * piece_radius_[h];
+  if (!round_piece && count == pairs && count >= 3 && strictly_convex({points_.data(), count})) {
     const std::span<Vec2> slot = to.reserve_vertices(count);
     std::copy(points_.begin(), points_.begin() + static_cast<std::ptrdiff_t>(count), slot.begin());
     to.commit(count, tag);
@@ -301,13 +335,16 @@ void HeadingSolver::relax_obstacle(std::span<const Vec2> exact, std::span<const 
   {
     const std::span<Vec2> out{clip_.data(), 2 * exact.size()};
     const std::span<Vec2> scratch{clip_.data() + out.size(), out.size()};
-    double radius = piece_radius_[h];
-    if (centre.x != 0.0 || centre.y != 0.0) {
-      radius = 0.0;
+    // About F, the support of A(theta) changes by at most min(r_h chord, L_h w) over the
+    // interval (L_h: support_lipschitz); about another turning point, by |a + centre| chord.
+    double drop = std::min(piece_radius_[h] * chord, piece_lipschitz_[h] * w);
+    if (!centred) {
+      double radius = 0.0;
       for (const Vec2 a : av) radius = std::max(radius, norm(a + centre));
+      drop = radius * chord;
     }
     const std::size_t m1 =
-        erode_convex(exact, exact_normals, radius * chord + extra, merge_tol, out, scratch);
+        erode_convex(exact, exact_normals, drop + extra, merge_tol, out, scratch);
     for (std::size_t m = 0; m < m1; ++m) points_[count++] = out[m];
   }
   if (count < 3) return;

@@ -127,6 +127,7 @@ class HeadingSolver {
   const HazardIndex& index_;
   double lander_radius_;
   std::vector<double> piece_radius_;
+  std::vector<double> piece_lipschitz_;     // per piece: Lipschitz constant of its support function
   std::vector<std::vector<Vec2>> rotated_;  // -R(theta) lander_h, per piece
   std::vector<Box2> piece_box_;             // bounding box of rotated_[h]
   std::vector<std::uint32_t> near_;

@@ -16,10 +16,11 @@ struct LanderSymmetry {
   double mismatch = 0.0;  ///< largest distance between a rotated vertex and its match
 };
 
-/// The largest m in 2..12 such that every piece rotated by 2 pi / m about the origin coincides
-/// with some piece (same vertex count, vertices matched in cyclic order within `tol`), or
-/// order 1. Matching every rotated piece into the set suffices: R U subset of U implies
-/// U = R^m U subset of R U.
+/// The largest m, among 2..12 and the divisors above 12 of the pieces' vertex counts (a regular
+/// n-gon has order n), such that every piece rotated by 2 pi / m about the origin coincides with
+/// some piece (same vertex count, vertices matched in cyclic order within tol * min(1, 12 / m),
+/// so that m * mismatch <= 12 tol), or order 1. Matching every rotated piece into the set
+/// suffices: R U subset of U implies U = R^m U subset of R U.
 LanderSymmetry rotational_symmetry(std::span<const ConvexPolygon> lander, double tol);
 
 }  // namespace landsite

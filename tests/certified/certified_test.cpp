@@ -310,6 +310,15 @@ TEST(Symmetry, FoundForSymmetricLandersOnly) {
   std::vector<Vec2> hexagon;
   for (int i = 0; i < 6; ++i) hexagon.push_back(rotate(Vec2{1.0, 0.0}, kPi * i / 3.0));
   EXPECT_EQ(rotational_symmetry(std::vector<ConvexPolygon>{polygon(hexagon)}, 1e-12).order, 6);
+  // Orders above 12: a regular n-gon has order n (a divisor of its vertex count).
+  for (const int n : {14, 60, 2000}) {
+    std::vector<Vec2> ngon;
+    for (int i = 0; i < n; ++i) ngon.push_back(rotate(Vec2{0.9, 0.0}, 2.0 * kPi * i / n));
+    EXPECT_EQ(rotational_symmetry(std::vector<ConvexPolygon>{polygon(ngon)}, 1e-12).order, n);
+    // Stretched, only the half turn is left.
+    for (Vec2& v : ngon) v.y *= 0.7;
+    EXPECT_EQ(rotational_symmetry(std::vector<ConvexPolygon>{polygon(ngon)}, 1e-12).order, 2);
+  }
   // One foot moved a little: no longer symmetric.
   auto bent = paper_lander();
   bent[1] = polygon({{0.3, 0.4}, {0.4, 0.3}, {0.875, 0.725}, {0.876, 0.875}, {0.725, 0.875}});

@@ -111,5 +111,48 @@ TEST(Termination, ExactOverATenThousandVertexHazardIsCertified) {
   EXPECT_GE(swept.offset, r.bound);
 }
 
+// The grid map with a lander that is one regular 2,000-gon (the reproducer): its
+// rotational symmetry of order 2,000 leaves one period of 2 pi / 2000, and the kind-1 bound with
+// the support function's Lipschitz constant (docs/certificate.md section 3) is second order for
+// such a round piece, so the proof takes a few intervals, not hundreds.
+TEST(Termination, ExactWithATwoThousandVertexLanderIsCertified) {
+  Scenario s = example("grid_map");
+  s.lander = {regular_polygon({0.0, 0.0}, 0.9, 2000)};
+  Planner planner(s);
+  const SolveResult r = planner.solve(*s.target, with_limit(Method::kExact, 300.0));
+  ASSERT_EQ(r.status, Status::kOptimal);
+  expect_verified(planner, r);
+  EXPECT_LE(r.bound, r.offset);
+  EXPECT_LE(r.offset - r.bound, 1e-6 * s.d_sr() * (1.0 + 1e-9));
+  EXPECT_LE(r.counter("nodes").value_or(1e9), 50.0);
+  SolveSettings sweep = with_limit(Method::kSweep);
+  sweep.headings = 36;
+  const SolveResult swept = planner.solve(*s.target, sweep);
+  ASSERT_TRUE(swept.pose.has_value());
+  expect_verified(planner, swept);
+  EXPECT_GE(swept.offset, r.bound);
+}
+
+// The same lander stretched into an ellipse: order 2 only, but still a round piece for the bound.
+TEST(Termination, ExactWithATwoThousandVertexEllipseIsCertified) {
+  Scenario s = example("grid_map");
+  std::vector<Vec2> pts;
+  for (int i = 0; i < 2000; ++i) {
+    const double a = 2.0 * kPi * i / 2000;
+    pts.push_back({0.9 * std::cos(a), 0.6 * std::sin(a)});
+  }
+  s.lander = {*ConvexPolygon::from_points(pts)};
+  Planner planner(s);
+  const SolveResult r = planner.solve(*s.target, with_limit(Method::kExact, 300.0));
+  ASSERT_EQ(r.status, Status::kOptimal);
+  expect_verified(planner, r);
+  EXPECT_LE(r.offset - r.bound, 1e-6 * s.d_sr() * (1.0 + 1e-9));
+  SolveSettings sweep = with_limit(Method::kSweep);
+  sweep.headings = 36;
+  const SolveResult swept = planner.solve(*s.target, sweep);
+  ASSERT_TRUE(swept.pose.has_value());
+  EXPECT_GE(swept.offset, r.bound);
+}
+
 }  // namespace
 }  // namespace landsite

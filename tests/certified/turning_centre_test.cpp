@@ -83,6 +83,47 @@ TEST(TurningCentre, RelaxedObstaclesHoldAtEveryHeadingAboutAnyCentre) {
   }
 }
 
+// Round pieces (a many-sided regular polygon, an ellipse): kind 1 erodes by the support
+// function's Lipschitz constant times w instead of r_h 2 sin(w / 2), and joins kind 2 in every
+// relaxed obstacle. Every vertex G of a relaxed obstacle still puts its piece against its hazard
+// at every sampled heading of the interval.
+TEST(TurningCentre, RoundPiecesRelaxedObstaclesHoldAtEveryHeading) {
+  std::vector<Vec2> regular, ellipse;
+  for (int i = 0; i < 240; ++i) {
+    const double a = 2.0 * kPi * i / 240;
+    regular.push_back({0.8 * std::cos(a), 0.8 * std::sin(a)});
+    ellipse.push_back({0.3 + 0.9 * std::cos(a), -0.2 + 0.5 * std::sin(a)});  // off F
+  }
+  for (unsigned seed = 51; seed < 55; ++seed) {
+    const std::vector<Vec2>& shape = seed % 2 ? ellipse : regular;
+    const Scenario s = random_map(seed, 12, 10.0, 0.2, 1.5, {*ConvexPolygon::from_points(shape)});
+    const HazardIndex index(s.hazards);
+    HeadingSolver solver(s, index);
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    const std::uint32_t hazards = static_cast<std::uint32_t>(s.hazards.size());
+    for (const double w : {0.3, 0.05, 1e-3, 1e-5}) {
+      const double theta_m = -kPi + 2.0 * kPi * unit(rng);
+      solver.prepare(theta_m, *s.target, 3.0);
+      solver.prepared_bound_about({0.0, 0.0}, w, 3.0);
+      const ObstacleSet& r = solver.bound_obstacles();
+      ASSERT_GT(r.size(), 0u);
+      for (int j = 0; j < 12; ++j) {
+        const double delta = j == 0 ? w : (j == 1 ? -w : w * (2.0 * unit(rng) - 1.0));
+        for (std::size_t i = 0; i < r.size(); ++i) {
+          const ConvexPolygon& piece = s.lander[r.tag(i) / hazards];
+          const ConvexPolygon& hazard = s.hazards[r.tag(i) % hazards];
+          const std::vector<Vec2> hv(hazard.vertices().begin(), hazard.vertices().end());
+          for (const Vec2 g : r.vertices(i)) {
+            EXPECT_LE(separation(placed(piece, g, theta_m + delta), hv), 1e-12)
+                << "seed " << seed << " w " << w << " delta " << delta;
+          }
+        }
+      }
+    }
+  }
+}
+
 // The bound about any centre (random ones, and the contact centre the search uses) is never
 // above the exact nearest safe F at any sampled heading of the interval.
 TEST(TurningCentre, BoundAboutAnyCentreIsNeverAboveTheExactAnswerInTheInterval) {

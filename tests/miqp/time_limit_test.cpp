@@ -191,13 +191,17 @@ TEST(MiqpTimeLimit, ALargeMapStopsAtTheLimitWithAVerifiedPoseOrNone) {
       st.miqp_settings().prune = prune;
       const SolveResult r = planner.solve({50.0, 50.0}, st);
       SCOPED_TRACE(std::string(to_string(method)) + (prune ? " --prune" : ""));
-      if (!prune) EXPECT_TRUE(r.time_limit_reached);
+      if (!prune) {
+        EXPECT_TRUE(r.time_limit_reached);
+      }
       EXPECT_TRUE(r.status == Status::kFeasible || r.status == Status::kNoSolution);
       if (r.pose) {
         const VerifyReport report = verify(s, *r.pose);
         EXPECT_TRUE(report.safe && report.in_region);
       }
-      if (r.time_limit_reached) EXPECT_LT(r.time_ms, 20.0 + 2.0 + 250.0);
+      if (r.time_limit_reached) {
+        EXPECT_LT(r.time_ms, 20.0 + 2.0 + 250.0);
+      }
     }
   }
 }
