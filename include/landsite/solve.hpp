@@ -5,6 +5,7 @@
 /// the method, so callers never branch on it. Every returned pose has passed `verify`.
 
 #include <memory>
+#include <span>
 
 #include "landsite/geometry.hpp"
 #include "landsite/methods.hpp"
@@ -41,6 +42,11 @@ class Planner {
   SolveResult solve(Vec2 target, const SolveSettings& settings);
 
  private:
+  friend class RobustPlanning;
+  // Robust poses (docs/certificate.md section 8.1): every hazard of the scenario is
+  // base_hazards[k] (+) growth, in map coordinates; the exact method's interval bound uses it.
+  void set_hazard_growth(std::span<const ConvexPolygon> base_hazards, std::span<const Vec2> growth);
+
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };

@@ -53,6 +53,11 @@ class ExactSolver {
   /// of `ctx`, within the tolerance of `settings` and by the deadline of `ctx`.
   SolveResult solve(Vec2 target, const SolveSettings& settings, const SolveContext& ctx = {});
 
+  /// Hazard k is base[k] (+) growth: see HeadingSolver::set_hazard_growth.
+  void set_hazard_growth(std::vector<ConvexPolygon> base, std::vector<Vec2> growth) {
+    heading_.set_hazard_growth(std::move(base), std::move(growth));
+  }
+
   /// The lander's rotational symmetry found at construction.
   [[nodiscard]] const LanderSymmetry& symmetry() const noexcept { return symmetry_; }
 

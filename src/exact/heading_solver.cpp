@@ -50,11 +50,18 @@ HeadingSolver::HeadingSolver(const Scenario& scenario, const HazardIndex& index)
   for (const ConvexPolygon& k : scenario.hazards) hazard_max = std::max(hazard_max, k.size());
   piece_box_.resize(scenario.lander.size());
   near_.reserve(scenario.hazards.size());
-  // Per hazard vertex, its room to the edges that do not meet it (the interval bound uses it
-  // to skip most membership tests). Quadratic in the vertices: a larger hazard gets room 0,
-  // and its kind-2 points are then left out (relax_obstacle).
-  gap_begin_.reserve(scenario.hazards.size() + 1);
-  for (const ConvexPolygon& hz : scenario.hazards) {
+  compute_vertex_gaps(scenario.hazards);
+  clip_.resize(2 * (piece_max + hazard_max));
+}
+
+// Per hazard vertex, its room to the edges that do not meet it (the interval bound uses it to
+// skip most membership tests). Quadratic in the vertices: a larger hazard gets room 0, and its
+// kind-2 points are then left out (relax_obstacle).
+void HeadingSolver::compute_vertex_gaps(std::span<const ConvexPolygon> hazards) {
+  vertex_gap_.clear();
+  gap_begin_.clear();
+  gap_begin_.reserve(hazards.size() + 1);
+  for (const ConvexPolygon& hz : hazards) {
     gap_begin_.push_back(vertex_gap_.size());
     const auto v = hz.vertices();
     const auto nrm = hz.normals();
@@ -71,7 +78,20 @@ HeadingSolver::HeadingSolver(const Scenario& scenario, const HazardIndex& index)
       vertex_gap_.push_back(room);
     }
   }
-  clip_.resize(2 * (piece_max + hazard_max));
+}
+
+void HeadingSolver::set_hazard_growth(std::vector<ConvexPolygon> base, std::vector<Vec2> growth) {
+  base_hazards_ = std::move(base);
+  growth_ = std::move(growth);
+  std::size_t base_max = 0;
+  for (const ConvexPolygon& k : base_hazards_) base_max = std::max(base_max, k.size());
+  std::size_t piece_max = 0;
+  for (const ConvexPolygon& p : scenario_.lander) piece_max = std::max(piece_max, p.size());
+  base_exact_.resize(base_max + piece_max);
+  base_normals_.resize(base_max + piece_max);
+  relaxed_.resize(4 * (base_max + piece_max) + 1);
+  compute_vertex_gaps(growth_.empty() ? std::span<const ConvexPolygon>(scenario_.hazards)
+                                      : std::span<const ConvexPolygon>(base_hazards_));
 }
 
 Box2 HeadingSolver::reach_box(Vec2 target, double limit) const noexcept {
@@ -234,13 +254,22 @@ void HeadingSolver::relax_obstacle(std::span<const Vec2> exact, std::span<const 
   const double sin_w = std::sin(w);
   const double cos_w = std::cos(w);
   const double one_minus_cos = 0.5 * chord * chord;  // 1 - cos w = 2 sin^2(w / 2)
-  const ConvexPolygon& hazard = scenario_.hazards[k];
+  // Grown hazards H (+) E (set_hazard_growth): the relaxation of H (+) A(theta), plus E.
+  const bool grown = !growth_.empty();
+  const ConvexPolygon& hazard = grown ? base_hazards_[k] : scenario_.hazards[k];
   const auto hv = hazard.vertices();
   const auto hn = hazard.normals();
   const std::size_t nh = hv.size();
   const double* gap = &vertex_gap_[gap_begin_[k]];
   const std::span<const Vec2> av = rotated_[h];
   const std::size_t na = av.size();
+  if (grown) {
+    // Kind 1 then erodes the exact C-obstacle of the base hazard, H (+) A(theta_m).
+    const std::size_t nb = minkowski_sum(hv, av, base_exact_);
+    edge_normals({base_exact_.data(), nb}, {base_normals_.data(), nb});
+    exact = {base_exact_.data(), nb};
+    exact_normals = {base_normals_.data(), nb};
+  }
   const std::size_t need = 3 * exact.size() + nh + 2 * na;
   if (points_.size() < need + 1) points_.resize(need + 1);
   if (clip_.size() < 4 * exact.size()) clip_.resize(4 * exact.size());
@@ -326,9 +355,7 @@ void HeadingSolver::relax_obstacle(std::span<const Vec2> exact, std::span<const 
   const bool centred = centre.x == 0.0 && centre.y == 0.0;
   const bool round_piece = centred && piece_lipschitz_[h] <= 0.5 * piece_radius_[h];
   if (!round_piece && count == pairs && count >= 3 && strictly_convex({points_.data(), count})) {
-    const std::span<Vec2> slot = to.reserve_vertices(count);
-    std::copy(points_.begin(), points_.begin() + static_cast<std::ptrdiff_t>(count), slot.begin());
-    to.commit(count, tag);
+    commit_relaxed({points_.data(), count}, tag, to);
     return;
   }
   // Otherwise kind 1 joins in, and the hull of both is the relaxed obstacle.
@@ -348,6 +375,13 @@ void HeadingSolver::relax_obstacle(std::span<const Vec2> exact, std::span<const 
     for (std::size_t m = 0; m < m1; ++m) points_[count++] = out[m];
   }
   if (count < 3) return;
+  if (grown) {
+    const std::size_t n = convex_hull_into({points_.data(), count}, relaxed_);
+    if (n >= 3 && signed_area2({relaxed_.data(), n}) > merge_tol * merge_tol) {
+      commit_relaxed({relaxed_.data(), n}, tag, to);
+    }
+    return;
+  }
   const std::span<Vec2> slot = to.reserve_vertices(count + 1);
   const std::size_t n = convex_hull_into({points_.data(), count}, slot);
   if (n < 3 || signed_area2(slot.first(n)) <= merge_tol * merge_tol) {
@@ -355,6 +389,20 @@ void HeadingSolver::relax_obstacle(std::span<const Vec2> exact, std::span<const 
   } else {
     to.commit(n, tag);
   }
+}
+
+void HeadingSolver::commit_relaxed(std::span<const Vec2> relaxed, std::uint32_t tag,
+                                   ObstacleSet& to) {
+  if (growth_.empty()) {
+    const std::span<Vec2> slot = to.reserve_vertices(relaxed.size());
+    std::copy(relaxed.begin(), relaxed.end(), slot.begin());
+    to.commit(relaxed.size(), tag);
+    return;
+  }
+  // R subset of H (+) A(theta) for every theta of the interval implies R (+) E subset of
+  // (H (+) E) (+) A(theta): Minkowski sums keep inclusions (docs/certificate.md section 8.1).
+  const std::span<Vec2> slot = to.reserve_vertices(relaxed.size() + growth_.size());
+  to.commit(minkowski_sum(relaxed, growth_, slot), tag);
 }
 
 std::optional<FreePoint> HeadingSolver::free_point(const ObstacleSet& obstacles, Vec2 target,

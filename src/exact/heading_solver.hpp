@@ -99,6 +99,13 @@ class HeadingSolver {
   /// per-vertex erosion (kind 2, docs/certificate.md section 3), which is quadratic in them.
   static constexpr std::size_t kMaxTestedVertices = 64;
 
+  /// Declares every hazard k of the scenario to be base[k] (+) growth (a convex CCW polygon
+  /// about the origin, the same for every hazard), as the conservative hazards of a dispersion
+  /// ellipse are (docs/certificate.md section 8.1). The interval bound then relaxes
+  /// base[k] (+) A(theta), whose few vertices keep its per-vertex points complete, and adds the
+  /// growth to the result; the exact obstacles stay those of the scenario's hazards.
+  void set_hazard_growth(std::vector<ConvexPolygon> base, std::vector<Vec2> growth);
+
   /// Tags of keep-out obstacles start here (hazard tags are below piece_count * hazard_count).
   static constexpr std::uint32_t kKeepOutTag = 0xF0000000u;
 
@@ -114,6 +121,9 @@ class HeadingSolver {
   void relax_obstacle(std::span<const Vec2> exact, std::span<const Vec2> exact_normals,
                       std::size_t h, std::size_t k, std::uint32_t tag, double half_width,
                       double extra, Vec2 centre, ObstacleSet& to);
+  // Appends the relaxed obstacle `relaxed` (convex, CCW), plus the hazard growth if any.
+  void commit_relaxed(std::span<const Vec2> relaxed, std::uint32_t tag, ObstacleSet& to);
+  void compute_vertex_gaps(std::span<const ConvexPolygon> hazards);
   // half_width < 0: the exact per-heading solve; >= 0: the interval bound.
   std::optional<FreePoint> solve_within(double theta_rad, double half_width, Vec2 target,
                                         double limit);
@@ -131,10 +141,15 @@ class HeadingSolver {
   std::vector<std::vector<Vec2>> rotated_;  // -R(theta) lander_h, per piece
   std::vector<Box2> piece_box_;             // bounding box of rotated_[h]
   std::vector<std::uint32_t> near_;
-  std::vector<Vec2> clip_;              // erosion scratch
-  std::vector<double> vertex_gap_;      // per hazard vertex: room to its non-adjacent edges
-  std::vector<std::size_t> gap_begin_;  // hazard k's first entry in vertex_gap_
-  std::vector<Vec2> points_;            // of the relaxed obstacle, before the hull
+  std::vector<Vec2> clip_;                   // erosion scratch
+  std::vector<double> vertex_gap_;           // per hazard vertex: room to its non-adjacent edges
+  std::vector<std::size_t> gap_begin_;       // hazard k's first entry in vertex_gap_
+  std::vector<Vec2> points_;                 // of the relaxed obstacle, before the hull
+  std::vector<ConvexPolygon> base_hazards_;  // set_hazard_growth: hazard k is base (+) growth
+  std::vector<Vec2> growth_;
+  std::vector<Vec2> base_exact_;    // base hazard (+) A(theta_m)
+  std::vector<Vec2> base_normals_;  // its edge normals
+  std::vector<Vec2> relaxed_;       // hull of the relaxed base obstacle
   std::span<const ConvexPolygon> keep_outs_;
   ObstacleSet obstacles_;  // exact, at the last heading built
   ObstacleSet eroded_;     // the interval bound's

@@ -47,10 +47,14 @@ Scenario LocalFrame::to_local(const Scenario& map) const {
   // A translation at heading 0 rotates by the exact identity (cos 0 = 1, sin 0 = 0): each
   // coordinate changes by one correctly rounded subtraction, exact near the origin (Sterbenz)
   // and otherwise within half an ulp of the local coordinate.
-  const Pose2 shift{-origin_, 0.0};
-  for (ConvexPolygon& hazard : local.hazards) hazard = hazard.transformed(shift);
+  for (ConvexPolygon& hazard : local.hazards) hazard = to_local(hazard);
   if (map.target) local.target = *map.target - origin_;
   return local;
+}
+
+ConvexPolygon LocalFrame::to_local(const ConvexPolygon& polygon) const {
+  if (!moved()) return polygon;
+  return polygon.transformed(Pose2{-origin_, 0.0});
 }
 
 SolveResult LocalFrame::to_map(SolveResult r, const Scenario& local, Vec2 target,

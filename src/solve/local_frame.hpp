@@ -27,6 +27,8 @@ class LocalFrame {
   /// The map moved by -origin (hazards, region, target; lander and weights unchanged).
   [[nodiscard]] Scenario to_local(const Scenario& map) const;
   [[nodiscard]] Vec2 to_local(Vec2 p) const noexcept { return p - origin_; }
+  /// A polygon moved as to_local(Scenario) moves the hazards.
+  [[nodiscard]] ConvexPolygon to_local(const ConvexPolygon& polygon) const;
 
   /// The answer of a solve of `local` (the moved map, or the moved map with grown hazards) in
   /// map coordinates, for the map target `target`: poses moved back, offsets measured on the

@@ -129,6 +129,16 @@ Planner& Planner::operator=(Planner&&) noexcept = default;
 
 const Scenario& Planner::scenario() const noexcept { return impl_->map; }
 
+void Planner::set_hazard_growth(std::span<const ConvexPolygon> base_hazards,
+                                std::span<const Vec2> growth) {
+  // Moved to the local frame as the scenario's hazards were (local_frame.hpp); the growth is a
+  // shape about the origin and does not move.
+  std::vector<ConvexPolygon> base;
+  base.reserve(base_hazards.size());
+  for (const ConvexPolygon& h : base_hazards) base.push_back(impl_->frame.to_local(h));
+  impl_->exact.set_hazard_growth(std::move(base), {growth.begin(), growth.end()});
+}
+
 SolveResult Planner::solve(Vec2 target, const SolveSettings& settings) {
   if (settings.error_bounds || settings.min_safe_probability) {
     // Robust poses (docs/certificate.md section 8): solved on the conservative scenario by

@@ -36,6 +36,12 @@ Planner& RobustPlanning::planner_for(const ErrorBounds& bounds) {
   if (hit != cache_.end()) return *hit->second;
   if (cache_.size() >= kCacheSize) cache_.erase(cache_.begin());
   cache_.emplace_back(bounds, std::make_unique<Planner>(robust_scenario(original_, bounds)));
+  const Dispersion& d = bounds.dispersion;
+  if (d.a > 0.0 && d.b > 0.0) {
+    // The grown hazards are the original ones (+) the ellipse polygon (robust_scenario): the
+    // interval bound relaxes the original hazards and adds the polygon (certificate.md 8.1).
+    cache_.back().second->set_hazard_growth(original_.hazards, ellipse_polygon(d));
+  }
   return *cache_.back().second;
 }
 

@@ -12,6 +12,7 @@
 #include "core/hazard_index.hpp"
 #include "exact/free_point.hpp"
 #include "exact/heading_solver.hpp"
+#include "landsite/robust.hpp"
 #include "support/maps.hpp"
 
 namespace landsite {
@@ -122,6 +123,70 @@ TEST(TurningCentre, RoundPiecesRelaxedObstaclesHoldAtEveryHeading) {
       }
     }
   }
+}
+
+// Hazards grown by a dispersion ellipse's polygon E (robust poses, docs/certificate.md 8.1): the
+// bound relaxes the original hazard against the lander and adds E. Every vertex of a relaxed
+// obstacle, about F and about random centres, still puts the robust lander's piece against the
+// grown hazard at every sampled heading; and the bound is never above the exact answer.
+TEST(TurningCentre, GrownHazardsRelaxedAsBasePlusGrowthHoldAtEveryHeading) {
+  std::size_t checked_vertices = 0;
+  int tight_checks = 0;
+  for (unsigned seed = 61; seed < 65; ++seed) {
+    const Scenario original =
+        random_map(seed, 12, 10.0, 0.2, 1.5, seed % 2 ? lopsided_lander() : paper_lander());
+    ErrorBounds bounds;
+    bounds.dispersion = {0.3, 0.12, 0.4 + seed};
+    bounds.heading_error_rad = seed % 2 ? 0.03 : 0.0;
+    const Scenario s = robust_scenario(original, bounds);
+    const HazardIndex index(s.hazards);
+    HeadingSolver solver(s, index);
+    solver.set_hazard_growth(original.hazards, ellipse_polygon(bounds.dispersion));
+    HeadingSolver exact(s, index);
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    const std::uint32_t hazards = static_cast<std::uint32_t>(s.hazards.size());
+    for (const double w : {0.3, 0.05, 1e-3, 1e-5}) {
+      const double theta_m = -kPi + 2.0 * kPi * unit(rng);
+      const Vec2 random_centre{6.0 * unit(rng) - 3.0, 6.0 * unit(rng) - 3.0};
+      for (const Vec2 c : {random_centre, Vec2{0.0, 0.0}}) {
+        solver.prepare(theta_m, *s.target, 3.0);
+        const auto b = solver.prepared_bound_about(c, w, 3.0);
+        const ObstacleSet& r = solver.bound_obstacles();
+        // About a far centre a wide interval can erode every obstacle away; about F, never.
+        if (c.x == 0.0 && c.y == 0.0) ASSERT_GT(r.size(), 0u) << "seed " << seed << " w " << w;
+        checked_vertices += r.size();
+        for (int j = 0; j < 12; ++j) {
+          const double delta = j == 0 ? w : (j == 1 ? -w : w * (2.0 * unit(rng) - 1.0));
+          const Vec2 u = rotate(c, delta) - c;
+          for (std::size_t i = 0; i < r.size(); ++i) {
+            const ConvexPolygon& piece = s.lander[r.tag(i) / hazards];
+            const ConvexPolygon& hazard = s.hazards[r.tag(i) % hazards];
+            const std::vector<Vec2> hv(hazard.vertices().begin(), hazard.vertices().end());
+            for (const Vec2 g : r.vertices(i)) {
+              EXPECT_LE(separation(placed(piece, g - u, theta_m + delta), hv), 1e-12)
+                  << "seed " << seed << " w " << w << " delta " << delta;
+            }
+          }
+          if (c.x == 0.0 && c.y == 0.0) {
+            const auto f = exact.solve(theta_m + delta, *s.target);
+            if (f && f->distance < 3.0) {
+              ASSERT_TRUE(b) << "a safe pose exists in the interval: the bound finds a point";
+              EXPECT_LE(b->distance, f->distance + 1e-12) << "seed " << seed << " w " << w;
+              // And tight for a narrow interval: the growth is in the relaxed obstacles (the
+              // base hazards alone would leave the bound short by about the ellipse).
+              if (w == 1e-5) {
+                EXPECT_GE(b->distance, f->distance - 1e-3) << "seed " << seed;
+                ++tight_checks;
+              }
+            }
+          }
+        }
+      }
+    }
+  }
+  EXPECT_GT(checked_vertices, 40u);
+  EXPECT_GT(tight_checks, 10);
 }
 
 // The bound about any centre (random ones, and the contact centre the search uses) is never
