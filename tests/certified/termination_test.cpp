@@ -45,6 +45,23 @@ void expect_verified(const Planner& planner, const SolveResult& r) {
   EXPECT_TRUE(check.safe && check.in_region);
 }
 
+// A certified optimum (a pose through verify, the gap within the tolerance) that a sweep of
+// `headings` headings never beats.
+SolveResult expect_certified_and_unbeaten(Planner& planner, int headings) {
+  const Scenario& s = planner.scenario();
+  const SolveResult r = planner.solve(*s.target, with_limit(Method::kExact, 300.0));
+  EXPECT_EQ(r.status, Status::kOptimal);
+  expect_verified(planner, r);
+  EXPECT_LE(r.bound, r.offset);
+  EXPECT_LE(r.offset - r.bound, 1e-6 * s.d_sr() * (1.0 + 1e-9));
+  SolveSettings sweep = with_limit(Method::kSweep);
+  sweep.headings = headings;
+  const SolveResult swept = planner.solve(*s.target, sweep);
+  expect_verified(planner, swept);
+  EXPECT_GE(swept.offset, r.bound);
+  return r;
+}
+
 // The grid map plus a hazard equal to the region, a triangular lander whose F is a vertex: a
 // pose exists only with F on the region's boundary and the triangle outside it.
 Scenario covered_grid() {
@@ -99,16 +116,7 @@ TEST(Termination, ExactOverATenThousandVertexHazardIsCertified) {
   Scenario s = example("paper_map");
   s.hazards.push_back(regular_polygon({5.945, 7.852}, 0.614, 10000));
   Planner planner(s);
-  const SolveResult r = planner.solve(*s.target, with_limit(Method::kExact, 300.0));
-  ASSERT_EQ(r.status, Status::kOptimal);
-  expect_verified(planner, r);
-  EXPECT_LE(r.bound, r.offset);
-  EXPECT_LE(r.offset - r.bound, 1e-6 * s.d_sr() * (1.0 + 1e-9));
-  SolveSettings sweep = with_limit(Method::kSweep);
-  sweep.headings = 8;
-  const SolveResult swept = planner.solve(*s.target, sweep);
-  ASSERT_TRUE(swept.pose.has_value());
-  EXPECT_GE(swept.offset, r.bound);
+  expect_certified_and_unbeaten(planner, 8);
 }
 
 // The grid map with a lander that is one regular 2,000-gon (the reproducer): its
@@ -119,18 +127,8 @@ TEST(Termination, ExactWithATwoThousandVertexLanderIsCertified) {
   Scenario s = example("grid_map");
   s.lander = {regular_polygon({0.0, 0.0}, 0.9, 2000)};
   Planner planner(s);
-  const SolveResult r = planner.solve(*s.target, with_limit(Method::kExact, 300.0));
-  ASSERT_EQ(r.status, Status::kOptimal);
-  expect_verified(planner, r);
-  EXPECT_LE(r.bound, r.offset);
-  EXPECT_LE(r.offset - r.bound, 1e-6 * s.d_sr() * (1.0 + 1e-9));
+  const SolveResult r = expect_certified_and_unbeaten(planner, 36);
   EXPECT_LE(r.counter("nodes").value_or(1e9), 50.0);
-  SolveSettings sweep = with_limit(Method::kSweep);
-  sweep.headings = 36;
-  const SolveResult swept = planner.solve(*s.target, sweep);
-  ASSERT_TRUE(swept.pose.has_value());
-  expect_verified(planner, swept);
-  EXPECT_GE(swept.offset, r.bound);
 }
 
 // The same lander stretched into an ellipse: order 2 only, but still a round piece for the bound.
@@ -143,15 +141,7 @@ TEST(Termination, ExactWithATwoThousandVertexEllipseIsCertified) {
   }
   s.lander = {*ConvexPolygon::from_points(pts)};
   Planner planner(s);
-  const SolveResult r = planner.solve(*s.target, with_limit(Method::kExact, 300.0));
-  ASSERT_EQ(r.status, Status::kOptimal);
-  expect_verified(planner, r);
-  EXPECT_LE(r.offset - r.bound, 1e-6 * s.d_sr() * (1.0 + 1e-9));
-  SolveSettings sweep = with_limit(Method::kSweep);
-  sweep.headings = 36;
-  const SolveResult swept = planner.solve(*s.target, sweep);
-  ASSERT_TRUE(swept.pose.has_value());
-  EXPECT_GE(swept.offset, r.bound);
+  expect_certified_and_unbeaten(planner, 36);
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <random>
+#include <string>
 #include <vector>
 
 #include "core/hazard_index.hpp"
@@ -45,9 +46,25 @@ std::vector<Vec2> placed(const ConvexPolygon& piece, Vec2 f, double theta) {
   return out;
 }
 
-// Every vertex G of a relaxed obstacle about c (c = 0: the plain interval bound), moved back to F =
-// G - (R(delta) c - c), puts its piece against its hazard (closed overlap) at every sampled heading
-// theta_m + delta.
+// Every vertex G of the relaxed obstacles `r` about c (c = 0: the plain interval bound), moved
+// back to F = G - (R(delta) c - c), puts its piece against its hazard (closed overlap) at the
+// heading theta_m + delta.
+void expect_every_vertex_blocked(const Scenario& s, const ObstacleSet& r, double theta_m,
+                                 double delta, Vec2 c, const std::string& where) {
+  const std::uint32_t hazards = static_cast<std::uint32_t>(s.hazards.size());
+  const Vec2 u = rotate(c, delta) - c;
+  for (std::size_t i = 0; i < r.size(); ++i) {
+    const ConvexPolygon& piece = s.lander[r.tag(i) / hazards];
+    const ConvexPolygon& hazard = s.hazards[r.tag(i) % hazards];
+    const std::vector<Vec2> hv(hazard.vertices().begin(), hazard.vertices().end());
+    for (const Vec2 g : r.vertices(i)) {
+      EXPECT_LE(separation(placed(piece, g - u, theta_m + delta), hv), 1e-12)
+          << where << " delta " << delta;
+    }
+  }
+}
+
+// The relaxed obstacles about random centres and about F hold at every sampled heading.
 TEST(TurningCentre, RelaxedObstaclesHoldAtEveryHeadingAboutAnyCentre) {
   for (unsigned seed = 31; seed < 35; ++seed) {
     const Scenario s =
@@ -56,7 +73,6 @@ TEST(TurningCentre, RelaxedObstaclesHoldAtEveryHeadingAboutAnyCentre) {
     HeadingSolver solver(s, index);
     std::mt19937 rng(seed);
     std::uniform_real_distribution<double> unit(0.0, 1.0);
-    const std::uint32_t hazards = static_cast<std::uint32_t>(s.hazards.size());
     for (const double w : {0.3, 0.05, 1e-3, 1e-5}) {
       const double theta_m = -kPi + 2.0 * kPi * unit(rng);
       // A random centre, and F itself (kinds 1, 2 and 2b alone).
@@ -67,17 +83,8 @@ TEST(TurningCentre, RelaxedObstaclesHoldAtEveryHeadingAboutAnyCentre) {
         const ObstacleSet& r = solver.bound_obstacles();
         ASSERT_GT(r.size(), 0u);
         for (int j = 0; j < 12; ++j) {
-          const double delta = w * (2.0 * unit(rng) - 1.0);
-          const Vec2 u = rotate(c, delta) - c;
-          for (std::size_t i = 0; i < r.size(); ++i) {
-            const ConvexPolygon& piece = s.lander[r.tag(i) / hazards];
-            const ConvexPolygon& hazard = s.hazards[r.tag(i) % hazards];
-            const std::vector<Vec2> hv(hazard.vertices().begin(), hazard.vertices().end());
-            for (const Vec2 g : r.vertices(i)) {
-              EXPECT_LE(separation(placed(piece, g - u, theta_m + delta), hv), 1e-12)
-                  << "seed " << seed << " w " << w << " delta " << delta;
-            }
-          }
+          expect_every_vertex_blocked(s, r, theta_m, w * (2.0 * unit(rng) - 1.0), c,
+                                      "seed " + std::to_string(seed) + " w " + std::to_string(w));
         }
       }
     }
@@ -102,7 +109,6 @@ TEST(TurningCentre, RoundPiecesRelaxedObstaclesHoldAtEveryHeading) {
     HeadingSolver solver(s, index);
     std::mt19937 rng(seed);
     std::uniform_real_distribution<double> unit(0.0, 1.0);
-    const std::uint32_t hazards = static_cast<std::uint32_t>(s.hazards.size());
     for (const double w : {0.3, 0.05, 1e-3, 1e-5}) {
       const double theta_m = -kPi + 2.0 * kPi * unit(rng);
       solver.prepare(theta_m, *s.target, 3.0);
@@ -111,15 +117,8 @@ TEST(TurningCentre, RoundPiecesRelaxedObstaclesHoldAtEveryHeading) {
       ASSERT_GT(r.size(), 0u);
       for (int j = 0; j < 12; ++j) {
         const double delta = j == 0 ? w : (j == 1 ? -w : w * (2.0 * unit(rng) - 1.0));
-        for (std::size_t i = 0; i < r.size(); ++i) {
-          const ConvexPolygon& piece = s.lander[r.tag(i) / hazards];
-          const ConvexPolygon& hazard = s.hazards[r.tag(i) % hazards];
-          const std::vector<Vec2> hv(hazard.vertices().begin(), hazard.vertices().end());
-          for (const Vec2 g : r.vertices(i)) {
-            EXPECT_LE(separation(placed(piece, g, theta_m + delta), hv), 1e-12)
-                << "seed " << seed << " w " << w << " delta " << delta;
-          }
-        }
+        expect_every_vertex_blocked(s, r, theta_m, delta, {0.0, 0.0},
+                                    "seed " + std::to_string(seed) + " w " + std::to_string(w));
       }
     }
   }
@@ -145,7 +144,6 @@ TEST(TurningCentre, GrownHazardsRelaxedAsBasePlusGrowthHoldAtEveryHeading) {
     HeadingSolver exact(s, index);
     std::mt19937 rng(seed);
     std::uniform_real_distribution<double> unit(0.0, 1.0);
-    const std::uint32_t hazards = static_cast<std::uint32_t>(s.hazards.size());
     for (const double w : {0.3, 0.05, 1e-3, 1e-5}) {
       const double theta_m = -kPi + 2.0 * kPi * unit(rng);
       const Vec2 random_centre{6.0 * unit(rng) - 3.0, 6.0 * unit(rng) - 3.0};
@@ -154,20 +152,14 @@ TEST(TurningCentre, GrownHazardsRelaxedAsBasePlusGrowthHoldAtEveryHeading) {
         const auto b = solver.prepared_bound_about(c, w, 3.0);
         const ObstacleSet& r = solver.bound_obstacles();
         // About a far centre a wide interval can erode every obstacle away; about F, never.
-        if (c.x == 0.0 && c.y == 0.0) ASSERT_GT(r.size(), 0u) << "seed " << seed << " w " << w;
+        if (c.x == 0.0 && c.y == 0.0) {
+          ASSERT_GT(r.size(), 0u) << "seed " << seed << " w " << w;
+        }
         checked_vertices += r.size();
         for (int j = 0; j < 12; ++j) {
           const double delta = j == 0 ? w : (j == 1 ? -w : w * (2.0 * unit(rng) - 1.0));
-          const Vec2 u = rotate(c, delta) - c;
-          for (std::size_t i = 0; i < r.size(); ++i) {
-            const ConvexPolygon& piece = s.lander[r.tag(i) / hazards];
-            const ConvexPolygon& hazard = s.hazards[r.tag(i) % hazards];
-            const std::vector<Vec2> hv(hazard.vertices().begin(), hazard.vertices().end());
-            for (const Vec2 g : r.vertices(i)) {
-              EXPECT_LE(separation(placed(piece, g - u, theta_m + delta), hv), 1e-12)
-                  << "seed " << seed << " w " << w << " delta " << delta;
-            }
-          }
+          expect_every_vertex_blocked(s, r, theta_m, delta, c,
+                                      "seed " + std::to_string(seed) + " w " + std::to_string(w));
           if (c.x == 0.0 && c.y == 0.0) {
             const auto f = exact.solve(theta_m + delta, *s.target);
             if (f && f->distance < 3.0) {
