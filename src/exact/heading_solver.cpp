@@ -89,7 +89,7 @@ void HeadingSolver::set_hazard_growth(std::vector<ConvexPolygon> base, std::vect
   for (const ConvexPolygon& p : scenario_.lander) piece_max = std::max(piece_max, p.size());
   base_exact_.resize(base_max + piece_max);
   base_normals_.resize(base_max + piece_max);
-  relaxed_.resize(4 * (base_max + piece_max) + 1);
+  relaxed_.resize(4 * base_max + 5 * piece_max + 1);  // relax_obstacle's points, at most
   compute_vertex_gaps(growth_.empty() ? std::span<const ConvexPolygon>(scenario_.hazards)
                                       : std::span<const ConvexPolygon>(base_hazards_));
 }
@@ -376,6 +376,8 @@ void HeadingSolver::relax_obstacle(std::span<const Vec2> exact, std::span<const 
   }
   if (count < 3) return;
   if (grown) {
+    if (relaxed_.size() < count + 1)
+      relaxed_.resize(count + 1);  // grows only: warm solves reuse it
     const std::size_t n = convex_hull_into({points_.data(), count}, relaxed_);
     if (n >= 3 && signed_area2({relaxed_.data(), n}) > merge_tol * merge_tol) {
       commit_relaxed({relaxed_.data(), n}, tag, to);
