@@ -3,7 +3,9 @@
 // "The option layer"): one deadline, computed once per solve, and the keep-outs that F must
 // stay outside (ranked alternatives are found as the method's answer with more obstacles).
 
+#include <algorithm>
 #include <chrono>
+#include <cstdint>
 #include <span>
 
 #include "landsite/geometry.hpp"
@@ -27,11 +29,38 @@ class Deadline {
     }
     return d;
   }
-  [[nodiscard]] bool passed() const noexcept { return Clock::now() > at_; }
+  /// A deadline that passes at a reading of passed() instead of a time: the first `readings`
+  /// readings answer false, every later one true (`readings` is the caller's and counts down).
+  /// Tests of code that reads passed() use it to stop a search after a counted amount of work,
+  /// whatever the machine's speed; at() is then no limit, so code that compares at() with the
+  /// clock itself (miqp, circle) does not see it.
+  static Deadline after_readings(std::int64_t& readings) noexcept {
+    Deadline d;
+    d.readings_ = &readings;
+    return d;
+  }
+  /// The same deadline `reserve` earlier (time to keep for work that must follow the stopped
+  /// search, such as the final verify); a deadline of readings or none is unchanged.
+  [[nodiscard]] Deadline earlier_by(Clock::duration reserve) const noexcept {
+    Deadline d = *this;
+    if (readings_ == nullptr && at_ != Clock::time_point::max() && reserve > Clock::duration{}) {
+      d.at_ = at_ - std::min(reserve, at_.time_since_epoch());
+    }
+    return d;
+  }
+  [[nodiscard]] bool passed() const noexcept {
+    if (readings_ != nullptr) return (*readings_)-- <= 0;
+    return Clock::now() > at_;
+  }
   [[nodiscard]] Clock::time_point at() const noexcept { return at_; }
+  /// True for a deadline of time, false for none or one of readings.
+  [[nodiscard]] bool timed() const noexcept {
+    return readings_ == nullptr && at_ != Clock::time_point::max();
+  }
 
  private:
   Clock::time_point at_ = Clock::time_point::max();
+  std::int64_t* readings_ = nullptr;
 };
 
 /// F must keep at least `radius` from `centre`: the keep-out about a pose already ranked.

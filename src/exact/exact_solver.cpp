@@ -89,12 +89,20 @@ void ExactSolver::improve(const std::optional<FreePoint>& found, double theta_m,
   out.best.offset = found->distance;
 }
 
-void ExactSolver::evaluate(const Node& node, double parent_lower, Vec2 target, Outcome& out) {
+bool ExactSolver::leave_open(double lower) noexcept {
+  stopped_min_ = std::min(stopped_min_, lower);
+  return false;
+}
+
+bool ExactSolver::evaluate(const Node& node, double parent_lower, Vec2 target, Outcome& out) {
   out.depth = std::max(out.depth, node.depth);
   // An interval whose bound reaches `cut` cannot hold a pose better than the incumbent by more
   // than the tolerance: it is discarded, and its bound kept for the certificate.
   const auto cut = [&] { return out.best.offset - tol_abs_; };
-  const auto discard = [&](double lower) { pruned_min_ = std::min(pruned_min_, lower); };
+  const auto discard = [&](double lower) {
+    pruned_min_ = std::min(pruned_min_, lower);
+    return true;
+  };
   if (parent_lower >= cut()) return discard(parent_lower);
   ++out.nodes;
   // Search within twice the bound known so far (at least the first reach); once that covers
@@ -104,6 +112,7 @@ void ExactSolver::evaluate(const Node& node, double parent_lower, Vec2 target, O
   const double limit = covers ? cover_ : reach;
   // Both bounds from the same obstacles, built once for points closer than the limit.
   heading_.prepare(node.theta_m, target, std::min(out.best.offset, limit));
+  if (heading_.stopped()) return leave_open(parent_lower);
   const double bound_limit = std::max(0.0, std::min(cut(), limit));
   // A relaxed bound as a lower bound with its flag: none below the limit makes the limit itself
   // a bound (infinite once the limit covers the region).
@@ -116,10 +125,13 @@ void ExactSolver::evaluate(const Node& node, double parent_lower, Vec2 target, O
     return bound_limit;
   };
   const auto b = heading_.prepared_bound(node.half_width, bound_limit);
+  if (heading_.stopped()) return leave_open(parent_lower);
   // The parent's bound holds for the child as well.
   double lower = std::max(as_lower(b, truncated), parent_lower);
   if (lower >= cut()) return discard(lower);
-  improve(heading_.prepared_solve(std::min(out.best.offset, limit)), node.theta_m, out);
+  const auto found = heading_.prepared_solve(std::min(out.best.offset, limit));
+  if (heading_.stopped()) return leave_open(lower);
+  improve(found, node.theta_m, out);
   if (lower >= cut()) return discard(lower);
   // Turning about the crossing of the contact normals at the relaxed optimum makes both
   // contacts second order in the half-width (docs/certificate.md section 3, "Kind 3"); the
@@ -127,8 +139,9 @@ void ExactSolver::evaluate(const Node& node, double parent_lower, Vec2 target, O
   if (b && b->distance > 0.0) {
     if (const auto centre = heading_.contact_centre(b->p)) {
       bool cut_short = false;
-      const double about =
-          as_lower(heading_.prepared_bound_about(*centre, node.half_width, bound_limit), cut_short);
+      const auto bound_about = heading_.prepared_bound_about(*centre, node.half_width, bound_limit);
+      if (heading_.stopped()) return leave_open(lower);
+      const double about = as_lower(bound_about, cut_short);
       if (about > lower) {
         lower = about;
         truncated = cut_short;
@@ -138,6 +151,7 @@ void ExactSolver::evaluate(const Node& node, double parent_lower, Vec2 target, O
   }
   heap_.push_back(Node{lower, node.theta_m, node.half_width, node.depth, truncated});
   std::push_heap(heap_.begin(), heap_.end(), heap_after<Node>);
+  return true;
 }
 
 void ExactSolver::branch_and_bound(Vec2 target, const Deadline& deadline, Outcome& out) {
@@ -145,6 +159,7 @@ void ExactSolver::branch_and_bound(Vec2 target, const Deadline& deadline, Outcom
   out.best.offset = kInf;
   heap_.clear();
   pruned_min_ = kInf;
+  stopped_min_ = kInf;
   // The W-distance from the target to the farthest corner of the region that the bound admits
   // (verify's tolerance around the region), with room for rounding.
   const Box2 r = scenario_.region.inflated(scenario_.tolerance());
@@ -159,9 +174,11 @@ void ExactSolver::branch_and_bound(Vec2 target, const Deadline& deadline, Outcom
   const int roots = std::max(2, (kRootIntervals + m - 1) / m);
   const double w0 = kPi / (m * roots);
   int evaluated = 0;
+  // An expired deadline: no interval at all (the bound is the trivial 0).
+  out.timed_out = deadline.passed();
   for (; evaluated < roots && !out.timed_out; ++evaluated) {
-    evaluate(Node{0.0, -kPi / m + (2 * evaluated + 1) * w0, w0, 0, false}, 0.0, target, out);
-    out.timed_out = deadline.passed();
+    const Node root{0.0, -kPi / m + (2 * evaluated + 1) * w0, w0, 0, false};
+    out.timed_out = !evaluate(root, 0.0, target, out) || deadline.passed();
   }
   // Root intervals that the time limit left unsearched have only the trivial bound 0.
   if (evaluated < roots) unresolved_min = 0.0;
@@ -178,19 +195,25 @@ void ExactSolver::branch_and_bound(Vec2 target, const Deadline& deadline, Outcom
     }
     if (n.truncated) {
       // The bound stopped at the search reach: the same interval again, twice as far.
-      evaluate(Node{0.0, n.theta_m, n.half_width, n.depth, false}, n.lower, target, out);
+      out.timed_out =
+          !evaluate(Node{0.0, n.theta_m, n.half_width, n.depth, false}, n.lower, target, out);
     } else if (n.half_width <= kMinHalfWidth) {
       unresolved_min = std::min(unresolved_min, n.lower);
       out.unresolved = true;
     } else {
       const double w = 0.5 * n.half_width;
       for (const double theta : {n.theta_m - w, n.theta_m + w}) {
-        evaluate(Node{0.0, theta, w, n.depth + 1, false}, n.lower, target, out);
+        // A half that the deadline left unsearched keeps its parent's bound.
+        if (out.timed_out) {
+          leave_open(n.lower);
+          continue;
+        }
+        out.timed_out = !evaluate(Node{0.0, theta, w, n.depth + 1, false}, n.lower, target, out);
       }
     }
-    out.timed_out = deadline.passed();
+    out.timed_out = out.timed_out || deadline.passed();
   }
-  double bound = std::min({out.best.offset, pruned_min_, unresolved_min});
+  double bound = std::min({out.best.offset, pruned_min_, unresolved_min, stopped_min_});
   for (const Node& open : heap_) bound = std::min(bound, open.lower);
   out.bound = bound;
 }
@@ -201,7 +224,10 @@ void ExactSolver::search(Vec2 target, const Deadline& deadline, Outcome& out) {
   if (!out.best.pose) return;
   SolveResult checked;
   checked.target = target;
-  if (accept_if_verified(checked, scenario_, *out.best.pose)) {
+  const auto verify_start = Clock::now();
+  const bool verified = accept_if_verified(checked, scenario_, *out.best.pose);
+  verify_cost_ = Clock::now() - verify_start;
+  if (verified) {
     out.best = std::move(checked);
     return;
   }
@@ -222,9 +248,12 @@ SolveResult ExactSolver::solve(Vec2 target, const SolveSettings& settings,
   keep_outs_.clear();
   for (const KeepOut& ko : ctx.keep_outs) keep_outs_.push_back(ko.polygon);
   heading_.set_keep_outs(keep_outs_);
+  // The search ends early by the final verify's time, which then still ends by the deadline.
+  const Deadline deadline = ctx.deadline.earlier_by(verify_cost_);
+  heading_.set_deadline(deadline);
 
   Outcome primary;
-  search(target, ctx.deadline, primary);
+  search(target, deadline, primary);
   heading_.set_keep_outs({});
   SolveResult result = std::move(primary.best);
   result.method = Method::kExact;

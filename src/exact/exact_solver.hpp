@@ -18,6 +18,12 @@
 // proven empty (infeasible), or the time limit stops the search (the incumbent as feasible,
 // with the bound reached so far).
 //
+// The deadline is read between intervals and, through the heading solver's work meter, inside
+// each interval's obstacle build, relaxation and nearest-point searches (docs/certificate.md
+// section 4, "Time limit"): an interval that the deadline interrupts stays open with the bound
+// proven before it (its parent's, or its own relaxed bound once that was complete). The search
+// stops early by the time of the last final verify, which must follow it.
+//
 // Both bounds of an interval are searched only within a reach around the target that starts
 // at about the lander's size and doubles when an interval's bound stops at it (such a bound,
 // the reach itself, is valid but truncated: the interval is searched again, farther, when it
@@ -53,6 +59,10 @@ class ExactSolver {
   /// of `ctx`, within the tolerance of `settings` and by the deadline of `ctx`.
   SolveResult solve(Vec2 target, const SolveSettings& settings, const SolveContext& ctx = {});
 
+  /// The work that the last solve's per-interval loops counted (work_meter.hpp), for tests that
+  /// count work instead of time.
+  [[nodiscard]] std::int64_t last_work() const noexcept { return heading_.meter().work(); }
+
   /// The lander's rotational symmetry found at construction.
   [[nodiscard]] const LanderSymmetry& symmetry() const noexcept { return symmetry_; }
 
@@ -87,8 +97,11 @@ class ExactSolver {
   void search(Vec2 target, const Deadline& deadline, Outcome& out);
   void branch_and_bound(Vec2 target, const Deadline& deadline, Outcome& out);
   // Bounds the interval (searching within a reach grown from parent_lower) and keeps it open
-  // in the heap unless it is pruned.
-  void evaluate(const Node& node, double parent_lower, Vec2 target, Outcome& out);
+  // in the heap unless it is pruned. False when the deadline stopped it: the interval is then
+  // left open in stopped_min_ with the bound proven before the stop.
+  bool evaluate(const Node& node, double parent_lower, Vec2 target, Outcome& out);
+  // Records an interval that the deadline interrupted, with a bound proven for it.
+  bool leave_open(double lower) noexcept;
   // Makes (found, theta_m) the incumbent when it is closer and passes the safety check.
   void improve(const std::optional<FreePoint>& found, double theta_m, Outcome& out);
   // The safety check of an incumbent during the search: the separating-axis test of verify,
@@ -101,11 +114,15 @@ class ExactSolver {
   const HazardIndex& index_;
   HeadingSolver heading_;
   LanderSymmetry symmetry_;
-  double first_reach_;        // W-radius of the first search around a target
-  bool full_verify_ = false;  // verify every incumbent (after the final verify refused one)
-  double tol_abs_ = 0.0;      // tolerance x D_sr of the running search
-  double cover_ = kInf;       // W-reach that covers the whole region from the target
-  double pruned_min_ = kInf;  // smallest bound of a discarded interval
+  double first_reach_;         // W-radius of the first search around a target
+  bool full_verify_ = false;   // verify every incumbent (after the final verify refused one)
+  double tol_abs_ = 0.0;       // tolerance x D_sr of the running search
+  double cover_ = kInf;        // W-reach that covers the whole region from the target
+  double pruned_min_ = kInf;   // smallest bound of a discarded interval
+  double stopped_min_ = kInf;  // smallest bound of an interval that the deadline interrupted
+  // What the last final verify took: the search stops that much before the deadline, so that
+  // the verify of its answer still ends by it (on a map of 12,000 hazards, about 0.35 ms).
+  Clock::duration verify_cost_{};
   std::vector<Node> heap_;
   std::vector<ConvexPolygon> keep_outs_;   // the polygons of the running solve's keep-outs
   std::vector<std::uint32_t> near_;        // hazards near a placed lander

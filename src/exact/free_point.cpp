@@ -25,6 +25,12 @@ Vec2 clamp_to(const Box2& box, Vec2 p) {
 
 bool has_sweep(const FreePointQuery& q) noexcept { return q.sweep.x != 0.0 || q.sweep.y != 0.0; }
 
+// Counts `units` of the query's work (about one edge or vertex each); true when the meter's
+// deadline has passed and the query must stop (work_meter.hpp).
+bool stop(const FreePointQuery& q, std::size_t units) noexcept {
+  return q.meter != nullptr && q.meter->charge(static_cast<std::int64_t>(units));
+}
+
 // A lower estimate of the W-distance from the query's target to a box: to L, less the
 // segment's half-length (the triangle inequality).
 double box_distance(const FreePointQuery& q, const Box2& box) noexcept {
@@ -85,11 +91,14 @@ constexpr std::size_t kSweepPairs = 1024;
 // boundary of a convex obstacle has at most two edges over any x (its upper and lower chains,
 // plus vertical edges), so the work is linear in the edges rather than their product; every
 // pair whose boxes meet is still compared (one of the two starts inside the other's x range).
-void cross_by_sweep(const FreePointQuery& q, FreePointWorkspace& ws) {
+// False when the query's deadline stopped it first.
+bool cross_by_sweep(const FreePointQuery& q, FreePointWorkspace& ws) {
   const auto left = [&](std::uint32_t i) { return ws.edges[i].box.min.x; };
   const auto by_left = [&](std::uint32_t i, std::uint32_t j) {
     return left(i) < left(j) || (left(i) == left(j) && i < j);
   };
+  // A sort costs some log2(n) units per edge: charged before it starts.
+  if (stop(q, 16 * (ws.near_a.size() + ws.near_b.size()))) return false;
   std::sort(ws.near_a.begin(), ws.near_a.end(), by_left);
   std::sort(ws.near_b.begin(), ws.near_b.end(), by_left);
   ws.active_a.clear();
@@ -107,6 +116,7 @@ void cross_by_sweep(const FreePointQuery& q, FreePointWorkspace& ws) {
     std::vector<std::uint32_t>& own = from_a ? ws.active_a : ws.active_b;
     std::vector<std::uint32_t>& other = from_a ? ws.active_b : ws.active_a;
     prune(other, x);
+    if (stop(q, 1 + other.size())) return false;
     for (std::uint32_t f : other) {
       // The pair in the order of the direct loop (edge of group a first).
       if (from_a) {
@@ -118,15 +128,18 @@ void cross_by_sweep(const FreePointQuery& q, FreePointWorkspace& ws) {
     prune(own, x);
     own.push_back(e);
   }
+  return true;
 }
 
 // Edges of one obstacle meet only at its vertices (already candidates), the region's own edges
 // likewise at its corners: crossings come from pairs of groups. Only groups whose boxes meet can
 // cross, and of those only the edges that meet the other group's box, which keeps the work near
 // linear in the number of edges for the scattered obstacles of a map.
-void add_crossings(const FreePointQuery& q, FreePointWorkspace& ws) {
+// False when the query's deadline stopped it first.
+bool add_crossings(const FreePointQuery& q, FreePointWorkspace& ws) {
   ws.groups.clear();
   const std::uint32_t n = static_cast<std::uint32_t>(ws.edges.size());
+  if (stop(q, n)) return false;
   for (std::uint32_t i = 0; i < n; ++i) {
     if (i == 0 || ws.edges[i].obstacle != ws.edges[i - 1].obstacle) {
       ws.groups.push_back({i, i, Box2{}});
@@ -141,6 +154,7 @@ void add_crossings(const FreePointQuery& q, FreePointWorkspace& ws) {
   const std::uint32_t groups = static_cast<std::uint32_t>(ws.groups.size());
   ws.order.resize(groups);
   for (std::uint32_t i = 0; i < groups; ++i) ws.order[i] = i;
+  if (stop(q, 16 * static_cast<std::size_t>(groups))) return false;
   std::sort(ws.order.begin(), ws.order.end(), [&](std::uint32_t a, std::uint32_t b) {
     const double xa = ws.groups[a].box.min.x;
     const double xb = ws.groups[b].box.min.x;
@@ -151,7 +165,9 @@ void add_crossings(const FreePointQuery& q, FreePointWorkspace& ws) {
     for (std::uint32_t hi = gi + 1; hi < groups; ++hi) {
       const auto& h = ws.groups[ws.order[hi]];
       if (h.box.min.x > g.box.max.x) break;  // and so are all later ones
+      if (stop(q, 1)) return false;
       if (!g.box.intersects(h.box)) continue;
+      if (stop(q, (g.end - g.begin) + (h.end - h.begin))) return false;
       ws.near_a.clear();
       ws.near_b.clear();
       for (std::uint32_t i = g.begin; i < g.end; ++i) {
@@ -162,15 +178,17 @@ void add_crossings(const FreePointQuery& q, FreePointWorkspace& ws) {
         if (ws.edges[j].box.intersects(g.box)) ws.near_b.push_back(j);
       }
       if (ws.near_a.size() * ws.near_b.size() > kSweepPairs) {
-        cross_by_sweep(q, ws);
+        if (!cross_by_sweep(q, ws)) return false;
         continue;
       }
+      if (stop(q, ws.near_a.size() * ws.near_b.size())) return false;
       for (std::uint32_t i : ws.near_a) {
         const auto& e = ws.edges[i];
         for (std::uint32_t j : ws.near_b) add_crossing(q, e, ws.edges[j], ws);
       }
     }
   }
+  return true;
 }
 
 }  // namespace
@@ -226,6 +244,8 @@ std::span<const Vec2> core_of(const ObstacleSet& obstacles, std::size_t i, const
                               FreePointWorkspace& ws) {
   if (ws.core_begin[i] < 0) {
     const auto v = obstacles.vertices(i);
+    // Charged only: the candidate loop that asked reads the meter at its next step.
+    if (q.meter != nullptr) q.meter->charge(static_cast<std::int64_t>(2 * v.size()));
     const std::size_t start = ws.core.size();
     ws.core.resize(start + 2 * v.size());
     if (ws.core_scratch.size() < 2 * v.size()) ws.core_scratch.resize(2 * v.size());
@@ -365,6 +385,9 @@ bool is_free(const ObstacleSet& obstacles, const FreePointQuery& q, Vec2 p) noex
 
 std::optional<FreePoint> nearest_free_point(const ObstacleSet& obstacles, const FreePointQuery& q,
                                             FreePointWorkspace& ws) {
+  // The grid's two passes and the depth cores' set-up touch every obstacle a few times.
+  if (q.meter != nullptr && q.meter->expired()) return std::nullopt;
+  if (stop(q, 4 * obstacles.size())) return std::nullopt;
   ws.core.clear();
   ws.core_begin.assign(obstacles.size(), -1);
   ws.core_size.resize(obstacles.size());
@@ -378,6 +401,7 @@ std::optional<FreePoint> nearest_free_point(const ObstacleSet& obstacles, const 
   for (std::size_t i = 0; i < obstacles.size(); ++i) {
     if (box_distance(q, obstacles.box(i)) >= q.limit) continue;
     const auto v = obstacles.vertices(i);
+    if (stop(q, 4 * v.size())) return std::nullopt;  // a projection and two candidates per edge
     for (std::size_t j = 0; j < v.size(); ++j) {
       add_edge(q, v[j], v[(j + 1) % v.size()], static_cast<std::uint32_t>(i), ws);
     }
@@ -385,16 +409,19 @@ std::optional<FreePoint> nearest_free_point(const ObstacleSet& obstacles, const 
   const Box2& r = q.region;
   const Vec2 corners[4] = {r.min, {r.max.x, r.min.y}, r.max, {r.min.x, r.max.y}};
   for (int j = 0; j < 4; ++j) add_edge(q, corners[j], corners[(j + 1) % 4], kRegionEdge, ws);
-  add_crossings(q, ws);
+  if (!add_crossings(q, ws)) return std::nullopt;
 
   // Nearest first; a heap orders only the candidates actually tested (the first free one is
   // usually among the nearest few), where a full sort would order them all.
   const auto farther = [](const auto& a, const auto& b) { return a.distance > b.distance; };
   auto begin = ws.candidates.begin();
   auto end = ws.candidates.end();
+  if (stop(q, 2 * ws.candidates.size())) return std::nullopt;
   std::make_heap(begin, end, farther);
   std::size_t hint = obstacles.size();
   while (begin != end) {
+    // A pop (some log2(n) moves) and a depth test against the few obstacles of its cell.
+    if (stop(q, 16)) return std::nullopt;
     std::pop_heap(begin, end, farther);
     --end;
     if (!is_free_hinted(obstacles, q, end->p, hint, &ws)) continue;

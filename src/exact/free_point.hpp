@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "exact/obstacle_set.hpp"
+#include "exact/work_meter.hpp"
 #include "landsite/geometry.hpp"
 
 namespace landsite {
@@ -32,6 +33,10 @@ struct FreePointQuery {
   /// A point counts as inside an obstacle only when deeper than this (a length): touching is
   /// free.
   double inside_tol = 0.0;
+  /// Counts the query's work and stops it at the meter's deadline (docs/certificate.md section
+  /// 4, "Time limit"); none (the default): never stopped. A stopped query answers nullopt, which
+  /// then proves nothing: the caller tells the two apart by meter->expired().
+  WorkMeter* meter = nullptr;
 };
 
 struct FreePoint {
@@ -96,8 +101,9 @@ Vec2 weighted_projection(Vec2 weights, Vec2 a, Vec2 b, Vec2 target) noexcept;
 /// inside_tol.
 bool is_free(const ObstacleSet& obstacles, const FreePointQuery& q, Vec2 p) noexcept;
 
-/// The nearest free point with W-distance < q.limit, or nullopt when there is none. Obstacles
-/// entirely farther than the limit may be present; they cost little.
+/// The nearest free point with W-distance < q.limit, or nullopt when there is none (or when
+/// q.meter's deadline stopped the query first). Obstacles entirely farther than the limit may be
+/// present; they cost little.
 std::optional<FreePoint> nearest_free_point(const ObstacleSet& obstacles, const FreePointQuery& q,
                                             FreePointWorkspace& ws);
 

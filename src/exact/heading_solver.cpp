@@ -44,6 +44,46 @@ HeadingSolver::HeadingSolver(const Scenario& scenario, const HazardIndex& index)
     }
   }
   clip_.resize(2 * (piece_max + hazard_max));
+  reserve_workspaces(piece_max + hazard_max);
+}
+
+// Room for the workspaces before the first solve (docs/certificate.md section 4, "Time limit"):
+// a vector that doubles copies megabytes into fresh pages at once, and the first write of a
+// fresh page costs microseconds on a virtual machine, so growth inside a solve ran milliseconds
+// past a time limit in steps no clock reading could split. Address space for every (piece,
+// hazard) pair up to a cap (its pages are touched a few at a time as obstacles are written, inside
+// the loops that read the deadline); and where one obstacle spans many pages (a polygon of
+// hundreds of vertices or more), the pages that the largest pair's obstacles, relaxed obstacles
+// and candidates need are written now.
+void HeadingSolver::reserve_workspaces(std::size_t largest_obstacle) {
+  constexpr std::size_t kCap = std::size_t{1} << 16;  // 1 MB of Vec2 per buffer
+  constexpr std::size_t kPageVertices = 4096 / sizeof(Vec2);
+  std::size_t hazard_vertices = 0;
+  for (const ConvexPolygon& k : scenario_.hazards) hazard_vertices += k.size();
+  std::size_t lander_vertices = 0;
+  for (const ConvexPolygon& h : scenario_.lander) lander_vertices += h.size();
+  const std::size_t pieces = scenario_.lander.size();
+  const std::size_t pairs = pieces * scenario_.hazards.size();
+  const std::size_t all = pieces * hazard_vertices + scenario_.hazards.size() * lander_vertices;
+  const std::size_t vertices = std::min(kCap, all);
+  obstacles_.reserve(vertices, std::min(kCap, pairs));
+  eroded_.reserve(2 * vertices, std::min(kCap, pairs));
+  free_ws_.edges.reserve(vertices);
+  free_ws_.candidates.reserve(2 * vertices);
+  if (largest_obstacle < kPageVertices) return;
+  // The obstacles of one piece against the largest polygon, and their relaxation (kind 1 and
+  // kind 2 points: some three times as many vertices) with every piece.
+  const std::size_t big = std::min(2 * kCap, pieces * largest_obstacle);
+  obstacles_.prefault(big);
+  eroded_.prefault(std::min(4 * kCap, 3 * big));
+  points_.resize(3 * largest_obstacle + 1);
+  clip_.resize(4 * largest_obstacle);
+  free_ws_.edges.resize(big);
+  free_ws_.edges.clear();
+  free_ws_.candidates.resize(std::min(4 * kCap, 3 * big));
+  free_ws_.candidates.clear();
+  free_ws_.core.resize(std::min(2 * kCap, 2 * largest_obstacle));
+  free_ws_.core.clear();
 }
 
 Box2 HeadingSolver::reach_box(Vec2 target, double limit) const noexcept {
@@ -56,7 +96,9 @@ Box2 HeadingSolver::reach_box(Vec2 target, double limit) const noexcept {
 void HeadingSolver::build_obstacles(double theta_rad, const Box2& query_box, Vec2 target,
                                     double limit, ObstacleSet& out) {
   out.clear();
+  if (meter_.expired()) return;
   index_.query(query_box, near_);
+  if (meter_.charge(static_cast<std::int64_t>(near_.size()))) return;
   if (!near_.empty()) {
     const double c = std::cos(theta_rad);
     const double s = std::sin(theta_rad);
@@ -77,7 +119,10 @@ void HeadingSolver::build_obstacles(double theta_rad, const Box2& query_box, Vec
       const ConvexPolygon& hazard = scenario_.hazards[k];
       const Box2& hb = hazard.bbox();
       const Box2 sum_box{hb.min + piece_box_[h].min, hb.max + piece_box_[h].max};
+      if (meter_.charge(1)) return;
       if (weighted_distance_to_box(scenario_.weights, target, sum_box) >= limit) continue;
+      // The merge and the normals: eight units per vertex of the sum (work_meter.hpp).
+      if (meter_.charge(8 * static_cast<std::int64_t>(hazard.size() + rotated_[h].size()))) return;
       const auto slot = out.reserve_vertices(hazard.size() + rotated_[h].size());
       const std::size_t n = minkowski_sum(hazard.vertices(), rotated_[h], slot);
       out.commit(n, static_cast<std::uint32_t>(h) * hazard_count + k);
@@ -102,6 +147,8 @@ void HeadingSolver::erode_obstacles(const ObstacleSet& from, double half_width, 
   for (std::size_t i = 0; i < from.size(); ++i) {
     const std::uint32_t tag = from.tag(i);
     const auto v = from.vertices(i);
+    // Once stopped, `to` is incomplete: the caller sees stopped() and uses nothing of it.
+    if (meter_.charge(4 * static_cast<std::int64_t>(v.size()))) return;
     if (tag < kKeepOutTag) {
       relax_obstacle(v, from.normals(i), tag / hazard_count, tag % hazard_count, tag, half_width,
                      extra, centre, to);
@@ -260,6 +307,7 @@ void HeadingSolver::relax_obstacle(std::span<const Vec2> exact, std::span<const 
       // Testing every edge of a large hazard for every point would cost the square of its
       // vertices: such a point is left out instead (the hull only shrinks).
       if (!inside && nh <= kMaxTestedVertices) {
+        meter_.charge(static_cast<std::int64_t>(nh));  // read by erode_obstacles' next step
         const Vec2 p = hv[hj] + d;
         inside = true;
         for (std::size_t e = 0; e < nh && inside; ++e) {
@@ -297,7 +345,10 @@ void HeadingSolver::relax_obstacle(std::span<const Vec2> exact, std::span<const 
     to.commit(count, tag);
     return;
   }
-  // Otherwise kind 1 joins in, and the hull of both is the relaxed obstacle.
+  // Otherwise kind 1 joins in, and the hull of both is the relaxed obstacle: an erosion and a
+  // sort of some 3 n points, charged (and for a large obstacle predicted) before they start;
+  // once the meter has stopped, the caller drops the whole set.
+  if (meter_.charge(16 * static_cast<std::int64_t>(count + 2 * exact.size()))) return;
   {
     const std::span<Vec2> out{clip_.data(), 2 * exact.size()};
     const std::span<Vec2> scratch{clip_.data() + out.size(), out.size()};
@@ -338,14 +389,17 @@ std::optional<FreePoint> HeadingSolver::free_point(const ObstacleSet& obstacles,
   // more than rounding (~1e-15 D_sr) plus the region clamp (also <= this), so verify passes it.
   // For the bound, counting shallow points as free only enlarges the free set: still a bound.
   q.inside_tol = 0.1 * tol;
+  q.meter = &meter_;
   return nearest_free_point(obstacles, q, free_ws_);
 }
 
 std::optional<FreePoint> HeadingSolver::solve_within(double theta_rad, double half_width,
                                                      Vec2 target, double limit) {
   build_obstacles(theta_rad, reach_box(target, limit), target, limit, obstacles_);
+  if (meter_.expired()) return std::nullopt;
   if (half_width < 0.0) return free_point(obstacles_, target, limit);
   erode_obstacles(obstacles_, half_width, bound_slack_, {0.0, 0.0}, eroded_);
+  if (meter_.expired()) return std::nullopt;
   return free_point(eroded_, target, limit);
 }
 
@@ -364,7 +418,7 @@ std::optional<FreePoint> HeadingSolver::search(double theta_rad, double half_wid
     const bool covers_region = radius > cover;
     const double lim = covers_region ? cover * (1.0 + 1e-9) + scenario_.tolerance() : radius;
     if (auto found = solve_within(theta_rad, half_width, target, lim)) return found;
-    if (covers_region) return std::nullopt;
+    if (covers_region || meter_.expired()) return std::nullopt;
     radius *= 2.0;
   }
 }
@@ -385,6 +439,7 @@ void HeadingSolver::prepare(double theta_rad, Vec2 target, double limit) {
 
 std::optional<FreePoint> HeadingSolver::prepared_bound(double half_width, double limit) {
   erode_obstacles(obstacles_, std::abs(half_width), bound_slack_, {0.0, 0.0}, eroded_);
+  if (meter_.expired()) return std::nullopt;
   return free_point(eroded_, prepared_target_, limit);
 }
 
@@ -405,6 +460,7 @@ std::optional<FreePoint> HeadingSolver::prepared_bound_about(Vec2 centre, double
   const double c = norm(centre);
   if (c == 0.0) return prepared_bound(half_width, limit);
   erode_obstacles(obstacles_, w, bound_slack_, centre, eroded_);
+  if (meter_.expired()) return std::nullopt;
   const double w_max = std::sqrt(std::max(scenario_.weights.x, scenario_.weights.y));
   const double sag = w_max * c * 2.0 * std::sin(0.5 * w) * std::sin(0.5 * w) * (1.0 + 1e-12);
   const double grow = c * 2.0 * std::sin(0.5 * w) * (1.0 + 1e-12);

@@ -22,6 +22,7 @@
 #include "core/hazard_index.hpp"
 #include "exact/free_point.hpp"
 #include "exact/obstacle_set.hpp"
+#include "exact/work_meter.hpp"
 #include "landsite/scenario.hpp"
 
 namespace landsite {
@@ -69,6 +70,17 @@ class HeadingSolver {
   /// choice for prepared_bound_about(), which is a valid bound for any centre.
   [[nodiscard]] std::optional<Vec2> contact_centre(Vec2 p) const;
 
+  /// Every later call stops at `deadline` (docs/certificate.md section 4, "Time limit"): the
+  /// loops that build, relax and search the obstacles count their work and read the clock once
+  /// per WorkMeter::kWorkPerClockRead units. Once stopped() the answers of the stopped call and
+  /// of every later one (nullopt at once) prove nothing, until the next set_deadline(). By
+  /// default there is no deadline.
+  void set_deadline(const Deadline& deadline) noexcept { meter_.start(deadline); }
+  /// True once the deadline of set_deadline() stopped a call.
+  [[nodiscard]] bool stopped() const noexcept { return meter_.expired(); }
+  /// The work counted since set_deadline() (for tests that count work instead of time).
+  [[nodiscard]] const WorkMeter& meter() const noexcept { return meter_; }
+
   /// Extra erosion of the interval bound's obstacles (a length >= 0; default 0), for callers
   /// whose relaxation needs it (the symmetry mismatch of the lander).
   void set_bound_slack(double slack) noexcept { bound_slack_ = slack; }
@@ -84,7 +96,8 @@ class HeadingSolver {
 
   /// Builds C_hk(theta) for the hazards whose boxes meet `query_box` into `out`; the tag of
   /// C_hk is h * hazard_count + k. Obstacles whose box is at W-distance >= limit from target
-  /// are skipped. Keep-outs follow, tagged kKeepOutTag + their index.
+  /// are skipped. Keep-outs follow, tagged kKeepOutTag + their index. Once stopped(), `out` is
+  /// incomplete.
   void build_obstacles(double theta_rad, const Box2& query_box, Vec2 target, double limit,
                        ObstacleSet& out);
 
@@ -103,6 +116,7 @@ class HeadingSolver {
   static constexpr std::uint32_t kKeepOutTag = 0xF0000000u;
 
  private:
+  void reserve_workspaces(std::size_t largest_obstacle);
   // Writes the obstacles `from` (built at the heading of rotated_) relaxed for the interval
   // bound of half-width w into `to`; keep-outs are eroded by `extra`, C_hk as in
   // relax_obstacle.
@@ -140,6 +154,7 @@ class HeadingSolver {
   Vec2 prepared_target_;
   double bound_slack_ = 0.0;
   FreePointWorkspace free_ws_;
+  WorkMeter meter_;
 };
 
 }  // namespace landsite

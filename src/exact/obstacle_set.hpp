@@ -35,10 +35,30 @@ class ObstacleSet {
   std::span<Vec2> reserve_vertices(std::size_t count) {
     const std::size_t start = begin_.back();
     if (verts_.size() < start + count) {
-      verts_.resize(2 * (start + count));
-      normals_.resize(verts_.size());
+      // Grown by what is needed only, within a capacity that doubles: a warm set never grows,
+      // and a growing one touches its fresh pages a few at a time inside the build loop that
+      // reads the deadline (work_meter.hpp) instead of megabytes at once.
+      if (verts_.capacity() < start + count) reserve(2 * (start + count), 0);
+      verts_.resize(start + count);
+      normals_.resize(start + count);
     }
     return {verts_.data() + start, count};
+  }
+  /// Room for `vertices` vertices written now, so that their pages are in memory before a solve
+  /// needs them (the first write of a fresh page costs microseconds on a virtual machine).
+  void prefault(std::size_t vertices) {
+    if (verts_.size() >= vertices) return;
+    verts_.resize(vertices);
+    normals_.resize(vertices);
+  }
+  /// Capacity for `vertices` vertices and `obstacles` obstacles (address space only: the pages
+  /// are touched as obstacles are written).
+  void reserve(std::size_t vertices, std::size_t obstacles) {
+    verts_.reserve(vertices);
+    normals_.reserve(vertices);
+    begin_.reserve(obstacles + 1);
+    boxes_.reserve(obstacles);
+    tags_.reserve(obstacles);
   }
   /// Drops the vertices reserved since the last commit (the obstacle turned out empty).
   void cancel() noexcept {}

@@ -4,6 +4,7 @@
 // between its headings, so a found pose is `feasible`, never `optimal`. Keep-outs
 // (SolveContext) are more obstacles for F at every heading.
 
+#include <chrono>
 #include <vector>
 
 #include "core/hazard_index.hpp"
@@ -22,6 +23,8 @@ class SweepSolver {
   const Scenario& scenario_;
   HeadingSolver heading_;
   std::vector<ConvexPolygon> keep_outs_;  // the polygons of the running solve's keep-outs
+  // What the last verify of a heading's pose took (the search keeps that much of the limit).
+  std::chrono::steady_clock::duration verify_cost_{};
 };
 
 }  // namespace landsite
