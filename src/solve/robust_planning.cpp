@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 
+#include "core/solve_context.hpp"
 #include "landsite/robust.hpp"
 #include "landsite/verify.hpp"
 
@@ -14,6 +15,14 @@ namespace {
 constexpr std::size_t kCacheSize = 12;
 // The splits p_pos = P^alpha tried first; the best one is then refined between its neighbours.
 constexpr double kSplits[] = {0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9};
+
+// What is left of the deadline, as the limit of an inner solve: 0 once it has passed (the
+// inner solve then returns at once, flagged), no limit for no deadline.
+double seconds_left(const Deadline& deadline) {
+  if (deadline.at() == Deadline::Clock::time_point::max()) return kInf;
+  const auto left = deadline.at() - Deadline::Clock::now();
+  return std::max(0.0, std::chrono::duration<double>(left).count());
+}
 
 SolveSettings without_errors(const SolveSettings& settings) {
   SolveSettings inner = settings;
@@ -39,16 +48,24 @@ Planner& RobustPlanning::planner_for(const ErrorBounds& bounds) {
   return *cache_.back().second;
 }
 
+// One deadline for the whole robust solve, whatever the number of error bounds it tries
+// (docs/certificate.md section 4, "Time limit").
 SolveResult RobustPlanning::solve(Vec2 target, const SolveSettings& settings) {
-  if (settings.min_safe_probability) return solve_probability(target, settings);
-  return solve_bounds(target, settings, *settings.error_bounds);
+  const Deadline deadline = Deadline::after(settings.time_limit_or_default());
+  if (settings.min_safe_probability) return solve_probability(target, settings, deadline);
+  return solve_bounds(target, settings, *settings.error_bounds, deadline);
 }
 
 SolveResult RobustPlanning::solve_bounds(Vec2 target, const SolveSettings& settings,
-                                         const ErrorBounds& bounds) {
+                                         const ErrorBounds& bounds, const Deadline& deadline) {
   const auto start = std::chrono::steady_clock::now();
   Planner& inner = planner_for(bounds);
-  SolveResult result = inner.solve(target, without_errors(settings));
+  SolveSettings inner_settings = without_errors(settings);
+  // The inner solve ends early by what the checks below took last time, so that they still end
+  // by the deadline (a verify of a map of 3000 hazards costs about 75 microseconds).
+  inner_settings.time_limit_s = seconds_left(deadline.earlier_by(verify_cost_));
+  SolveResult result = inner.solve(target, inner_settings);
+  const auto verify_start = std::chrono::steady_clock::now();
   result.error_bounds = bounds;
   if (result.pose) {
     // The inner solve verified the pose in the conservative scenario (robust); every pose is
@@ -64,15 +81,20 @@ SolveResult RobustPlanning::solve_bounds(Vec2 target, const SolveSettings& setti
       result.clearance = plain.clearance;
     }
   }
-  std::erase_if(result.alternatives,
-                [&](const Alternative& a) { return !verify(original_, a.pose).safe; });
-  for (Alternative& a : result.alternatives) a.clearance = verify(original_, a.pose).clearance;
+  // One verify per alternative: it keeps the safe ones, with their true clearance.
+  std::erase_if(result.alternatives, [&](Alternative& a) {
+    const VerifyReport plain = verify(original_, a.pose);
+    a.clearance = plain.clearance;
+    return !plain.safe;
+  });
+  verify_cost_ = std::chrono::steady_clock::now() - verify_start;
   result.time_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   return result;
 }
 
-SolveResult RobustPlanning::solve_probability(Vec2 target, const SolveSettings& settings) {
+SolveResult RobustPlanning::solve_probability(Vec2 target, const SolveSettings& settings,
+                                              const Deadline& deadline) {
   const auto start = std::chrono::steady_clock::now();
   const ErrorModel model = settings.error_model.value_or(ErrorModel{});
   // Aim a hair above P so that the rounding of the quantiles cannot leave the product below it.
@@ -90,9 +112,17 @@ SolveResult RobustPlanning::solve_probability(Vec2 target, const SolveSettings& 
   best.method = settings.method;
   best.target = target;
   double best_alpha = -1.0;
+  // Whether the deadline stopped a split's solve or left a split untried: the closest pose
+  // over the splits tried is still a valid guarantee, but not the search's full answer.
+  bool stopped = false;
   const auto try_split = [&](double alpha) {
+    if (deadline.passed()) {
+      stopped = true;
+      return;
+    }
     const SplitBounds split = split_bounds(model, aim, alpha);
-    SolveResult r = solve_bounds(target, settings, split.bounds);
+    SolveResult r = solve_bounds(target, settings, split.bounds, deadline);
+    stopped = stopped || r.time_limit_reached;
     r.safe_probability_bound = split.probability;
     if (best_alpha < 0.0 || better(r, best)) {
       best = std::move(r);
@@ -106,6 +136,12 @@ SolveResult RobustPlanning::solve_probability(Vec2 target, const SolveSettings& 
     for (const double alpha : {centre - 0.05, centre + 0.05}) {
       if (alpha > 0.0 && alpha < 1.0) try_split(alpha);
     }
+  }
+  if (stopped) {
+    // No claim of the whole search from a stopped one (as every method under a time limit).
+    best.time_limit_reached = true;
+    if (best.status == Status::kOptimal) best.status = Status::kFeasible;
+    if (best.status == Status::kInfeasible) best.status = Status::kNoSolution;
   }
   best.set_counter("split_alpha", best_alpha);
   best.time_ms =

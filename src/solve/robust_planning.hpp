@@ -5,6 +5,7 @@
 // verified twice: robustly in the transformed scenario (by the inner solve) and with the true
 // rotation at its own heading in the original one.
 
+#include <chrono>
 #include <memory>
 #include <utility>
 #include <vector>
@@ -12,6 +13,8 @@
 #include "landsite/solve.hpp"
 
 namespace landsite {
+
+class Deadline;
 
 class RobustPlanning {
  public:
@@ -22,14 +25,18 @@ class RobustPlanning {
   SolveResult solve(Vec2 target, const SolveSettings& settings);
 
  private:
-  SolveResult solve_bounds(Vec2 target, const SolveSettings& settings, const ErrorBounds& bounds);
-  SolveResult solve_probability(Vec2 target, const SolveSettings& settings);
+  SolveResult solve_bounds(Vec2 target, const SolveSettings& settings, const ErrorBounds& bounds,
+                           const Deadline& deadline);
+  SolveResult solve_probability(Vec2 target, const SolveSettings& settings,
+                                const Deadline& deadline);
   Planner& planner_for(const ErrorBounds& bounds);
 
   const Scenario& original_;
   // Transformed scenarios by error bounds, most recent last; a guaranteed-probability solve
   // visits a handful of splits per target, and the next target visits the same ones.
   std::vector<std::pair<ErrorBounds, std::unique_ptr<Planner>>> cache_;
+  // What the last checks of an inner solve's poses against the original map took.
+  std::chrono::steady_clock::duration verify_cost_{};
 };
 
 }  // namespace landsite

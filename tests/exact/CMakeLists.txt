@@ -1,2 +1,2 @@
-landsite_add_test(exact_tests heading_solver_test.cpp large_obstacle_test.cpp)
+landsite_add_test(exact_tests heading_solver_test.cpp large_obstacle_test.cpp time_limit_test.cpp)
 target_link_libraries(exact_tests PRIVATE landsite_exact landsite_solve)

@@ -116,5 +116,51 @@ TEST(RobustSolve, GuaranteedProbabilityIsConfirmedByAssessOnThePublicMaps) {
   }
 }
 
+// One deadline for the whole robust solve (docs/certificate.md section 4, "Time limit"): an
+// expired one tries no split of a guaranteed probability and no inner search, and says so;
+// never a proof (optimal, infeasible) from it.
+TEST(RobustSolve, AnExpiredLimitTriesNothingAndSaysSo) {
+  const Scenario s = load_example("paper_map.json");
+  Planner planner(s);
+  for (const Method m : {Method::kExact, Method::kSweep}) {
+    SolveSettings settings;
+    settings.method = m;
+    settings.time_limit_s = 0.0;
+    settings.error_model = ErrorModel{0.08, 0.05, 0.3, 1.0 * kPi / 180.0};
+    settings.min_safe_probability = 0.99;
+    const SolveResult p = planner.solve(*s.target, settings);
+    EXPECT_TRUE(p.time_limit_reached) << to_string(m);
+    EXPECT_EQ(p.status, Status::kNoSolution) << to_string(m);
+    EXPECT_EQ(p.counter("split_alpha"), -1.0) << "no split tried";
+    settings.min_safe_probability.reset();
+    settings.error_model.reset();
+    settings.error_bounds = ErrorBounds{{0.25, 0.15, 0.5}, 3.0 * kPi / 180.0};
+    const SolveResult b = planner.solve(*s.target, settings);
+    EXPECT_TRUE(b.time_limit_reached) << to_string(m);
+    EXPECT_EQ(b.status, Status::kNoSolution) << to_string(m);
+  }
+}
+
+// A limit that stops the splits' solves part way: whatever is returned is flagged, verified
+// with the true rotation, and never claimed optimal.
+TEST(RobustSolve, AShortLimitStopsTheSplitsHonestly) {
+  const Scenario s = load_example("paper_map.json");
+  Planner planner(s);
+  for (const double limit : {1e-5, 1e-4, 1e-3}) {
+    SolveSettings settings;
+    settings.time_limit_s = limit;
+    settings.error_model = ErrorModel{0.08, 0.05, 0.3, 1.0 * kPi / 180.0};
+    settings.min_safe_probability = 0.99;
+    const SolveResult r = planner.solve(*s.target, settings);
+    if (!r.time_limit_reached) continue;  // a fast machine may finish
+    EXPECT_NE(r.status, Status::kOptimal);
+    EXPECT_NE(r.status, Status::kInfeasible);
+    if (r.pose) {
+      EXPECT_TRUE(verify(s, *r.pose).safe);
+      EXPECT_GE(r.safe_probability_bound, 0.99);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace landsite
