@@ -75,12 +75,12 @@ void HeadingSolver::reserve_workspaces(std::size_t largest_obstacle) {
   // kind 2 points: some three times as many vertices) with every piece.
   const std::size_t big = std::min(2 * kCap, pieces * largest_obstacle);
   obstacles_.prefault(big);
-  eroded_.prefault(std::min(4 * kCap, 3 * big));
+  eroded_.prefault(std::min(4 * kCap, 4 * big));  // kind 1 and 2 points, with room
   points_.resize(3 * largest_obstacle + 1);
   clip_.resize(4 * largest_obstacle);
   free_ws_.edges.resize(big);
   free_ws_.edges.clear();
-  free_ws_.candidates.resize(std::min(4 * kCap, 3 * big));
+  free_ws_.candidates.resize(std::min(4 * kCap, 4 * big));
   free_ws_.candidates.clear();
   free_ws_.core.resize(std::min(2 * kCap, 2 * largest_obstacle));
   free_ws_.core.clear();
@@ -357,8 +357,9 @@ void HeadingSolver::relax_obstacle(std::span<const Vec2> exact, std::span<const 
       radius = 0.0;
       for (const Vec2 a : av) radius = std::max(radius, norm(a + centre));
     }
-    const std::size_t m1 =
-        erode_convex(exact, exact_normals, radius * chord + extra, merge_tol, out, scratch);
+    const std::size_t m1 = erode_convex(exact, exact_normals, radius * chord + extra, merge_tol,
+                                        out, scratch, &meter_);
+    if (meter_.expired()) return;  // the caller drops the whole set
     for (std::size_t m = 0; m < m1; ++m) points_[count++] = out[m];
   }
   if (count < 3) return;

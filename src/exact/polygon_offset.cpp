@@ -49,13 +49,15 @@ namespace {
 template <class Shift>
 std::size_t erode_by_clipping(std::span<const Vec2> verts, std::span<const Vec2> normals,
                               Shift shift, double merge_tol, std::span<Vec2> out,
-                              std::span<Vec2> scratch) noexcept {
+                              std::span<Vec2> scratch, WorkMeter* meter = nullptr) noexcept {
   const std::size_t n = verts.size();
   std::span<Vec2> cur = scratch;
   std::span<Vec2> next = out;
   std::copy(verts.begin(), verts.end(), cur.begin());
   std::size_t k = n;
   for (std::size_t i = 0; i < n && k >= 3; ++i) {
+    // One pass over the k vertices (work_meter.hpp): n passes make the clipping quadratic.
+    if (meter != nullptr && meter->charge(static_cast<std::int64_t>(k))) return 0;
     k = clip(cur.first(k), normals[i], dot(normals[i], verts[i]) - shift(i), next);
     std::swap(cur, next);
   }
@@ -90,7 +92,8 @@ bool edges_intact(std::span<const Vec2> verts, std::span<const Vec2> out,
 }  // namespace
 
 std::size_t erode_convex(std::span<const Vec2> verts, std::span<const Vec2> normals, double d,
-                         double merge_tol, std::span<Vec2> out, std::span<Vec2> scratch) noexcept {
+                         double merge_tol, std::span<Vec2> out, std::span<Vec2> scratch,
+                         WorkMeter* meter) noexcept {
   const std::size_t n = verts.size();
   // Fast path, O(n): move every vertex to the crossing of its two edge lines shifted by d,
   // v_i - d (n_{i-1} + n_i) / (1 + n_{i-1} . n_i) (it satisfies n_{i-1} . x = c_{i-1} - d and
@@ -103,7 +106,7 @@ std::size_t erode_convex(std::span<const Vec2> verts, std::span<const Vec2> norm
   }
   if (edges_intact(verts, out.first(n), merge_tol)) return n;
   return erode_by_clipping(
-      verts, normals, [d](std::size_t) { return d; }, merge_tol, out, scratch);
+      verts, normals, [d](std::size_t) { return d; }, merge_tol, out, scratch, meter);
 }
 
 std::size_t erode_convex_by(std::span<const Vec2> verts, std::span<const Vec2> normals,

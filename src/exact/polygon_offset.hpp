@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <span>
 
+#include "exact/work_meter.hpp"
 #include "landsite/geometry.hpp"
 #include "landsite/scenario.hpp"
 
@@ -20,12 +21,16 @@ inline constexpr double kMarginArcStep = 2.0 * kPi / 24.0;
 /// Inward offset (erosion) of the CCW convex polygon `verts` with outward unit `normals` by
 /// d >= 0: { x : normals[i] . (x - verts[i]) <= -d for every edge i }, the set of points whose
 /// disc of radius d lies in the polygon. Computed by clipping the polygon with each shifted
-/// edge line (O(n^2), n is a few tens at most). Vertices closer than `merge_tol` to their
+/// edge line (O(n^2), n is a few tens in most maps). Vertices closer than `merge_tol` to their
 /// predecessor are dropped, which only shrinks the result (the hull of fewer points).
 /// `out` and `scratch` must each hold 2 * verts.size() points. Returns the number of CCW
-/// vertices written to `out`, or 0 when the erosion is empty or has (near) zero area.
+/// vertices written to `out`, or 0 when the erosion is empty or has (near) zero area. With a
+/// `meter`, the clipping (quadratic: 35-60 ms for a polygon of 10,000 vertices whose short
+/// edges vanish) charges each pass's vertices and stops at the meter's deadline, returning 0
+/// (which then proves nothing: meter->expired() tells).
 std::size_t erode_convex(std::span<const Vec2> verts, std::span<const Vec2> normals, double d,
-                         double merge_tol, std::span<Vec2> out, std::span<Vec2> scratch) noexcept;
+                         double merge_tol, std::span<Vec2> out, std::span<Vec2> scratch,
+                         WorkMeter* meter = nullptr) noexcept;
 
 /// Inward offset of the CCW convex polygon `verts` (outward unit `normals`) by a shift per edge:
 /// { x : normals[i] . (x - verts[i]) <= -shifts[i] for every edge i }, shifts >= 0. With the

@@ -30,6 +30,7 @@ class RobustPlanning {
   SolveResult solve_probability(Vec2 target, const SolveSettings& settings,
                                 const Deadline& deadline);
   Planner& planner_for(const ErrorBounds& bounds);
+  [[nodiscard]] bool cached(const ErrorBounds& bounds) const;
 
   const Scenario& original_;
   // Transformed scenarios by error bounds, most recent last; a guaranteed-probability solve
@@ -37,6 +38,8 @@ class RobustPlanning {
   std::vector<std::pair<ErrorBounds, std::unique_ptr<Planner>>> cache_;
   // What the last checks of an inner solve's poses against the original map took.
   std::chrono::steady_clock::duration verify_cost_{};
+  // What building the last transformed scenario's planner took.
+  std::chrono::steady_clock::duration build_cost_{};
 };
 
 }  // namespace landsite

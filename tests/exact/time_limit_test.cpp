@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -17,6 +18,7 @@
 #include "core/solve_context.hpp"
 #include "exact/exact_solver.hpp"
 #include "exact/heading_solver.hpp"
+#include "exact/obstacle_set.hpp"
 #include "exact/polygon_offset.hpp"
 #include "exact/sweep_solver.hpp"
 #include "exact/work_meter.hpp"
@@ -62,6 +64,38 @@ TEST(WorkMeter, ReadsTheClockOncePerReadingsWorthAndBeforeALongStep) {
   EXPECT_TRUE(meter.charge(1));  // the first reading sees the deadline
   EXPECT_TRUE(meter.charge(1));  // and stays stopped, without reading again
   EXPECT_EQ(none, -1);
+}
+
+TEST(ErosionDeadline, TheQuadraticClippingStopsWithinOnePass) {
+  // A unit square rounded by a 10,000-gon of radius 0.05 (a configuration-space obstacle's
+  // shape), eroded by more than the rounding: the corner arcs' short edges vanish, so the
+  // erosion clips it by each shifted edge line in turn, 10,000 passes over thousands of vertices.
+  const ConvexPolygon round = regular_polygon({0.0, 0.0}, 0.05, 10000);
+  const std::vector<Vec2> square{{0.0, 0.0}, {1.0, 0.0}, {1.0, 1.0}, {0.0, 1.0}};
+  ObstacleSet set;
+  set.clear();
+  const auto slot = set.reserve_vertices(round.size() + square.size());
+  set.commit(minkowski_sum(round.vertices(), square, slot), 0);
+  const auto v = set.vertices(0);
+  ASSERT_GT(v.size(), 10000u);
+  std::vector<Vec2> out(2 * v.size());
+  std::vector<Vec2> scratch(2 * v.size());
+  const double d = 0.1;
+  const std::size_t want = erode_convex(v, set.normals(0), d, 1e-12, out, scratch);
+  ASSERT_GE(want, 3u);
+  const std::vector<Vec2> eroded(out.begin(), out.begin() + static_cast<std::ptrdiff_t>(want));
+  WorkMeter far;
+  far.start(Deadline::after(3600.0));
+  EXPECT_EQ(erode_convex(v, set.normals(0), d, 1e-12, out, scratch, &far), want);
+  EXPECT_TRUE(std::equal(eroded.begin(), eroded.end(), out.begin()));
+  EXPECT_GT(far.work(), 100 * WorkMeter::kWorkPerClockRead);  // the clipping ran: long
+  std::int64_t readings = 0;
+  WorkMeter expired;
+  expired.start(Deadline::after_readings(readings));
+  EXPECT_EQ(erode_convex(v, set.normals(0), d, 1e-12, out, scratch, &expired), 0u);
+  EXPECT_TRUE(expired.expired());
+  // Stopped at the first reading: one reading's worth of passes, and at most one pass more.
+  EXPECT_LE(expired.work(), WorkMeter::kWorkPerClockRead + static_cast<std::int64_t>(v.size()));
 }
 
 TEST(HeadingSolverDeadline, NoDeadlineAndAFarOneGiveTheSameAnswerAndWork) {
