@@ -63,6 +63,14 @@ class Deadline {
   std::int64_t* readings_ = nullptr;
 };
 
+/// The time to keep for a step that must follow a stopped search (a final verify), from the
+/// step's measured durations: the largest recent one, an older one counting for less with each
+/// new measurement (a verify costs what the hazards near its pose cost, and varies).
+inline Deadline::Clock::duration updated_reserve(Deadline::Clock::duration reserve,
+                                                 Deadline::Clock::duration measured) noexcept {
+  return std::max(measured, reserve - reserve / 4);
+}
+
 /// F must keep at least `radius` from `centre`: the keep-out about a pose already ranked.
 /// `polygon` is the regular kKeepOutSides-gon circumscribing that disc, the configuration-
 /// space obstacle of the exact solvers (every point outside its interior is at least `radius`

@@ -226,7 +226,7 @@ void ExactSolver::search(Vec2 target, const Deadline& deadline, Outcome& out) {
   checked.target = target;
   const auto verify_start = Clock::now();
   const bool verified = accept_if_verified(checked, scenario_, *out.best.pose);
-  verify_cost_ = Clock::now() - verify_start;
+  verify_cost_ = updated_reserve(verify_cost_, Clock::now() - verify_start);
   if (verified) {
     out.best = std::move(checked);
     return;

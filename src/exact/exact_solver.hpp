@@ -120,8 +120,9 @@ class ExactSolver {
   double cover_ = kInf;        // W-reach that covers the whole region from the target
   double pruned_min_ = kInf;   // smallest bound of a discarded interval
   double stopped_min_ = kInf;  // smallest bound of an interval that the deadline interrupted
-  // What the last final verify took: the search stops that much before the deadline, so that
-  // the verify of its answer still ends by it (on a map of 12,000 hazards, about 0.35 ms).
+  // What the recent final verifies took (updated_reserve): the search stops that much before
+  // the deadline, so that the verify of its answer still ends by it (on a map of 12,000
+  // hazards, about 0.35 ms).
   Clock::duration verify_cost_{};
   std::vector<Node> heap_;
   std::vector<ConvexPolygon> keep_outs_;   // the polygons of the running solve's keep-outs

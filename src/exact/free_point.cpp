@@ -251,9 +251,11 @@ std::span<const Vec2> core_of(const ObstacleSet& obstacles, std::size_t i, const
     if (ws.core_scratch.size() < 2 * v.size()) ws.core_scratch.resize(2 * v.size());
     // Merging vertices closer than 1e-3 inside_tol shrinks the erosion by at most that: a
     // point counted free may be deeper than inside_tol by 1e-13 D_sr, far inside verify's tol.
+    // Where short edges vanish the erosion clips, quadratically in the vertices: metered too.
+    // Once stopped, this core is empty and wrong, and the query that asked answers nothing.
     const std::size_t n = erode_convex(v, obstacles.normals(i), q.inside_tol, 1e-3 * q.inside_tol,
                                        {ws.core.data() + start, 2 * v.size()},
-                                       {ws.core_scratch.data(), 2 * v.size()});
+                                       {ws.core_scratch.data(), 2 * v.size()}, q.meter);
     ws.core.resize(start + n);
     ws.core_begin[i] = static_cast<std::int64_t>(start);
     ws.core_size[i] = static_cast<std::uint32_t>(n);
@@ -393,9 +395,13 @@ std::optional<FreePoint> nearest_free_point(const ObstacleSet& obstacles, const 
   ws.core_size.resize(obstacles.size());
   build_grid(obstacles, q, ws);
   std::size_t target_hint = obstacles.size();
+  // A free answer counts only if no depth core was cut short by the deadline (core_of).
+  const auto stopped = [&] { return q.meter != nullptr && q.meter->expired(); };
   if (q.limit > 0.0 && is_free_hinted(obstacles, q, q.target, target_hint, &ws)) {
+    if (stopped()) return std::nullopt;
     return FreePoint{q.target, 0.0};
   }
+  if (stopped()) return std::nullopt;
   ws.candidates.clear();
   ws.edges.clear();
   for (std::size_t i = 0; i < obstacles.size(); ++i) {
@@ -425,6 +431,7 @@ std::optional<FreePoint> nearest_free_point(const ObstacleSet& obstacles, const 
     std::pop_heap(begin, end, farther);
     --end;
     if (!is_free_hinted(obstacles, q, end->p, hint, &ws)) continue;
+    if (stopped()) return std::nullopt;
     // Clamping moves the point by at most inside_tol (it passed the region test with it).
     const Vec2 p = clamp_to(q.region, end->p);
     return FreePoint{p, target_distance(q, p)};

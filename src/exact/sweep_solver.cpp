@@ -47,7 +47,7 @@ SolveResult SweepSolver::solve(Vec2 target, const SolveSettings& settings,
     if (!found || !(found->distance < best)) continue;
     const auto verify_start = Clock::now();
     const bool verified = accept_if_verified(result, scenario_, Pose2{found->p, theta});
-    verify_cost_ = Clock::now() - verify_start;
+    verify_cost_ = updated_reserve(verify_cost_, Clock::now() - verify_start);
     if (verified) {
       best = found->distance;
     } else {

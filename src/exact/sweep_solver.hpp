@@ -23,7 +23,8 @@ class SweepSolver {
   const Scenario& scenario_;
   HeadingSolver heading_;
   std::vector<ConvexPolygon> keep_outs_;  // the polygons of the running solve's keep-outs
-  // What the last verify of a heading's pose took (the search keeps that much of the limit).
+  // What the recent verifies of a heading's pose took (updated_reserve): the sweep keeps that
+  // much of the limit.
   std::chrono::steady_clock::duration verify_cost_{};
 };
 

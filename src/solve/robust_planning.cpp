@@ -94,7 +94,7 @@ SolveResult RobustPlanning::solve_bounds(Vec2 target, const SolveSettings& setti
     a.clearance = plain.clearance;
     return !plain.safe;
   });
-  verify_cost_ = std::chrono::steady_clock::now() - verify_start;
+  verify_cost_ = updated_reserve(verify_cost_, std::chrono::steady_clock::now() - verify_start);
   result.time_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   return result;

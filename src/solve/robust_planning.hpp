@@ -36,7 +36,8 @@ class RobustPlanning {
   // Transformed scenarios by error bounds, most recent last; a guaranteed-probability solve
   // visits a handful of splits per target, and the next target visits the same ones.
   std::vector<std::pair<ErrorBounds, std::unique_ptr<Planner>>> cache_;
-  // What the last checks of an inner solve's poses against the original map took.
+  // What the recent checks of an inner solve's poses against the original map took
+  // (updated_reserve).
   std::chrono::steady_clock::duration verify_cost_{};
   // What building the last transformed scenario's planner took.
   std::chrono::steady_clock::duration build_cost_{};
