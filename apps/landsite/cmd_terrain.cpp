@@ -8,7 +8,6 @@
 
 #include <chrono>
 #include <memory>
-#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
@@ -41,44 +40,19 @@ std::string option_name(const std::string& item) {
   return "--" + s;
 }
 
-// The lander of a scenario file ({"lander": [...], ...}) or of a lander file (the same object
-// with only "lander", or a bare list of polygons). Read on its own, so that the rest of the
-// file (a terrain scenario's hazards, say) does not matter.
+// The lander of `--lander FILE` (parse_lander: a scenario or lander file).
 std::optional<std::vector<ConvexPolygon>> load_lander(const std::string& path) {
   const auto text = read_file(path);
   if (!text) {
     report_error(path, text.error());
     return std::nullopt;
   }
-  const auto fail = [&](const std::string& item, const std::string& detail) {
-    report_error(path, Error{ErrorCode::kInvalid, item, detail});
+  auto lander = parse_lander(*text);
+  if (!lander) {
+    report_error(path, lander.error());
     return std::nullopt;
-  };
-  const nlohmann::json j = nlohmann::json::parse(*text, nullptr, false);
-  if (j.is_discarded()) return fail("", "is not valid JSON");
-  const nlohmann::json* pieces = &j;
-  if (j.is_object()) {
-    if (!j.contains("lander")) return fail("lander", "missing");
-    pieces = &j["lander"];
   }
-  if (!pieces->is_array() || pieces->empty()) return fail("lander", "is not a list of polygons");
-  std::vector<ConvexPolygon> out;
-  for (std::size_t k = 0; k < pieces->size(); ++k) {
-    const std::string item = fmt::format("lander[{}]", k);
-    const nlohmann::json& poly = (*pieces)[k];
-    std::vector<Vec2> pts;
-    if (!poly.is_array()) return fail(item, "is not a list of [x, y] vertices");
-    for (const auto& v : poly) {
-      if (!v.is_array() || v.size() != 2 || !v[0].is_number() || !v[1].is_number()) {
-        return fail(item, "is not a list of [x, y] vertices");
-      }
-      pts.push_back({v[0].get<double>(), v[1].get<double>()});
-    }
-    auto p = ConvexPolygon::from_points(pts);
-    if (!p) return fail(item, p.error().detail);
-    out.push_back(std::move(*p));
-  }
-  return out;
+  return std::move(*lander);
 }
 
 // A bar on stderr while it is a terminal; nothing otherwise.

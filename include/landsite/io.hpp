@@ -55,6 +55,12 @@ Expected<LoadedScenario> parse_scenario(std::string_view text, const LoadOptions
 Expected<LoadedScenario> load_scenario(const std::filesystem::path& path,
                                        const LoadOptions& options = {});
 
+/// The lander of a scenario file's text ({"lander": [...], ...}: only "lander" is read, so the
+/// rest of the file does not matter) or of a lander file (that object with only "lander", or a
+/// bare list of convex polygons): `landsite terrain --lander`, a campaign's terrain maps.
+/// Errors name the item (`lander[2]`); the caller adds the file name.
+Expected<std::vector<ConvexPolygon>> parse_lander(std::string_view text);
+
 /// Parses targets CSV: one `x,y` per line; blank lines and `#` lines skipped. Errors name the
 /// line (`line 4`).
 Expected<std::vector<Vec2>> parse_targets(std::string_view text);

@@ -234,9 +234,8 @@ std::vector<ConvexPolygon> pieces_of(const Json& v, const std::string& item) {
   return pieces;
 }
 
-// The lander of a terrain map entry, read as `landsite terrain --lander FILE` reads it: a
-// scenario or lander JSON ({"lander": [...], ...}, only "lander" is read) or a bare list of
-// convex polygons.
+// The lander of a terrain map entry, read as `landsite terrain --lander FILE` reads it
+// (parse_lander).
 std::vector<ConvexPolygon> terrain_lander_of(const fs::path& base, const Json& v,
                                              const std::string& item, std::string& files_read) {
   if (!v.is_string()) fail(ErrorCode::kInvalid, item, "must be a file name (scenario or lander)");
@@ -245,20 +244,10 @@ std::vector<ConvexPolygon> terrain_lander_of(const fs::path& base, const Json& v
   if (!text) {
     fail(ErrorCode::kIo, item, fmt::format("{}: {}", path.string(), text.error().message()));
   }
-  const Json j = Json::parse(*text, nullptr, false);
-  if (j.is_discarded()) fail(ErrorCode::kParse, item, path.string() + ": is not valid JSON");
-  const Json* pieces = &j;
-  if (j.is_object()) {
-    if (!j.contains("lander")) fail(ErrorCode::kInvalid, item, path.string() + ": no \"lander\"");
-    pieces = &j["lander"];
-  }
-  try {
-    auto lander = pieces_of(*pieces, "lander");
-    files_read += *text;
-    return lander;
-  } catch (const PlanError& e) {
-    fail(e.error.code, item, fmt::format("{}: {}", path.string(), e.error.message()));
-  }
+  auto lander = parse_lander(*text);
+  if (!lander) fail(lander.error().code, item, path.string() + ": " + lander.error().message());
+  files_read += *text;
+  return std::move(*lander);
 }
 
 double lander_radius(const std::vector<ConvexPolygon>& lander) {

@@ -245,4 +245,34 @@ Expected<LoadedScenario> load_scenario(const std::filesystem::path& path,
   return parse_scenario(*text, with_base);
 }
 
+Expected<std::vector<ConvexPolygon>> parse_lander(std::string_view text) {
+  const json::Json j = json::Json::parse(text, nullptr, false);
+  if (j.is_discarded()) return json::invalid("", "is not valid JSON");
+  const json::Json* pieces = &j;
+  if (j.is_object()) {
+    if (!j.contains("lander")) return json::invalid("lander", "missing");
+    pieces = &j["lander"];
+  }
+  if (!pieces->is_array() || pieces->empty()) {
+    return json::invalid("lander", "is not a list of polygons");
+  }
+  std::vector<ConvexPolygon> out;
+  for (std::size_t k = 0; k < pieces->size(); ++k) {
+    const std::string item = fmt::format("lander[{}]", k);
+    const json::Json& poly = (*pieces)[k];
+    if (!poly.is_array()) return json::invalid(item, "is not a list of [x, y] vertices");
+    std::vector<Vec2> pts;
+    for (const auto& v : poly) {
+      if (!v.is_array() || v.size() != 2 || !v[0].is_number() || !v[1].is_number()) {
+        return json::invalid(item, "is not a list of [x, y] vertices");
+      }
+      pts.push_back({v[0].get<double>(), v[1].get<double>()});
+    }
+    auto p = ConvexPolygon::from_points(pts);
+    if (!p) return json::invalid(item, p.error().detail);
+    out.push_back(std::move(*p));
+  }
+  return out;
+}
+
 }  // namespace landsite

@@ -192,5 +192,39 @@ TEST(ScenarioJson, EveryTruncationOfAValidFileIsAnErrorNotACrash) {
   }
 }
 
+// The lander of `landsite terrain --lander` and of a campaign's terrain maps: a scenario file
+// (only "lander" is read), a lander object or a bare list of polygons; errors name the item.
+TEST(ScenarioJson, LanderFromAScenarioALanderFileOrABareList) {
+  const std::string square = "[[-1, -1], [1, -1], [1, 1], [-1, 1]]";
+  for (const std::string& text :
+       {"[" + square + "]", R"({"lander": [)" + square + "]}",
+        R"({"name": "x", "hazards": "not read", "lander": [)" + square + "]}"}) {
+    const auto lander = parse_lander(text);
+    ASSERT_TRUE(lander) << text << ": " << lander.error().message();
+    ASSERT_EQ(lander->size(), 1u) << text;
+    EXPECT_EQ((*lander)[0].size(), 4u) << text;
+  }
+  const struct {
+    std::string text, item, detail;
+  } bad[] = {
+      {"{", "", "is not valid JSON"},
+      {R"({"hazards": []})", "lander", "missing"},
+      {"[]", "lander", "is not a list of polygons"},
+      {R"([[[0, 0], [1, 0], [0, 1]], 3])", "lander[1]", "is not a list of [x, y] vertices"},
+      {R"([[[0, 0], [1, 0], ["a", 1]]])", "lander[0]", "is not a list of [x, y] vertices"},
+  };
+  for (const auto& b : bad) {
+    const auto lander = parse_lander(b.text);
+    ASSERT_FALSE(lander) << b.text;
+    EXPECT_EQ(lander.error().code, ErrorCode::kInvalid) << b.text;
+    EXPECT_EQ(lander.error().item, b.item) << b.text;
+    EXPECT_EQ(lander.error().detail, b.detail) << b.text;
+  }
+  // A non-convex or degenerate polygon: refused by the polygon's own check, naming the piece.
+  const auto flat = parse_lander("[[[0, 0], [1, 0], [2, 0]]]");
+  ASSERT_FALSE(flat);
+  EXPECT_EQ(flat.error().item, "lander[0]");
+}
+
 }  // namespace
 }  // namespace landsite
