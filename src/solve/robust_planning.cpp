@@ -39,15 +39,14 @@ bool better(const SolveResult& a, const SolveResult& b) {
 
 }  // namespace
 
-bool RobustPlanning::cached(const ErrorBounds& bounds) const {
-  return std::any_of(cache_.begin(), cache_.end(),
-                     [&](const auto& entry) { return entry.first == bounds; });
+Planner* RobustPlanning::cached_planner(const ErrorBounds& bounds) const {
+  const auto hit = std::find_if(cache_.begin(), cache_.end(),
+                                [&](const auto& entry) { return entry.first == bounds; });
+  return hit == cache_.end() ? nullptr : hit->second.get();
 }
 
 Planner& RobustPlanning::planner_for(const ErrorBounds& bounds) {
-  const auto hit = std::find_if(cache_.begin(), cache_.end(),
-                                [&](const auto& entry) { return entry.first == bounds; });
-  if (hit != cache_.end()) return *hit->second;
+  if (Planner* hit = cached_planner(bounds)) return *hit;
   if (cache_.size() >= kCacheSize) cache_.erase(cache_.begin());
   const auto start = std::chrono::steady_clock::now();
   cache_.emplace_back(bounds, std::make_unique<Planner>(robust_scenario(original_, bounds)));
@@ -137,7 +136,8 @@ SolveResult RobustPlanning::solve_probability(Vec2 target, const SolveSettings& 
     // Building a split's scenario costs what the last build took (87 ms on a map of 3000
     // hazards), and cannot be stopped: after the first split, one that would not be built by
     // the deadline is left untried.
-    if (best_alpha >= 0.0 && !cached(split.bounds) && deadline.earlier_by(build_cost_).passed()) {
+    if (best_alpha >= 0.0 && cached_planner(split.bounds) == nullptr &&
+        deadline.earlier_by(build_cost_).passed()) {
       stopped = true;
       return;
     }

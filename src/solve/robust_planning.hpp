@@ -30,7 +30,8 @@ class RobustPlanning {
   SolveResult solve_probability(Vec2 target, const SolveSettings& settings,
                                 const Deadline& deadline);
   Planner& planner_for(const ErrorBounds& bounds);
-  [[nodiscard]] bool cached(const ErrorBounds& bounds) const;
+  // The planner of the conservative scenario for `bounds` when it is built already, else null.
+  [[nodiscard]] Planner* cached_planner(const ErrorBounds& bounds) const;
 
   const Scenario& original_;
   // Transformed scenarios by error bounds, most recent last; a guaranteed-probability solve
