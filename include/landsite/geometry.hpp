@@ -157,6 +157,12 @@ double max_separation_along(std::span<const Vec2> a_verts, std::span<const Vec2>
 /// collinear vertices removed, and returns how many.
 std::size_t minkowski_sum(std::span<const Vec2> a, std::span<const Vec2> b,
                           std::span<Vec2> out) noexcept;
+/// The same sum with the outward unit normals of its edges, taken from those of a and b
+/// (a_normals[i] for edge i -> i+1 of a, likewise b) instead of a square root per edge: every
+/// edge of the sum is an edge of a or of b (or both, when parallel), moved.
+std::size_t minkowski_sum(std::span<const Vec2> a, std::span<const Vec2> a_normals,
+                          std::span<const Vec2> b, std::span<const Vec2> b_normals,
+                          std::span<Vec2> out, std::span<Vec2> out_normals) noexcept;
 
 /// Outward unit normals of a CCW vertex list: out[i] belongs to edge i -> i+1.
 void edge_normals(std::span<const Vec2> verts, std::span<Vec2> out) noexcept;

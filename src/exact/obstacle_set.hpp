@@ -62,11 +62,21 @@ class ObstacleSet {
   }
   /// Drops the vertices reserved since the last commit (the obstacle turned out empty).
   void cancel() noexcept {}
+  /// Where the normals of the vertices of reserve_vertices(count) go, for a caller that knows
+  /// them (commit_with_normals).
+  std::span<Vec2> reserved_normals(std::size_t count) noexcept {
+    return {normals_.data() + begin_.back(), count};
+  }
   /// Closes the obstacle whose `count` CCW vertices were written at reserve_vertices().
   void commit(std::size_t count, std::uint32_t tag) {
     const std::size_t start = begin_.back();
+    unit_normals({verts_.data() + start, count}, {normals_.data() + start, count});
+    commit_with_normals(count, tag);
+  }
+  /// The same when the outward unit normals were written at reserved_normals() as well.
+  void commit_with_normals(std::size_t count, std::uint32_t tag) {
+    const std::size_t start = begin_.back();
     const std::span<const Vec2> v{verts_.data() + start, count};
-    unit_normals(v, {normals_.data() + start, count});
     Box2 box;
     for (Vec2 p : v) box.expand(p);
     boxes_.push_back(box);
@@ -75,6 +85,8 @@ class ObstacleSet {
   }
 
   [[nodiscard]] std::size_t size() const noexcept { return boxes_.size(); }
+  /// Vertices the set holds without growing.
+  [[nodiscard]] std::size_t capacity() const noexcept { return verts_.capacity(); }
   [[nodiscard]] std::span<const Vec2> vertices(std::size_t i) const noexcept {
     return {verts_.data() + begin_[i], begin_[i + 1] - begin_[i]};
   }

@@ -87,42 +87,68 @@ double signed_distance(const ConvexPolygon& a, const ConvexPolygon& b) noexcept 
                             vertex_edge_distance2(b.vertices(), a.vertices())));
 }
 
-std::size_t minkowski_sum(std::span<const Vec2> a, std::span<const Vec2> b,
-                          std::span<Vec2> out) noexcept {
+namespace {
+
+std::size_t lowest_vertex(std::span<const Vec2> p) noexcept {
+  std::size_t k = 0;
+  for (std::size_t i = 1; i < p.size(); ++i) {
+    if (p[i].y < p[k].y || (p[i].y == p[k].y && p[i].x < p[k].x)) k = i;
+  }
+  return k;
+}
+
+// The merge of minkowski_sum; with normals (both spans non-empty) it also writes each edge's
+// normal, that of the input edge the step takes.
+std::size_t merge_sum(std::span<const Vec2> a, std::span<const Vec2> a_normals,
+                      std::span<const Vec2> b, std::span<const Vec2> b_normals, std::span<Vec2> out,
+                      std::span<Vec2> out_normals) noexcept {
   LANDSITE_ASSERT(out.size() >= a.size() + b.size());
-  const auto lowest = [](std::span<const Vec2> p) {
-    std::size_t k = 0;
-    for (std::size_t i = 1; i < p.size(); ++i) {
-      if (p[i].y < p[k].y || (p[i].y == p[k].y && p[i].x < p[k].x)) k = i;
-    }
-    return k;
-  };
+  const bool normals = !out_normals.empty();
   const std::size_t n = a.size();
   const std::size_t m = b.size();
-  const std::size_t ia0 = lowest(a);
-  const std::size_t ib0 = lowest(b);
-  std::size_t i = 0;
+  std::size_t i = 0;  // edges of a taken
   std::size_t j = 0;
+  std::size_t ia = lowest_vertex(a);  // the current vertices, kept without a division: this
+  std::size_t ib = lowest_vertex(b);  // merge runs for every obstacle of a solve
   std::size_t count = 0;
   // Both edge sequences start at the lowest vertex, so their angles increase from 0 to 2 pi:
   // merging them by angle walks the sum's boundary (de Berg et al., Ch. 13).
   while (i < n || j < m) {
-    const Vec2 pa = a[(ia0 + i) % n];
-    const Vec2 pb = b[(ib0 + j) % m];
+    const std::size_t ia1 = ia + 1 == n ? 0 : ia + 1;
+    const std::size_t ib1 = ib + 1 == m ? 0 : ib + 1;
+    const Vec2 pa = a[ia];
+    const Vec2 pb = b[ib];
+    const double c = (i < n && j < m) ? cross(a[ia1] - pa, b[ib1] - pb) : (i < n ? 1.0 : -1.0);
+    if (normals)
+      out_normals[count] = c > 0.0 ? a_normals[ia] : (c < 0.0 ? b_normals[ib] : a_normals[ia]);
     out[count++] = pa + pb;
-    const Vec2 ea = a[(ia0 + i + 1) % n] - pa;
-    const Vec2 eb = b[(ib0 + j + 1) % m] - pb;
-    const double c = (i < n && j < m) ? cross(ea, eb) : (i < n ? 1.0 : -1.0);
-    if (c > 0.0) {
+    // Parallel edges (c == 0) merge into one: no collinear vertex in the output. Written as
+    // "not less" and "not greater" so that a NaN advances both, as a tie does, and ends.
+    if (!(c < 0.0)) {
       ++i;
-    } else if (c < 0.0) {
+      ia = ia1;
+    }
+    if (!(c > 0.0)) {
       ++j;
-    } else {
-      ++i;  // parallel edges merge into one: no collinear vertex in the output
-      ++j;
+      ib = ib1;
     }
   }
   return count;
+}
+
+}  // namespace
+
+std::size_t minkowski_sum(std::span<const Vec2> a, std::span<const Vec2> b,
+                          std::span<Vec2> out) noexcept {
+  return merge_sum(a, {}, b, {}, out, {});
+}
+
+std::size_t minkowski_sum(std::span<const Vec2> a, std::span<const Vec2> a_normals,
+                          std::span<const Vec2> b, std::span<const Vec2> b_normals,
+                          std::span<Vec2> out, std::span<Vec2> out_normals) noexcept {
+  LANDSITE_ASSERT(a_normals.size() == a.size() && b_normals.size() == b.size());
+  LANDSITE_ASSERT(out_normals.size() >= a.size() + b.size());
+  return merge_sum(a, a_normals, b, b_normals, out, out_normals);
 }
 
 double max_edge_distance(std::span<const Vec2> verts, std::span<const Vec2> normals,
