@@ -39,20 +39,42 @@ double box_distance(const FreePointQuery& q, const Box2& box) noexcept {
   return d - std::sqrt(q.weights.x * q.sweep.x * q.sweep.x + q.weights.y * q.sweep.y * q.sweep.y);
 }
 
+// A box holding every point within W-distance q.limit of the target (point or segment): a
+// point outside it is farther than limit / sqrt(q) along an axis from every point of the
+// target. Padded by a relative 1e-9 so that rounding can only keep a point, never drop one.
+Box2 reach_box(const FreePointQuery& q) noexcept {
+  if (!std::isfinite(q.limit)) return Box2{{-kInf, -kInf}, {kInf, kInf}};
+  const double rx = (q.limit / std::sqrt(q.weights.x) + std::abs(q.sweep.x)) * (1.0 + 1e-9);
+  const double ry = (q.limit / std::sqrt(q.weights.y) + std::abs(q.sweep.y)) * (1.0 + 1e-9);
+  return {{q.target.x - rx, q.target.y - ry}, {q.target.x + rx, q.target.y + ry}};
+}
+
 // Adds the W-closest points of [a, b] to the target and the vertex a as candidates, and keeps
 // the edge for the crossing step, when any of it lies within the limit. For a point target the
 // closest point is the W-projection of L; for a segment target S the distance to S is convex
 // along the edge, and the closest points of two segments are a crossing (distance 0), the
 // projection of an end of S onto [a, b], or an end of [a, b] (a vertex, itself a candidate).
-void add_edge(const FreePointQuery& q, Vec2 a, Vec2 b, std::uint32_t owner,
+// A projection clamped to an end of its edge is that end, a vertex that is a candidate already
+// (as `a` of this edge, or of the next one, which is within the limit whenever that end is), so
+// only projections inside the edge are added.
+// `reach` is reach_box(q): an edge whose box misses it is out of reach, found by four
+// comparisons before the distance to its box.
+void add_edge(const FreePointQuery& q, const Box2& reach, Vec2 a, Vec2 b, std::uint32_t owner,
               FreePointWorkspace& ws) {
   const Box2 box = segment_box(a, b);
-  if (box_distance(q, box) >= q.limit) return;
+  if (!box.intersects(reach) || box_distance(q, box) >= q.limit) return;
+  const Vec2 e = b - a;
+  const Vec2 we{q.weights.x * e.x, q.weights.y * e.y};
+  const double len2 = dot(we, e);
+  // The projection of p onto [a, b] as its parameter along the edge, unclamped.
+  const auto along = [&](Vec2 p) { return len2 > 0.0 ? dot(we, p - a) / len2 : 0.0; };
   if (!has_sweep(q)) {
-    const Vec2 proj = weighted_projection(q.weights, a, b, q.target);
+    const double t = along(q.target);
+    const bool interior = t > 0.0 && t < 1.0;
+    const Vec2 proj = interior ? a + e * t : (t <= 0.0 ? a : b);
     const double d = weighted_offset(q.weights, proj, q.target);
-    if (d >= q.limit) return;
-    ws.candidates.push_back({d, proj});
+    if (d >= q.limit) return;  // the nearest point of the edge is out of reach
+    if (interior) ws.candidates.push_back({d, proj});
   } else {
     const Vec2 s0 = q.target - q.sweep;
     const Vec2 s1 = q.target + q.sweep;
@@ -62,8 +84,10 @@ void add_edge(const FreePointQuery& q, Vec2 a, Vec2 b, std::uint32_t owner,
       nearest = std::min(nearest, d);
       if (d < q.limit) ws.candidates.push_back({d, p});
     };
-    add(weighted_projection(q.weights, a, b, s0));
-    add(weighted_projection(q.weights, a, b, s1));
+    for (const Vec2 end : {s0, s1}) {
+      const double t = along(end);
+      if (t > 0.0 && t < 1.0) add(a + e * t);
+    }
     if (const auto x = segment_intersection(a, b, s0, s1)) add(*x);
     nearest = std::min(nearest, target_distance(q, b));
     nearest = std::min(nearest, target_distance(q, a));
@@ -270,7 +294,13 @@ bool inside(const ObstacleSet& obstacles, std::size_t i, const FreePointQuery& q
   if (ws != nullptr && obstacles.vertices(i).size() > kBinarySearchVertices) {
     return strictly_inside_convex(core_of(obstacles, i, q, *ws), p);
   }
-  return max_edge_distance(obstacles.vertices(i), obstacles.normals(i), p) < -q.inside_tol;
+  // Deeper than inside_tol behind every edge; the first edge that p is not behind settles it.
+  const auto v = obstacles.vertices(i);
+  const auto n = obstacles.normals(i);
+  for (std::size_t e = 0; e < v.size(); ++e) {
+    if (!(dot(n[e], p - v[e]) < -q.inside_tol)) return false;
+  }
+  return true;
 }
 
 // is_free, testing first the obstacle that blocked the previous candidate: candidates come in
@@ -404,17 +434,22 @@ std::optional<FreePoint> nearest_free_point(const ObstacleSet& obstacles, const 
   if (stopped()) return std::nullopt;
   ws.candidates.clear();
   ws.edges.clear();
+  const Box2 reach = reach_box(q);
   for (std::size_t i = 0; i < obstacles.size(); ++i) {
-    if (box_distance(q, obstacles.box(i)) >= q.limit) continue;
+    if (!obstacles.box(i).intersects(reach) || box_distance(q, obstacles.box(i)) >= q.limit) {
+      continue;
+    }
     const auto v = obstacles.vertices(i);
     if (stop(q, 4 * v.size())) return std::nullopt;  // a projection and two candidates per edge
     for (std::size_t j = 0; j < v.size(); ++j) {
-      add_edge(q, v[j], v[(j + 1) % v.size()], static_cast<std::uint32_t>(i), ws);
+      add_edge(q, reach, v[j], v[j + 1 == v.size() ? 0 : j + 1], static_cast<std::uint32_t>(i), ws);
     }
   }
   const Box2& r = q.region;
   const Vec2 corners[4] = {r.min, {r.max.x, r.min.y}, r.max, {r.min.x, r.max.y}};
-  for (int j = 0; j < 4; ++j) add_edge(q, corners[j], corners[(j + 1) % 4], kRegionEdge, ws);
+  for (int j = 0; j < 4; ++j) {
+    add_edge(q, reach, corners[j], corners[(j + 1) % 4], kRegionEdge, ws);
+  }
   if (!add_crossings(q, ws)) return std::nullopt;
 
   // Nearest first; a heap orders only the candidates actually tested (the first free one is
