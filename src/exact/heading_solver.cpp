@@ -37,15 +37,24 @@ double support_lipschitz(const ConvexPolygon& piece) noexcept {
 HeadingSolver::HeadingSolver(const Scenario& scenario, const HazardIndex& index)
     : scenario_(scenario), index_(index), lander_radius_(scenario.lander_radius()) {
   rotated_.resize(scenario.lander.size());
+  rotated_normals_.resize(scenario.lander.size());
   piece_radius_.resize(scenario.lander.size());
   piece_lipschitz_.resize(scenario.lander.size());
   std::size_t piece_max = 0;
   for (std::size_t h = 0; h < scenario.lander.size(); ++h) {
     rotated_[h].resize(scenario.lander[h].size());
+    rotated_normals_[h].resize(scenario.lander[h].size());
     piece_radius_[h] = scenario.lander[h].radius_about({0.0, 0.0});
     piece_lipschitz_[h] = std::min(support_lipschitz(scenario.lander[h]), piece_radius_[h]);
     piece_max = std::max(piece_max, scenario.lander[h].size());
   }
+  foot_begin_.resize(scenario.lander.size() + 1, 0);
+  for (std::size_t h = 0; h < scenario.lander.size(); ++h) {
+    foot_begin_[h + 1] = foot_begin_[h] + scenario.lander[h].size();
+  }
+  foot_.resize(foot_begin_.back());
+  foot_normal_.resize(piece_max);
+  foot_offset_.resize(piece_max);
   std::size_t hazard_max = 0;
   for (const ConvexPolygon& k : scenario.hazards) hazard_max = std::max(hazard_max, k.size());
   piece_box_.resize(scenario.lander.size());
@@ -84,13 +93,15 @@ void HeadingSolver::compute_vertex_gaps(std::span<const ConvexPolygon> hazards) 
 void HeadingSolver::set_hazard_growth(std::vector<ConvexPolygon> base, std::vector<Vec2> growth) {
   base_hazards_ = std::move(base);
   growth_ = std::move(growth);
+  growth_normals_.resize(growth_.size());
+  unit_normals(growth_, growth_normals_);
   std::size_t base_max = 0;
   for (const ConvexPolygon& k : base_hazards_) base_max = std::max(base_max, k.size());
   std::size_t piece_max = 0;
   for (const ConvexPolygon& p : scenario_.lander) piece_max = std::max(piece_max, p.size());
-  base_exact_.resize(base_max + piece_max);
-  base_normals_.resize(base_max + piece_max);
+  base_obstacles_.reserve(obstacles_.capacity(), scenario_.lander.size() * base_hazards_.size());
   relaxed_.resize(4 * base_max + 5 * piece_max + 1);  // relax_obstacle's points, at most
+  relaxed_normals_.resize(relaxed_.size());
   compute_vertex_gaps(growth_.empty() ? std::span<const ConvexPolygon>(scenario_.hazards)
                                       : std::span<const ConvexPolygon>(base_hazards_));
 }
@@ -153,15 +164,22 @@ void HeadingSolver::build_obstacles(double theta_rad, const Box2& query_box, Vec
     // -R(theta) is a rotation by theta + pi, so the reflected pieces stay CCW.
     for (std::size_t h = 0; h < scenario_.lander.size(); ++h) {
       const auto v = scenario_.lander[h].vertices();
+      const auto nrm = scenario_.lander[h].normals();
       Box2 box;
       for (std::size_t i = 0; i < v.size(); ++i) {
         rotated_[h][i] = -rotate(v[i], c, s);
+        rotated_normals_[h][i] = -rotate(nrm[i], c, s);
         box.expand(rotated_[h][i]);
       }
       piece_box_[h] = box;
     }
   }
   const std::uint32_t hazard_count = static_cast<std::uint32_t>(scenario_.hazards.size());
+  // With grown hazards (set_hazard_growth) the interval bounds relax base (+) A(theta), so the
+  // exact obstacles of the solver's own set come with those sums, one per obstacle and in the
+  // same order: the two bounds of a node share them.
+  const bool with_base = !growth_.empty() && &out == &obstacles_;
+  base_obstacles_.clear();
   for (std::size_t h = 0; h < rotated_.size() && !near_.empty(); ++h) {
     for (std::uint32_t k : near_) {
       const ConvexPolygon& hazard = scenario_.hazards[k];
@@ -171,9 +189,12 @@ void HeadingSolver::build_obstacles(double theta_rad, const Box2& query_box, Vec
       if (weighted_distance_to_box(scenario_.weights, target, sum_box) >= limit) continue;
       // The merge and the normals: eight units per vertex of the sum (work_meter.hpp).
       if (meter_.charge(8 * static_cast<std::int64_t>(hazard.size() + rotated_[h].size()))) return;
-      const auto slot = out.reserve_vertices(hazard.size() + rotated_[h].size());
-      const std::size_t n = minkowski_sum(hazard.vertices(), rotated_[h], slot);
-      out.commit(n, static_cast<std::uint32_t>(h) * hazard_count + k);
+      const std::size_t room = hazard.size() + rotated_[h].size();
+      const auto slot = out.reserve_vertices(room);
+      const std::size_t n = minkowski_sum(hazard.vertices(), hazard.normals(), rotated_[h],
+                                          rotated_normals_[h], slot, out.reserved_normals(room));
+      out.commit_with_normals(n, static_cast<std::uint32_t>(h) * hazard_count + k);
+      if (with_base) add_base_obstacle(h, k, base_obstacles_);
     }
   }
   for (std::size_t i = 0; i < keep_outs_.size(); ++i) {
@@ -185,6 +206,16 @@ void HeadingSolver::build_obstacles(double theta_rad, const Box2& query_box, Vec
   }
 }
 
+void HeadingSolver::add_base_obstacle(std::size_t h, std::size_t k, ObstacleSet& out) {
+  const ConvexPolygon& base = base_hazards_[k];
+  meter_.charge(8 * static_cast<std::int64_t>(base.size() + rotated_[h].size()));
+  const std::size_t room = base.size() + rotated_[h].size();
+  const auto slot = out.reserve_vertices(room);
+  out.commit_with_normals(minkowski_sum(base.vertices(), base.normals(), rotated_[h],
+                                        rotated_normals_[h], slot, out.reserved_normals(room)),
+                          0);
+}
+
 void HeadingSolver::erode_obstacles(const ObstacleSet& from, double half_width, double extra,
                                     Vec2 centre, ObstacleSet& to) {
   to.clear();
@@ -192,14 +223,28 @@ void HeadingSolver::erode_obstacles(const ObstacleSet& from, double half_width, 
   // 1e-12 D_sr is far below any length that matters and far above rounding.
   const double merge_tol = 1e-3 * scenario_.tolerance();
   const std::uint32_t hazard_count = static_cast<std::uint32_t>(scenario_.hazards.size());
+  find_foot_points(half_width, extra + merge_tol, centre);
   for (std::size_t i = 0; i < from.size(); ++i) {
     const std::uint32_t tag = from.tag(i);
     const auto v = from.vertices(i);
     // Once stopped, `to` is incomplete: the caller sees stopped() and uses nothing of it.
     if (meter_.charge(4 * static_cast<std::int64_t>(v.size()))) return;
     if (tag < kKeepOutTag) {
-      relax_obstacle(v, from.normals(i), tag / hazard_count, tag % hazard_count, tag, half_width,
-                     extra, centre, to);
+      const std::size_t h = tag / hazard_count;
+      const std::size_t k = tag % hazard_count;
+      if (growth_.empty()) {
+        relax_obstacle(v, from.normals(i), h, k, tag, half_width, extra, centre, to);
+        continue;
+      }
+      // Grown hazards: relax base (+) A(theta_m), built with the obstacles or now.
+      const bool cached = &from == &obstacles_ && i < base_obstacles_.size();
+      if (!cached) {
+        base_scratch_.clear();
+        add_base_obstacle(h, k, base_scratch_);
+      }
+      const ObstacleSet& base = cached ? base_obstacles_ : base_scratch_;
+      const std::size_t b = cached ? i : 0;
+      relax_obstacle(base.vertices(b), base.normals(b), h, k, tag, half_width, extra, centre, to);
       continue;
     }
     // A keep-out does not turn; about F + centre it moves by R(delta) centre - centre, at most
@@ -246,30 +291,25 @@ double arc_support(Vec2 u, Vec2 a, double ra, double sin_w, double cos_w,
 // (outward normal m, offset d = m . a) the arc R(-delta) z keeps m . R(-delta) z + margin <= d.
 // The largest m . R(-delta) z over the arc is |z| when the angle beta from m to z is at most w,
 // else (m . z) cos w + |m x z| sin w. Then hazard vertex + z - centre lies in every C'(delta).
-std::optional<Vec2> edge_foot_point(std::span<const Vec2> av, std::size_t v, Vec2 centre,
-                                    double sin_w, double cos_w, double margin) noexcept {
-  const std::size_t na = av.size();
-  const Vec2 a0 = av[v] + centre;
-  const Vec2 e = av[(v + 1) % na] - av[v];
-  const double len = norm(e);
-  if (!(len > 0.0)) return std::nullopt;
-  const Vec2 m{e.y / len, -e.x / len};  // outward for CCW
+// `m` and `d` are the unit outward normals of A' and their offsets (nullopt for an edge of
+// length 0); z does not depend on the hazard, so foot_points() finds it once per piece.
+std::optional<Vec2> edge_foot_point(std::span<const std::optional<Vec2>> m,
+                                    std::span<const double> d, std::size_t v, double sin_w,
+                                    double cos_w, double margin) noexcept {
+  if (!m[v]) return std::nullopt;
   // On the edge's line moved in by the margin; a turning point outside that line (d < 0) needs
   // the foot pushed out to d / cos w, where the tangent lines at +/- w cross.
-  const double d = dot(m, a0) - margin;
-  const double t = d > 0.0 ? d : d / cos_w;
-  const Vec2 z = m * t;
+  const double dv = d[v] - margin;
+  const double t = dv > 0.0 ? dv : dv / cos_w;
+  const Vec2 z = *m[v] * t;
   const double zn = std::abs(t);
-  for (std::size_t i = 0; i < na; ++i) {
-    if (i == v) continue;  // holds by construction: the largest m . R(-delta) z is d
-    const Vec2 ai = av[i] + centre;
-    const Vec2 ei = av[(i + 1) % na] - av[i];
-    const double li = norm(ei);
-    if (!(li > 0.0)) continue;
-    const Vec2 mi{ei.y / li, -ei.x / li};
+  for (std::size_t i = 0; i < m.size(); ++i) {
+    // i == v holds by construction: the largest m . R(-delta) z is d.
+    if (i == v || !m[i]) continue;
+    const Vec2 mi = *m[i];
     const double mz = dot(mi, z);
     const double reach = mz >= zn * cos_w ? zn : mz * cos_w + std::abs(cross(mi, z)) * sin_w;
-    if (!(reach + margin <= dot(mi, ai))) return std::nullopt;
+    if (!(reach + margin <= d[i])) return std::nullopt;
   }
   return z;
 }
@@ -292,6 +332,33 @@ bool strictly_convex(std::span<const Vec2> p) noexcept {
 
 }  // namespace
 
+// The kind-2b points of every lander edge for one interval bound (rotated_ at its middle heading,
+// half-width w, turning point F + centre, the erosion `margin`): they depend on the piece only,
+// not on the hazard, so each is found once per bound and not once per obstacle.
+void HeadingSolver::find_foot_points(double half_width, double margin, Vec2 centre) {
+  const double w = std::min(std::abs(half_width), kPi);
+  const double sin_w = std::sin(w);
+  const double cos_w = std::cos(w);
+  for (std::size_t h = 0; h < rotated_.size(); ++h) {
+    const std::span<const Vec2> av = rotated_[h];
+    const std::size_t na = av.size();
+    std::optional<Vec2>* foot = &foot_[foot_begin_[h]];
+    if (na > kMaxTestedVertices) {  // quadratic in the piece's vertices: left out
+      std::fill(foot, foot + na, std::nullopt);
+      continue;
+    }
+    for (std::size_t i = 0; i < na; ++i) {
+      const Vec2 e = av[(i + 1) % na] - av[i];
+      const double len = std::sqrt(dot(e, e));
+      foot_normal_[i] = len > 0.0 ? std::optional<Vec2>(Vec2{e.y / len, -e.x / len}) : std::nullopt;
+      foot_offset_[i] = foot_normal_[i] ? dot(*foot_normal_[i], av[i] + centre) : 0.0;
+    }
+    const std::span<const std::optional<Vec2>> m{foot_normal_.data(), na};
+    const std::span<const double> d{foot_offset_.data(), na};
+    for (std::size_t v = 0; v < na; ++v) foot[v] = edge_foot_point(m, d, v, sin_w, cos_w, margin);
+  }
+}
+
 void HeadingSolver::relax_obstacle(std::span<const Vec2> exact, std::span<const Vec2> exact_normals,
                                    std::size_t h, std::size_t k, std::uint32_t tag,
                                    double half_width, double extra, Vec2 centre, ObstacleSet& to) {
@@ -310,13 +377,6 @@ void HeadingSolver::relax_obstacle(std::span<const Vec2> exact, std::span<const 
   const double* gap = &vertex_gap_[gap_begin_[k]];
   const std::span<const Vec2> av = rotated_[h];
   const std::size_t na = av.size();
-  if (grown) {
-    // Kind 1 then erodes the exact C-obstacle of the base hazard, H (+) A(theta_m).
-    const std::size_t nb = minkowski_sum(hv, av, base_exact_);
-    edge_normals({base_exact_.data(), nb}, {base_normals_.data(), nb});
-    exact = {base_exact_.data(), nb};
-    exact_normals = {base_normals_.data(), nb};
-  }
   const std::size_t need = 3 * exact.size() + nh + 2 * na;
   if (points_.size() < need + 1) points_.resize(need + 1);
   if (clip_.size() < 4 * exact.size()) clip_.resize(4 * exact.size());
@@ -339,13 +399,15 @@ void HeadingSolver::relax_obstacle(std::span<const Vec2> exact, std::span<const 
   const std::size_t ia0 = lowest(av);
   std::size_t count = 0;
   std::size_t pairs = 0;
-  std::size_t i = 0;
-  std::size_t j = 0;
+  std::size_t i = 0;     // hazard edges taken
+  std::size_t j = 0;     // lander edges taken
+  std::size_t hj = ih0;  // (ih0 + i) mod nh, kept without a division
+  std::size_t v = ia0;   // (ia0 + j) mod na
   while (i < nh || j < na) {
     ++pairs;
-    const std::size_t hj = (ih0 + i) % nh;
-    const std::size_t v = (ia0 + j) % na;
     const std::size_t prev = hj == 0 ? nh - 1 : hj - 1;
+    const std::size_t hj1 = hj + 1 == nh ? 0 : hj + 1;
+    const std::size_t v1 = v + 1 == na ? 0 : v + 1;
     // The arc of the vertex about the turning point F + centre (kind 3; centre 0: kind 2).
     const Vec2 a = av[v] + centre;
     const Vec2 n0 = hn[prev];
@@ -375,35 +437,45 @@ void HeadingSolver::relax_obstacle(std::span<const Vec2> exact, std::span<const 
       if (inside) points_[count++] = hv[hj] + d + av[v];
     }
     // Advance as the Minkowski merge does (minkowski_sum in the geometry kernels).
-    const Vec2 eh = hv[(hj + 1) % nh] - hv[hj];
-    const Vec2 ea = av[(v + 1) % na] - av[v];
+    const Vec2 eh = hv[hj1] - hv[hj];
+    const Vec2 ea = av[v1] - av[v];
     const double c = (i < nh && j < na) ? cross(eh, ea) : (i < nh ? 1.0 : -1.0);
     // The lander edge v -> v + 1 comes next at hazard vertex hj: its kind-2b point.
-    if (c <= 0.0 && j < na && na <= kMaxTestedVertices) {
-      if (const auto z = edge_foot_point(av, v, centre, sin_w, cos_w, extra + slack)) {
+    if (c <= 0.0 && j < na) {
+      if (const std::optional<Vec2>& z = foot_[foot_begin_[h] + v]) {
         points_[count++] = hv[hj] + *z - centre;
         ++pairs;
       }
     }
-    if (c > 0.0) {
+    if (!(c < 0.0)) {  // a tie (or a NaN) takes both edges, as minkowski_sum does
       ++i;
-    } else if (c < 0.0) {
+      hj = hj1;
+    }
+    if (!(c > 0.0)) {
       ++j;
-    } else {
-      ++i;
-      ++j;
+      v = v1;
     }
   }
-  // Complete and convex (the usual case for a small interval): kind 2 alone is the relaxed
-  // obstacle, tighter than kind 1 nearly everywhere.
+  // Complete (the usual case for a small interval): kind 2 alone is the relaxed obstacle,
+  // tighter than kind 1 nearly everywhere (its points as they are when strictly convex, else
+  // their hull).
   // A round piece (support Lipschitz constant well below its radius, as for a many-sided
   // regular polygon) is the exception: its kind 2 points keep a first-order loss |u x a| w at
   // the vertices turned away from the hazard edges, while kind 1 loses only L_h w, so kind 1
   // always joins in.
   const bool centred = centre.x == 0.0 && centre.y == 0.0;
   const bool round_piece = centred && piece_lipschitz_[h] <= 0.5 * piece_radius_[h];
-  if (!round_piece && count == pairs && count >= 3 && strictly_convex({points_.data(), count})) {
-    commit_relaxed({points_.data(), count}, tag, to);
+  if (!round_piece && count == pairs && count >= 3) {
+    if (strictly_convex({points_.data(), count})) {
+      commit_relaxed({points_.data(), count}, tag, to);
+      return;
+    }
+    // Complete but not strictly convex (near-collinear points, most often the kind-2b point
+    // between its two neighbours on a narrow interval): their hull is the relaxed obstacle, a
+    // sort of the points; kind 1 would add nothing on the paper map (the bounds, the nodes and
+    // the answers of 200 targets are the same with it) and costs an erosion.
+    if (meter_.charge(16 * static_cast<std::int64_t>(count))) return;
+    commit_hull({points_.data(), count}, tag, to);
     return;
   }
   // Otherwise kind 1 joins in, and the hull of both is the relaxed obstacle: an erosion and a
@@ -426,18 +498,24 @@ void HeadingSolver::relax_obstacle(std::span<const Vec2> exact, std::span<const 
     if (meter_.expired()) return;  // the caller drops the whole set
     for (std::size_t m = 0; m < m1; ++m) points_[count++] = out[m];
   }
-  if (count < 3) return;
-  if (grown) {
-    if (relaxed_.size() < count + 1)
-      relaxed_.resize(count + 1);  // grows only: warm solves reuse it
-    const std::size_t n = convex_hull_into({points_.data(), count}, relaxed_);
+  commit_hull({points_.data(), count}, tag, to);
+}
+
+void HeadingSolver::commit_hull(std::span<Vec2> points, std::uint32_t tag, ObstacleSet& to) {
+  const double merge_tol = 1e-3 * scenario_.tolerance();
+  if (points.size() < 3) return;
+  if (!growth_.empty()) {
+    if (relaxed_.size() < points.size() + 1) {
+      relaxed_.resize(points.size() + 1);  // grows only: warm solves reuse it
+    }
+    const std::size_t n = convex_hull_into(points, relaxed_);
     if (n >= 3 && signed_area2({relaxed_.data(), n}) > merge_tol * merge_tol) {
       commit_relaxed({relaxed_.data(), n}, tag, to);
     }
     return;
   }
-  const std::span<Vec2> slot = to.reserve_vertices(count + 1);
-  const std::size_t n = convex_hull_into({points_.data(), count}, slot);
+  const std::span<Vec2> slot = to.reserve_vertices(points.size() + 1);
+  const std::size_t n = convex_hull_into(points, slot);
   if (n < 3 || signed_area2(slot.first(n)) <= merge_tol * merge_tol) {
     to.cancel();
   } else {
@@ -455,8 +533,14 @@ void HeadingSolver::commit_relaxed(std::span<const Vec2> relaxed, std::uint32_t 
   }
   // R subset of H (+) A(theta) for every theta of the interval implies R (+) E subset of
   // (H (+) E) (+) A(theta): Minkowski sums keep inclusions (docs/certificate.md section 8.1).
-  const std::span<Vec2> slot = to.reserve_vertices(relaxed.size() + growth_.size());
-  to.commit(minkowski_sum(relaxed, growth_, slot), tag);
+  const std::size_t room = relaxed.size() + growth_.size();
+  if (relaxed_normals_.size() < relaxed.size()) relaxed_normals_.resize(relaxed.size());
+  const std::span<Vec2> normals{relaxed_normals_.data(), relaxed.size()};
+  unit_normals(relaxed, normals);
+  const std::span<Vec2> slot = to.reserve_vertices(room);
+  to.commit_with_normals(
+      minkowski_sum(relaxed, normals, growth_, growth_normals_, slot, to.reserved_normals(room)),
+      tag);
 }
 
 std::optional<FreePoint> HeadingSolver::free_point(const ObstacleSet& obstacles, Vec2 target,

@@ -132,9 +132,17 @@ class HeadingSolver {
   // Appends to `to` a convex subset of every C_hk(theta), |theta - theta_m| <= w (see the
   // comment in the .cpp file); `exact` is C_hk(theta_m), A = rotated_[h]. The lander turns
   // about F + centre, and the set is a subset of C_hk(theta) + R(theta - theta_m) centre - centre.
+  // Fills foot_ with the kind-2b point of every lander edge for the interval bound about to
+  // relax the obstacles (edge_foot_point in the .cpp; nullopt where there is none).
+  void find_foot_points(double half_width, double margin, Vec2 centre);
   void relax_obstacle(std::span<const Vec2> exact, std::span<const Vec2> exact_normals,
                       std::size_t h, std::size_t k, std::uint32_t tag, double half_width,
                       double extra, Vec2 centre, ObstacleSet& to);
+  // Appends base_hazards_[k] (+) rotated_[h] to `out` (set_hazard_growth).
+  void add_base_obstacle(std::size_t h, std::size_t k, ObstacleSet& out);
+  // Appends the convex hull of `points` (reordered) as a relaxed obstacle, unless it has (near)
+  // zero area.
+  void commit_hull(std::span<Vec2> points, std::uint32_t tag, ObstacleSet& to);
   // Appends the relaxed obstacle `relaxed` (convex, CCW), plus the hazard growth if any.
   void commit_relaxed(std::span<const Vec2> relaxed, std::uint32_t tag, ObstacleSet& to);
   void compute_vertex_gaps(std::span<const ConvexPolygon> hazards);
@@ -153,17 +161,24 @@ class HeadingSolver {
   std::vector<double> piece_radius_;
   std::vector<double> piece_lipschitz_;     // per piece: Lipschitz constant of its support function
   std::vector<std::vector<Vec2>> rotated_;  // -R(theta) lander_h, per piece
-  std::vector<Box2> piece_box_;             // bounding box of rotated_[h]
+  std::vector<std::vector<Vec2>> rotated_normals_;  // its outward unit normals
+  std::vector<Box2> piece_box_;                     // bounding box of rotated_[h]
   std::vector<std::uint32_t> near_;
-  std::vector<Vec2> clip_;                   // erosion scratch
-  std::vector<double> vertex_gap_;           // per hazard vertex: room to its non-adjacent edges
-  std::vector<std::size_t> gap_begin_;       // hazard k's first entry in vertex_gap_
-  std::vector<Vec2> points_;                 // of the relaxed obstacle, before the hull
-  std::vector<ConvexPolygon> base_hazards_;  // set_hazard_growth: hazard k is base (+) growth
+  std::vector<Vec2> clip_;                 // erosion scratch
+  std::vector<double> vertex_gap_;         // per hazard vertex: room to its non-adjacent edges
+  std::vector<std::size_t> gap_begin_;     // hazard k's first entry in vertex_gap_
+  std::vector<Vec2> points_;               // of the relaxed obstacle, before the hull
+  std::vector<std::optional<Vec2>> foot_;  // kind-2b point per lander edge (find_foot_points)
+  std::vector<std::size_t> foot_begin_;    // piece h's first entry in foot_
+  std::vector<std::optional<Vec2>> foot_normal_;  // find_foot_points' scratch: one piece's normals
+  std::vector<double> foot_offset_;               // and their offsets
+  std::vector<ConvexPolygon> base_hazards_;       // set_hazard_growth: hazard k is base (+) growth
   std::vector<Vec2> growth_;
-  std::vector<Vec2> base_exact_;    // base hazard (+) A(theta_m)
-  std::vector<Vec2> base_normals_;  // its edge normals
-  std::vector<Vec2> relaxed_;       // hull of the relaxed base obstacle
+  std::vector<Vec2> growth_normals_;
+  ObstacleSet base_obstacles_;         // base hazard (+) A(theta_m), one per obstacle of obstacles_
+  ObstacleSet base_scratch_;           // the same for an obstacle of another set
+  std::vector<Vec2> relaxed_;          // hull of the relaxed base obstacle
+  std::vector<Vec2> relaxed_normals_;  // commit_relaxed's scratch
   std::span<const ConvexPolygon> keep_outs_;
   ObstacleSet obstacles_;  // exact, at the last heading built
   ObstacleSet eroded_;     // the interval bound's
