@@ -23,8 +23,10 @@ namespace landsite {
 /// but the exact solve on the paper map took 1.5 times as long).
 inline constexpr int kEllipseSides = 16;
 /// Largest heading step of a piece's rotation hull: the tangent points lie within
-/// r (1 / cos(1 deg) - 1) < 1.6e-4 r outside the arcs that the vertices sweep.
-inline constexpr double kRotationStepRad = 2.0 * kPi / 180.0;
+/// r (1 / cos(2 deg) - 1) < 6.1e-4 r outside the arcs that the vertices sweep (a heading error
+/// of up to 2 degrees takes one step: three points per vertex; 2-degree steps took 1.2 times as
+/// long on the paper map and are within 1.6e-4 r, far below the hull's own 2 r sin(D / 2)).
+inline constexpr double kRotationStepRad = 4.0 * kPi / 180.0;
 
 /// A convex polygon containing the ellipse: the regular kEllipseSides-gon circumscribing the
 /// unit circle, mapped by the ellipse's affine map (an affine image of a polygon containing the

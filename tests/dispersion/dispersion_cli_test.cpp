@@ -394,7 +394,7 @@ TEST_F(DispersionCli, DispersionQuickRunIsVerifiedAndOrderedInP) {
     EXPECT_EQ(csv.at(i, "samples"), "2000");
   }
   EXPECT_GT(poses, 12);
-  const double slack_pct = 0.05;  // of D_sr: far above 1e-6 tolerance and 1.6e-4 r hull slack
+  const double slack_pct = 0.05;  // of D_sr: far above 1e-6 tolerance and 6.1e-4 r hull slack
   for (const auto& [method, targets] : offsets) {
     for (const auto& [target, series] : targets) {
       ASSERT_EQ(series.size(), 3u);
