@@ -321,6 +321,35 @@ TEST(Minkowski, ParallelEdgesMerge) {
   EXPECT_TRUE(same_cycle(minkowski(down, tri), hull_of_sums(tri, down)));
 }
 
+TEST(Minkowski, NormalsFromTheInputsAreTheSumsOwn) {
+  // The overload with normals writes the same vertices, and normals equal (to rounding) to the
+  // unit normals of the sum's own edges; parallel edges (a square plus itself) included.
+  Rng rng(53);
+  const auto check = [](const ConvexPolygon& a, const ConvexPolygon& b, int t) {
+    std::vector<Vec2> plain(a.size() + b.size());
+    plain.resize(minkowski_sum(a.vertices(), b.vertices(), plain));
+    std::vector<Vec2> out(a.size() + b.size());
+    std::vector<Vec2> normals(out.size());
+    out.resize(minkowski_sum(a.vertices(), a.normals(), b.vertices(), b.normals(), out, normals));
+    ASSERT_EQ(out, plain) << "pair " << t;
+    std::vector<Vec2> own(out.size());
+    edge_normals(out, own);
+    for (std::size_t i = 0; i < out.size(); ++i) {
+      EXPECT_NEAR(normals[i].x, own[i].x, 1e-9) << "pair " << t << " edge " << i;
+      EXPECT_NEAR(normals[i].y, own[i].y, 1e-9) << "pair " << t << " edge " << i;
+    }
+  };
+  for (int t = 0; t < 1000; ++t) {
+    const ConvexPolygon a = testing::random_convex(rng, {uniform(rng, -5, 5), 0.0}, 2.0);
+    const ConvexPolygon b = testing::random_convex(rng, {0, 0}, uniform(rng, 0.1, 3.0));
+    check(a, b, t);
+  }
+  const ConvexPolygon square =
+      std::move(ConvexPolygon::from_points(std::vector<Vec2>{{0, 0}, {1, 0}, {1, 1}, {0, 1}}))
+          .value();
+  check(square, square, -1);
+}
+
 TEST(Minkowski, OutputIsStrictlyConvexForRotatedLanderPieces) {
   // C_hk = hazard (+) (-R(theta) piece) at many headings, as the exact solver builds it.
   Rng rng(52);
