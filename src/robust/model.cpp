@@ -73,15 +73,10 @@ Scenario robust_scenario(const Scenario& scenario, const ErrorBounds& bounds) {
   const Dispersion& d = bounds.dispersion;
   if (d.a > 0.0 || d.b > 0.0) {
     const std::vector<Vec2> ellipse = ellipse_polygon(d);
-    std::vector<Vec2> pts;
     for (ConvexPolygon& h : out.hazards) {
-      // The Minkowski sum of two convex polygons is the hull of their vertex sums (the
-      // ellipse polygon may be a segment, which minkowski_sum's edge merge does not take).
-      pts.clear();
-      for (const Vec2 hv : h.vertices()) {
-        for (const Vec2 e : ellipse) pts.push_back(hv + e);
-      }
-      h = hull_polygon(pts, h);
+      // The ellipse polygon may be a segment (an axis of 0): sum_with_points takes it.
+      // Not reachable: the sum contains the hazard, which has area.
+      if (auto grown = sum_with_points(h, ellipse)) h = std::move(*grown);
     }
   }
   if (bounds.heading_error_rad > 0.0) {
