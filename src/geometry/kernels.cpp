@@ -119,8 +119,10 @@ std::size_t merge_sum(std::span<const Vec2> a, std::span<const Vec2> a_normals,
     const Vec2 pa = a[ia];
     const Vec2 pb = b[ib];
     const double c = (i < n && j < m) ? cross(a[ia1] - pa, b[ib1] - pb) : (i < n ? 1.0 : -1.0);
-    if (normals)
-      out_normals[count] = c > 0.0 ? a_normals[ia] : (c < 0.0 ? b_normals[ib] : a_normals[ia]);
+    if (normals) {
+      // The edge from this vertex is a's when a advances alone or with b (parallel), else b's.
+      out_normals[count] = c < 0.0 ? b_normals[ib] : a_normals[ia];
+    }
     out[count++] = pa + pb;
     // Parallel edges (c == 0) merge into one: no collinear vertex in the output. Written as
     // "not less" and "not greater" so that a NaN advances both, as a tie does, and ends.

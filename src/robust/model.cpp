@@ -74,8 +74,8 @@ Scenario robust_scenario(const Scenario& scenario, const ErrorBounds& bounds) {
   if (d.a > 0.0 || d.b > 0.0) {
     const std::vector<Vec2> ellipse = ellipse_polygon(d);
     for (ConvexPolygon& h : out.hazards) {
-      // The ellipse polygon may be a segment (an axis of 0): sum_with_points takes it.
-      // Not reachable: the sum contains the hazard, which has area.
+      // sum_with_points takes an ellipse polygon that is a segment (an axis of 0); the sum
+      // contains the hazard, so it has area and always replaces it.
       if (auto grown = sum_with_points(h, ellipse)) h = std::move(*grown);
     }
   }
