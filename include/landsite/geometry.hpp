@@ -191,12 +191,6 @@ double signed_area2(std::span<const Vec2> verts) noexcept;
 /// Convex hull (CCW, collinear points dropped) of any point set; for tests and tools.
 std::vector<Vec2> convex_hull(std::vector<Vec2> pts);
 
-/// polygon (+) conv(points), as the hull of the vertex sums (exact for any convex point set,
-/// a segment or a single point too, which minkowski_sum's edge merge does not take); nullopt
-/// when that hull has no area.
-std::optional<ConvexPolygon> sum_with_points(const ConvexPolygon& polygon,
-                                             std::span<const Vec2> points);
-
 /// A regular polygon with `sides` sides (at least 3) circumscribing the circle of radius
 /// `radius` about `center` (its edges are tangent to the circle, pushed out by rounding's
 /// worth): every point outside its interior is at least `radius` from the centre.

@@ -209,16 +209,4 @@ std::vector<Vec2> convex_hull(std::vector<Vec2> pts) {
   return hull;
 }
 
-std::optional<ConvexPolygon> sum_with_points(const ConvexPolygon& polygon,
-                                             std::span<const Vec2> points) {
-  std::vector<Vec2> sums;
-  sums.reserve(polygon.size() * points.size());
-  for (const Vec2 v : polygon.vertices()) {
-    for (const Vec2 p : points) sums.push_back(v + p);
-  }
-  auto sum = ConvexPolygon::from_points(convex_hull(std::move(sums)));
-  if (!sum) return std::nullopt;
-  return std::move(*sum);
-}
-
 }  // namespace landsite

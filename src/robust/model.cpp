@@ -73,10 +73,15 @@ Scenario robust_scenario(const Scenario& scenario, const ErrorBounds& bounds) {
   const Dispersion& d = bounds.dispersion;
   if (d.a > 0.0 || d.b > 0.0) {
     const std::vector<Vec2> ellipse = ellipse_polygon(d);
+    std::vector<Vec2> pts;
     for (ConvexPolygon& h : out.hazards) {
-      // sum_with_points takes an ellipse polygon that is a segment (an axis of 0); the sum
-      // contains the hazard, so it has area and always replaces it.
-      if (auto grown = sum_with_points(h, ellipse)) h = std::move(*grown);
+      // The Minkowski sum of two convex polygons is the hull of their vertex sums (the
+      // ellipse polygon may be a segment, which minkowski_sum's edge merge does not take).
+      pts.clear();
+      for (const Vec2 hv : h.vertices()) {
+        for (const Vec2 e : ellipse) pts.push_back(hv + e);
+      }
+      h = hull_polygon(pts, h);
     }
   }
   if (bounds.heading_error_rad > 0.0) {
