@@ -191,6 +191,17 @@ double signed_area2(std::span<const Vec2> verts) noexcept;
 /// Convex hull (CCW, collinear points dropped) of any point set; for tests and tools.
 std::vector<Vec2> convex_hull(std::vector<Vec2> pts);
 
+/// True when every vertex of `inner` lies at least `depth` inside `outer`; then `outer`
+/// contains inner (+) disc(depth) (a convex polygon that contains the discs about the vertices
+/// of a convex set contains those about all its points).
+bool holds_with_room(const ConvexPolygon& outer, const ConvexPolygon& inner, double depth) noexcept;
+
+/// Every edge of the polygon moved out by d >= 0, the corners mitered: the intersection of the
+/// moved half-planes, which contains polygon (+) disc(d). Vertex i is at d / cos(phi_i / 2)
+/// from vertex i of the polygon (phi_i: its exterior angle). nullopt if the result fails
+/// ConvexPolygon's checks (not expected for a valid polygon).
+std::optional<ConvexPolygon> mitered_offset(const ConvexPolygon& polygon, double d);
+
 /// A regular polygon with `sides` sides (at least 3) circumscribing the circle of radius
 /// `radius` about `center` (its edges are tangent to the circle, pushed out by rounding's
 /// worth): every point outside its interior is at least `radius` from the centre.

@@ -154,38 +154,6 @@ std::size_t convex_hull_into(std::span<Vec2> pts, std::span<Vec2> out) noexcept 
   return k > 0 ? k - 1 : 0;  // the last point repeats the first
 }
 
-namespace {
-
-// True when every vertex of `polygon` lies at least `depth` inside `grown` (then grown contains
-// polygon (+) disc(depth): a convex polygon contains the discs about its points when it contains
-// those about the vertices of their hull).
-bool holds_with_room(const ConvexPolygon& grown, const ConvexPolygon& polygon, double depth) {
-  for (const Vec2 v : polygon.vertices()) {
-    if (!(max_edge_distance(grown.vertices(), grown.normals(), v) <= -depth)) return false;
-  }
-  return true;
-}
-
-// Every edge moved out by `grown`, the corners mitered: the intersection of the moved
-// half-planes, which contains polygon (+) disc(grown). Vertex i is v_i + (n_in + n_out) grown /
-// (1 + n_in . n_out), at grown / cos(phi / 2) from v_i (phi: the corner's exterior angle).
-std::optional<ConvexPolygon> mitered(const ConvexPolygon& polygon, double grown) {
-  const auto v = polygon.vertices();
-  const auto nrm = polygon.normals();
-  const std::size_t n = v.size();
-  std::vector<Vec2> pts(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    const Vec2 n_in = nrm[(i + n - 1) % n];
-    const Vec2 n_out = nrm[i];
-    pts[i] = v[i] + (n_in + n_out) * (grown / (1.0 + dot(n_in, n_out)));
-  }
-  auto p = ConvexPolygon::from_points(pts);
-  if (!p) return std::nullopt;
-  return std::move(*p);
-}
-
-}  // namespace
-
 ConvexPolygon grow_polygon(const ConvexPolygon& polygon, double margin) {
   if (!(margin > 0.0)) return polygon;
   const auto v = polygon.vertices();
@@ -215,7 +183,7 @@ ConvexPolygon grow_polygon(const ConvexPolygon& polygon, double margin) {
       p && holds_with_room(*p, polygon, margin)) {
     return std::move(*p);
   }
-  if (auto p = mitered(polygon, grown); p && holds_with_room(*p, polygon, margin)) {
+  if (auto p = mitered_offset(polygon, grown); p && holds_with_room(*p, polygon, margin)) {
     return std::move(*p);
   }
   // Not reachable for valid input; the box around everything is still conservative.

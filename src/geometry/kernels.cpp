@@ -209,4 +209,28 @@ std::vector<Vec2> convex_hull(std::vector<Vec2> pts) {
   return hull;
 }
 
+bool holds_with_room(const ConvexPolygon& outer, const ConvexPolygon& inner,
+                     double depth) noexcept {
+  for (const Vec2 v : inner.vertices()) {
+    if (!(max_edge_distance(outer.vertices(), outer.normals(), v) <= -depth)) return false;
+  }
+  return true;
+}
+
+std::optional<ConvexPolygon> mitered_offset(const ConvexPolygon& polygon, double d) {
+  const auto v = polygon.vertices();
+  const auto nrm = polygon.normals();
+  const std::size_t n = v.size();
+  std::vector<Vec2> pts(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    // The crossing of the two moved edge lines: n_in . x = n_in . v + d, likewise n_out.
+    const Vec2 n_in = nrm[(i + n - 1) % n];
+    const Vec2 n_out = nrm[i];
+    pts[i] = v[i] + (n_in + n_out) * (d / (1.0 + dot(n_in, n_out)));
+  }
+  auto p = ConvexPolygon::from_points(pts);
+  if (!p) return std::nullopt;
+  return std::move(*p);
+}
+
 }  // namespace landsite

@@ -73,6 +73,8 @@ Scenario robust_scenario(const Scenario& scenario, const ErrorBounds& bounds) {
   const Dispersion& d = bounds.dispersion;
   if (d.a > 0.0 || d.b > 0.0) {
     const std::vector<Vec2> ellipse = ellipse_polygon(d);
+    double reach = 0.0;  // of the ellipse polygon: it lies in disc(reach)
+    for (const Vec2 e : ellipse) reach = std::max(reach, norm(e) * kRoundingPad);
     std::vector<Vec2> pts;
     for (ConvexPolygon& h : out.hazards) {
       // The Minkowski sum of two convex polygons is the hull of their vertex sums (the
@@ -81,7 +83,16 @@ Scenario robust_scenario(const Scenario& scenario, const ErrorBounds& bounds) {
       for (const Vec2 hv : h.vertices()) {
         for (const Vec2 e : ellipse) pts.push_back(hv + e);
       }
-      h = hull_polygon(pts, h);
+      ConvexPolygon grown = hull_polygon(pts, h);
+      // An ellipse far below the hazard's size puts its sum's vertices at a corner within
+      // ConvexPolygon's collinearity tolerance of each other, and its clean-up can cut the
+      // corner off (as grow_polygon's margins did, docs/certificate.md section 7). The sum
+      // holds every hazard vertex at least min(A, B) inside; where it does not, the hazard
+      // mitered by the polygon's reach contains hazard (+) disc(reach), so the sum as well.
+      if (!holds_with_room(grown, h, std::min(d.a, d.b))) {
+        if (auto wide = mitered_offset(h, reach)) grown = std::move(*wide);
+      }
+      h = std::move(grown);
     }
   }
   if (bounds.heading_error_rad > 0.0) {

@@ -103,6 +103,31 @@ TEST(RobustScenario, HazardsContainTheirSumWithTheEllipse) {
   EXPECT_EQ(r.lander.size(), s.lander.size());
 }
 
+TEST(RobustScenario, TinyEllipsesKeepEveryCornerOfTheHazard) {
+  // An ellipse far below the hazard's size puts the sum's vertices at a corner within
+  // ConvexPolygon's collinearity tolerance of each other: its clean-up used to be able to cut the
+  // corner off (as for tiny margins, Margin.TinyMarginsKeepEveryCornerOfTheHazard). Every grown
+  // hazard must hold each hazard vertex at least min(A, B) inside.
+  std::mt19937 rng(6);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  for (int t = 0; t < 3000; ++t) {
+    Scenario s;
+    s.region = {{-60.0, -60.0}, {60.0, 60.0}};
+    s.lander = paper_lander();
+    std::vector<Vec2> pts;
+    const Vec2 c{50.0 * unit(rng), 50.0 * unit(rng)};
+    const double r = 0.05 + 4.0 * std::abs(unit(rng));
+    for (int i = 0; i < 3 + t % 5; ++i) pts.push_back(c + Vec2{r * unit(rng), r * unit(rng)});
+    auto h = ConvexPolygon::from_points(convex_hull(pts));
+    if (!h) continue;
+    s.hazards.push_back(*h);
+    for (const double a : {1e-12, 1e-10, 1e-8, 1e-6}) {
+      const Scenario robust = robust_scenario(s, ErrorBounds{Dispersion{a, 0.5 * a, 0.3}, 0.0});
+      ASSERT_TRUE(holds_with_room(robust.hazards[0], *h, 0.5 * a)) << "hazard " << t << ", a " << a;
+    }
+  }
+}
+
 TEST(ErrorBounds, RangesAreChecked) {
   EXPECT_FALSE(check_bounds({{1.0, 0.5, 0.3}, 0.1}));
   EXPECT_TRUE(check_bounds({{-1.0, 0.5, 0.0}, 0.0}));
