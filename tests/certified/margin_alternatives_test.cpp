@@ -58,14 +58,9 @@ TEST(Margin, TinyMarginsKeepEveryCornerOfTheHazard) {
   // tiny_margin_corner). Before the fix 2048 of these 120,000 polygons left a hazard vertex
   // outside, by up to 1 unit.
   std::mt19937 rng(5);
-  std::uniform_real_distribution<double> unit(-1.0, 1.0);
   int grown_count = 0;
   for (int t = 0; t < 20000; ++t) {
-    std::vector<Vec2> pts;
-    const Vec2 c{50.0 * unit(rng), 50.0 * unit(rng)};
-    const double r = 0.05 + 4.0 * std::abs(unit(rng));
-    for (int i = 0; i < 3 + t % 5; ++i) pts.push_back(c + Vec2{r * unit(rng), r * unit(rng)});
-    auto h = ConvexPolygon::from_points(convex_hull(pts));
+    const auto h = testing::random_far_hull(rng, 3 + t % 5);
     if (!h) continue;
     for (const double margin : {1e-12, 1e-10, 1e-9, 1e-8, 1e-7, 1e-6}) {
       const ConvexPolygon g = grow_polygon(*h, margin);

@@ -109,17 +109,12 @@ TEST(RobustScenario, TinyEllipsesKeepEveryCornerOfTheHazard) {
   // corner off (as for tiny margins, Margin.TinyMarginsKeepEveryCornerOfTheHazard). Every grown
   // hazard must hold each hazard vertex at least min(A, B) inside.
   std::mt19937 rng(6);
-  std::uniform_real_distribution<double> unit(-1.0, 1.0);
   for (int t = 0; t < 3000; ++t) {
+    const auto h = testing::random_far_hull(rng, 3 + t % 5);
+    if (!h) continue;
     Scenario s;
     s.region = {{-60.0, -60.0}, {60.0, 60.0}};
     s.lander = paper_lander();
-    std::vector<Vec2> pts;
-    const Vec2 c{50.0 * unit(rng), 50.0 * unit(rng)};
-    const double r = 0.05 + 4.0 * std::abs(unit(rng));
-    for (int i = 0; i < 3 + t % 5; ++i) pts.push_back(c + Vec2{r * unit(rng), r * unit(rng)});
-    auto h = ConvexPolygon::from_points(convex_hull(pts));
-    if (!h) continue;
     s.hazards.push_back(*h);
     for (const double a : {1e-12, 1e-10, 1e-8, 1e-6}) {
       const Scenario robust = robust_scenario(s, ErrorBounds{Dispersion{a, 0.5 * a, 0.3}, 0.0});

@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <cstdlib>
 #include <filesystem>
+#include <optional>
 #include <random>
 #include <string>
 #include <vector>
@@ -48,6 +49,20 @@ inline ConvexPolygon random_hazard(std::mt19937& rng, Vec2 center, double radius
     pts.push_back(center + rotate(Vec2{radius * unit(rng), 0.0}, angle(rng)));
   }
   return polygon(convex_hull(pts));
+}
+
+// The hull of `vertices` points uniform in a square of half-side in [0.05, 4.05) about a centre
+// uniform in [-50, 50]^2 (far from the origin, so that a small margin or ellipse is far below
+// the coordinates too); nullopt when the points are degenerate.
+inline std::optional<ConvexPolygon> random_far_hull(std::mt19937& rng, int vertices) {
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  const Vec2 c{50.0 * unit(rng), 50.0 * unit(rng)};
+  const double r = 0.05 + 4.0 * std::abs(unit(rng));
+  std::vector<Vec2> pts;
+  for (int i = 0; i < vertices; ++i) pts.push_back(c + Vec2{r * unit(rng), r * unit(rng)});
+  auto h = ConvexPolygon::from_points(convex_hull(pts));
+  if (!h) return std::nullopt;
+  return std::move(*h);
 }
 
 // `count` random hazards of radius in [lo, hi] on a side x side region; the target is the
