@@ -53,7 +53,6 @@ HeadingSolver::HeadingSolver(const Scenario& scenario, const HazardIndex& index)
     foot_begin_[h + 1] = foot_begin_[h] + scenario.lander[h].size();
   }
   foot_.resize(foot_begin_.back());
-  foot_normal_.resize(piece_max);
   foot_offset_.resize(piece_max);
   std::size_t hazard_max = 0;
   for (const ConvexPolygon& k : scenario.hazards) hazard_max = std::max(hazard_max, k.size());
@@ -291,22 +290,21 @@ double arc_support(Vec2 u, Vec2 a, double ra, double sin_w, double cos_w,
 // (outward normal m, offset d = m . a) the arc R(-delta) z keeps m . R(-delta) z + margin <= d.
 // The largest m . R(-delta) z over the arc is |z| when the angle beta from m to z is at most w,
 // else (m . z) cos w + |m x z| sin w. Then hazard vertex + z - centre lies in every C'(delta).
-// `m` and `d` are the unit outward normals of A' and their offsets (nullopt for an edge of
-// length 0); z does not depend on the hazard, so foot_points() finds it once per piece.
-std::optional<Vec2> edge_foot_point(std::span<const std::optional<Vec2>> m,
-                                    std::span<const double> d, std::size_t v, double sin_w,
-                                    double cos_w, double margin) noexcept {
-  if (!m[v]) return std::nullopt;
+// `m` and `d` are the unit outward normals of A' and their offsets; z does not depend on the
+// hazard, so find_foot_points() finds it once per piece.
+std::optional<Vec2> edge_foot_point(std::span<const Vec2> m, std::span<const double> d,
+                                    std::size_t v, double sin_w, double cos_w,
+                                    double margin) noexcept {
   // On the edge's line moved in by the margin; a turning point outside that line (d < 0) needs
   // the foot pushed out to d / cos w, where the tangent lines at +/- w cross.
   const double dv = d[v] - margin;
   const double t = dv > 0.0 ? dv : dv / cos_w;
-  const Vec2 z = *m[v] * t;
+  const Vec2 z = m[v] * t;
   const double zn = std::abs(t);
   for (std::size_t i = 0; i < m.size(); ++i) {
     // i == v holds by construction: the largest m . R(-delta) z is d.
-    if (i == v || !m[i]) continue;
-    const Vec2 mi = *m[i];
+    if (i == v) continue;
+    const Vec2 mi = m[i];
     const double mz = dot(mi, z);
     const double reach = mz >= zn * cos_w ? zn : mz * cos_w + std::abs(cross(mi, z)) * sin_w;
     if (!(reach + margin <= d[i])) return std::nullopt;
@@ -347,13 +345,10 @@ void HeadingSolver::find_foot_points(double half_width, double margin, Vec2 cent
       std::fill(foot, foot + na, std::nullopt);
       continue;
     }
-    for (std::size_t i = 0; i < na; ++i) {
-      const Vec2 e = av[(i + 1) % na] - av[i];
-      const double len = std::sqrt(dot(e, e));
-      foot_normal_[i] = len > 0.0 ? std::optional<Vec2>(Vec2{e.y / len, -e.x / len}) : std::nullopt;
-      foot_offset_[i] = foot_normal_[i] ? dot(*foot_normal_[i], av[i] + centre) : 0.0;
-    }
-    const std::span<const std::optional<Vec2>> m{foot_normal_.data(), na};
+    // The piece's unit normals at this heading, from build_obstacles (a valid piece has no edge
+    // of length 0).
+    const std::span<const Vec2> m = rotated_normals_[h];
+    for (std::size_t i = 0; i < na; ++i) foot_offset_[i] = dot(m[i], av[i] + centre);
     const std::span<const double> d{foot_offset_.data(), na};
     for (std::size_t v = 0; v < na; ++v) foot[v] = edge_foot_point(m, d, v, sin_w, cos_w, margin);
   }

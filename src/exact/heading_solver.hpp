@@ -164,15 +164,14 @@ class HeadingSolver {
   std::vector<std::vector<Vec2>> rotated_normals_;  // its outward unit normals
   std::vector<Box2> piece_box_;                     // bounding box of rotated_[h]
   std::vector<std::uint32_t> near_;
-  std::vector<Vec2> clip_;                 // erosion scratch
-  std::vector<double> vertex_gap_;         // per hazard vertex: room to its non-adjacent edges
-  std::vector<std::size_t> gap_begin_;     // hazard k's first entry in vertex_gap_
-  std::vector<Vec2> points_;               // of the relaxed obstacle, before the hull
-  std::vector<std::optional<Vec2>> foot_;  // kind-2b point per lander edge (find_foot_points)
-  std::vector<std::size_t> foot_begin_;    // piece h's first entry in foot_
-  std::vector<std::optional<Vec2>> foot_normal_;  // find_foot_points' scratch: one piece's normals
-  std::vector<double> foot_offset_;               // and their offsets
-  std::vector<ConvexPolygon> base_hazards_;       // set_hazard_growth: hazard k is base (+) growth
+  std::vector<Vec2> clip_;                   // erosion scratch
+  std::vector<double> vertex_gap_;           // per hazard vertex: room to its non-adjacent edges
+  std::vector<std::size_t> gap_begin_;       // hazard k's first entry in vertex_gap_
+  std::vector<Vec2> points_;                 // of the relaxed obstacle, before the hull
+  std::vector<std::optional<Vec2>> foot_;    // kind-2b point per lander edge (find_foot_points)
+  std::vector<std::size_t> foot_begin_;      // piece h's first entry in foot_
+  std::vector<double> foot_offset_;          // find_foot_points' scratch: one piece's edge offsets
+  std::vector<ConvexPolygon> base_hazards_;  // set_hazard_growth: hazard k is base (+) growth
   std::vector<Vec2> growth_;
   std::vector<Vec2> growth_normals_;
   ObstacleSet base_obstacles_;         // base hazard (+) A(theta_m), one per obstacle of obstacles_
