@@ -191,6 +191,11 @@ double signed_area2(std::span<const Vec2> verts) noexcept;
 /// Convex hull (CCW, collinear points dropped) of any point set; for tests and tools.
 std::vector<Vec2> convex_hull(std::vector<Vec2> pts);
 
+/// The distance within which ConvexPolygon::from_points takes a vertex to lie on the edge of its
+/// neighbours and drops it, for the point set `pts`: max(1e-12 extent, 1e-14 magnitude) (docs/
+/// FORMATS.md "Polygons"). A polygon built from points is the given one to within it.
+double straightness_tolerance(std::span<const Vec2> pts) noexcept;
+
 /// True when every vertex of `inner` lies at least `depth` inside `outer`; then `outer`
 /// contains inner (+) disc(depth) (a convex polygon that contains the discs about the vertices
 /// of a convex set contains those about all its points).

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "geometry/assert.hpp"
+#include "geometry/flat_vertices.hpp"
 #include "landsite/geometry.hpp"
 
 namespace landsite {
@@ -70,6 +71,28 @@ bool proper_crossing(Vec2 a, Vec2 b, Vec2 c, Vec2 d, double eps_area) {
   return opposite(d1, d2) && opposite(d3, d4);
 }
 
+// The vertices of the validated ring v (CCW, no reflex vertex beyond the tolerance) that are
+// not on the straight line of their kept neighbours: each dropped vertex lies within
+// `tolerance` of the kept edge that replaces it (flat_vertices.hpp), so the stored polygon is
+// the given one to within the tolerance, never a corner cut off. A kept vertex whose turn is not
+// a strict left turn (rounding of a nearly straight run) is then dropped as well; that only
+// adds the sliver between it and its neighbours' edge.
+std::vector<Vec2> without_straight_vertices(const std::vector<Vec2>& v, double tolerance) {
+  std::vector<Vec2> kept;
+  for (std::size_t i : detail::vertices_off_the_line(v, tolerance)) kept.push_back(v[i]);
+  for (bool changed = true; changed && kept.size() >= 3;) {  // until every turn is to the left
+    changed = false;
+    for (std::size_t i = 0; kept.size() >= 3 && i < kept.size(); ++i) {
+      const Vec2 prev = kept[(i + kept.size() - 1) % kept.size()];
+      const Vec2 next = kept[(i + 1) % kept.size()];
+      if (cross(kept[i] - prev, next - kept[i]) > 0.0) continue;
+      kept.erase(kept.begin() + static_cast<std::ptrdiff_t>(i));
+      changed = true;
+    }
+  }
+  return kept;
+}
+
 }  // namespace
 
 Expected<ConvexPolygon> ConvexPolygon::from_points(std::span<const Vec2> pts) {
@@ -83,11 +106,13 @@ Expected<ConvexPolygon> ConvexPolygon::from_points(std::span<const Vec2> pts) {
   }
   const double scale = scale_of(pts);
   const double eps_len = 1e-12 * scale;
-  // Cross products of two edges (turns, crossings, area) are compared with eps_area. Rounded
-  // inputs move a turn by at most ~4 ulp(magnitude) x scale, so besides the relative term of the
-  // polygon's size a term of 1e-14 magnitude x scale (~100 ulps) is needed far from the origin:
-  // with the size term alone a collinear vertex given at 1e8 + 0.3 came out reflex.
-  const double eps_area = scale * std::max(1e-12 * scale, 1e-14 * magnitude_of(pts));
+  // Cross products of two edges (crossings, area) are compared with eps_area, distances to an
+  // edge (turns) with `off`. Rounded inputs move a point off its line by a few ulp(magnitude),
+  // so besides the relative term of the polygon's size a term of 1e-14 magnitude (~45 ulps) is
+  // needed far from the origin: with the size term alone a collinear vertex given at 1e8 + 0.3
+  // came out reflex.
+  const double off = straightness_tolerance(pts);
+  const double eps_area = scale * off;
 
   // Drop consecutive duplicates (and so a repeated closing vertex), keeping input indices for
   // messages.
@@ -133,20 +158,21 @@ Expected<ConvexPolygon> ConvexPolygon::from_points(std::span<const Vec2> pts) {
     std::reverse(v.begin(), v.end());
     std::reverse(index.begin(), index.end());
   }
-  // Drop vertices on the straight line through their neighbours; reject reflex vertices.
-  std::vector<Vec2> kept;
+  // Reject reflex vertices: a turn to the right, or a straight one that doubles back (a
+  // zero-width spike). Both are judged by distance, as the clean-up below is: how far the end of
+  // the shorter edge lies from the line of the longer one, |turn| / longer edge. A cross product
+  // alone would call a sharp corner sampled at fine spacing a spike (its edges are short, so
+  // their cross product is small whatever the angle).
   double total_turn = 0.0;  // sum of the exterior angles, radians
   for (std::size_t i = 0; i < n; ++i) {
-    const Vec2 prev = v[(i + n - 1) % n];
-    const Vec2 next = v[(i + 1) % n];
-    const double turn = cross(v[i] - prev, next - v[i]);
-    if (turn < -eps_area || (std::abs(turn) <= eps_area && dot(v[i] - prev, next - v[i]) < 0.0)) {
+    const Vec2 in = v[i] - v[(i + n - 1) % n];
+    const Vec2 out = v[(i + 1) % n] - v[i];
+    const double turn = cross(in, out);
+    const double slack = off * std::max(norm(in), norm(out));
+    if (turn < -slack || (std::abs(turn) <= slack && dot(in, out) < 0.0)) {
       return invalid("is not convex (reflex vertex " + std::to_string(index[i]) + ")");
     }
-    if (std::abs(turn) > eps_area) {
-      kept.push_back(v[i]);
-      total_turn += std::atan2(turn, dot(v[i] - prev, next - v[i]));
-    }
+    total_turn += std::atan2(turn, dot(in, out));
   }
   // With every turn to the left the exterior angles add up to 2 pi k, where k is how many times
   // the boundary winds around. k > 1 is a self-intersecting polygon whose edges only touch
@@ -156,6 +182,7 @@ Expected<ConvexPolygon> ConvexPolygon::from_points(std::span<const Vec2> pts) {
   if (total_turn > 3.0 * kPi) {
     return invalid("is self-intersecting (its boundary winds around more than once)");
   }
+  std::vector<Vec2> kept = without_straight_vertices(v, off);
   if (kept.size() < 3) {
     return invalid("has zero area (its vertices are collinear" + precision_note(magnitude_of(pts)) +
                    ")");
@@ -164,6 +191,10 @@ Expected<ConvexPolygon> ConvexPolygon::from_points(std::span<const Vec2> pts) {
   poly.vertices_ = std::move(kept);
   poly.finish();
   return poly;
+}
+
+double straightness_tolerance(std::span<const Vec2> pts) noexcept {
+  return std::max(1e-12 * scale_of(pts), 1e-14 * magnitude_of(pts));
 }
 
 ConvexPolygon ConvexPolygon::from_ccw_unchecked(std::span<const Vec2> ccw) {

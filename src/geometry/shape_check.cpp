@@ -10,6 +10,7 @@
 #include <cmath>
 #include <string>
 
+#include "geometry/flat_vertices.hpp"
 #include "landsite/shape.hpp"
 
 namespace landsite {
@@ -18,19 +19,17 @@ namespace {
 struct Tolerances {
   double len = 0.0;   // lengths: two points closer than this are the same point
   double area = 0.0;  // cross products of two edges: a turn or an orientation below it is zero
+  double off = 0.0;   // a vertex this close to the edge of its kept neighbours is on it
 };
 
 // As in ConvexPolygon::from_points: relative to the shape's size, with a term of its
 // coordinates' magnitude for rounding far from the origin.
 Tolerances tolerances_of(std::span<const Vec2> outer) {
   Box2 box;
-  double magnitude = 0.0;
-  for (Vec2 p : outer) {
-    box.expand(p);
-    magnitude = std::max({magnitude, std::abs(p.x), std::abs(p.y)});
-  }
+  for (Vec2 p : outer) box.expand(p);
   const double scale = std::max(box.max.x - box.min.x, box.max.y - box.min.y);
-  return {1e-12 * scale, scale * std::max(1e-12 * scale, 1e-14 * magnitude)};
+  const double off = straightness_tolerance(outer);
+  return {1e-12 * scale, scale * off, off};
 }
 
 std::string ring_name(std::size_t ring) {
@@ -69,35 +68,17 @@ Expected<Ring> clean_ring(std::span<const Vec2> pts, std::size_t ring, const Tol
   if (r.v.size() < 3) {
     return ring_error(ring, fmt::format("has {} distinct vertices, needs at least 3", r.v.size()));
   }
-  // Drop straight-through vertices until none is left (a stack pass, then the wrap-around); a
-  // vertex where the boundary doubles back on itself is a zero-width spike, not a polygon.
-  const auto straight = [&tol](Vec2 a, Vec2 b, Vec2 c) {
-    return std::abs(cross(b - a, c - b)) <= tol.area && dot(b - a, c - b) > 0.0;
-  };
-  const auto spike = [&tol](Vec2 a, Vec2 b, Vec2 c) {
-    return std::abs(cross(b - a, c - b)) <= tol.area && dot(b - a, c - b) <= 0.0;
+  // Drop the vertices on the edge between their kept neighbours (flat_vertices.hpp: each
+  // within tol.off of that edge, so a finely sampled corner stays); a vertex where the boundary
+  // doubles back on itself is a zero-width spike, not a polygon.
+  const auto spike = [&tol](Vec2 a, Vec2 b, Vec2 c) {  // by distance, as in from_points
+    const double slack = tol.off * std::max(norm(b - a), norm(c - b));
+    return std::abs(cross(b - a, c - b)) <= slack && dot(b - a, c - b) <= 0.0;
   };
   Ring kept;
-  for (std::size_t i = 0; i < r.v.size(); ++i) {
-    while (kept.v.size() >= 2 && straight(kept.v[kept.v.size() - 2], kept.v.back(), r.v[i])) {
-      kept.v.pop_back();
-      kept.index.pop_back();
-    }
+  for (std::size_t i : detail::vertices_off_the_line(r.v, tol.off)) {
     kept.v.push_back(r.v[i]);
     kept.index.push_back(r.index[i]);
-  }
-  for (bool changed = true; changed && kept.v.size() >= 3;) {
-    changed = false;
-    const std::size_t n = kept.v.size();
-    if (straight(kept.v[n - 2], kept.v[n - 1], kept.v[0])) {
-      kept.v.pop_back();
-      kept.index.pop_back();
-      changed = true;
-    } else if (straight(kept.v[n - 1], kept.v[0], kept.v[1])) {
-      kept.v.erase(kept.v.begin());
-      kept.index.erase(kept.index.begin());
-      changed = true;
-    }
   }
   const std::size_t n = kept.v.size();
   if (n < 3) return ring_error(ring, "has zero area (its vertices are collinear)");

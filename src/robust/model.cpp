@@ -84,12 +84,13 @@ Scenario robust_scenario(const Scenario& scenario, const ErrorBounds& bounds) {
         for (const Vec2 e : ellipse) pts.push_back(hv + e);
       }
       ConvexPolygon grown = hull_polygon(pts, h);
-      // An ellipse far below the hazard's size puts its sum's vertices at a corner within
-      // ConvexPolygon's collinearity tolerance of each other, and its clean-up can cut the
-      // corner off (as grow_polygon's margins did, docs/certificate.md section 7). The sum
-      // holds every hazard vertex at least min(A, B) inside; where it does not, the hazard
-      // mitered by the polygon's reach contains hazard (+) disc(reach), so the sum as well.
-      if (!holds_with_room(grown, h, std::min(d.a, d.b))) {
+      // The sum holds every hazard vertex at least min(A, B) inside, less what ConvexPolygon's
+      // clean-up may take off the hull (its straightness tolerance) and the rounding of the
+      // sums (far below it). An ellipse near that tolerance can fail the check
+      // (docs/certificate.md 8.1); the hazard mitered by the polygon's reach then contains
+      // hazard (+) disc(reach), so the sum as well.
+      const double clean_up = 2.0 * straightness_tolerance(grown.vertices());
+      if (!holds_with_room(grown, h, std::min(d.a, d.b) - clean_up)) {
         if (auto wide = mitered_offset(h, reach)) grown = std::move(*wide);
       }
       h = std::move(grown);

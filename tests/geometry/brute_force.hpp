@@ -67,6 +67,19 @@ inline double orient(Vec2 a, Vec2 b, Vec2 c) {
   return (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
 }
 
+/// How far p lies outside the convex polygon, judged by each edge's line (the largest distance
+/// to the right of an edge; negative inside), from the vertices alone.
+inline double outside_by(const ConvexPolygon& poly, Vec2 p) {
+  const auto v = poly.vertices();
+  double worst = -1e300;
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    const Vec2 a = v[i];
+    const Vec2 b = v[(i + 1) % v.size()];
+    worst = std::max(worst, -orient(a, b, p) / std::hypot(b.x - a.x, b.y - a.y));
+  }
+  return worst;
+}
+
 /// Segments [a, b] and [c, d] cross at a single interior point of both.
 inline bool properly_cross(Vec2 a, Vec2 b, Vec2 c, Vec2 d) {
   const double d1 = orient(a, b, c);

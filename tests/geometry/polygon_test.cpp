@@ -106,6 +106,75 @@ TEST(FromPoints, CollinearVerticesAreDropped) {
   EXPECT_EQ(from_vertex(*q, {0, 0}), kSquare);
 }
 
+// A corner sampled at fine spacing: each vertex near it turns by little against its original
+// neighbours (a cross product of two 1e-7 edges), yet together they turn by 90 degrees. Judged
+// all at once they were all dropped and the square lost its corner (a triangle came out, 2.8
+// units short at (4, 4)).
+TEST(FromPoints, FinelySampledCornerIsKept) {
+  const auto p =
+      make({{0, 0}, {4, 0}, {4, 4 - 2e-7}, {4, 4 - 1e-7}, {4, 4}, {4 - 1e-7, 4}, {0, 4}});
+  ASSERT_TRUE(p.has_value()) << p.error().detail;
+  expect_invariants(*p);
+  EXPECT_EQ(from_vertex(*p, {0, 0}), (std::vector<Vec2>{{0, 0}, {4, 0}, {4, 4}, {0, 4}}));
+  // The corner rounded by an arc of radius 1e-6 in 30 steps: no input vertex ends up farther
+  // than the tolerance outside the stored polygon.
+  std::vector<Vec2> rounded{{0, 0}, {4, 0}};
+  for (int k = 0; k <= 30; ++k) {
+    const double a = 0.5 * kPi * k / 30;
+    rounded.push_back(Vec2{4 - 1e-6, 4 - 1e-6} + 1e-6 * Vec2{std::cos(a), std::sin(a)});
+  }
+  rounded.push_back({0, 4});
+  const auto q = make(rounded);
+  ASSERT_TRUE(q.has_value()) << q.error().detail;
+  expect_invariants(*q);
+  for (Vec2 v : rounded) EXPECT_LE(testing::outside_by(*q, v), 4e-12) << v.x << " " << v.y;
+}
+
+// A corner of about 174 degrees of turn whose edges are 1e-7 long: a cross product of the two
+// edges is far below the tolerance of a 10-unit polygon, but the corner is no spike: its
+// neighbours lie 1e-8 and more off each other's lines, far above the tolerance.
+TEST(FromPoints, SharpCornerWithShortEdgesIsNotASpike) {
+  const auto p = make({{0, 0}, {10 - 1e-7, 0}, {10, 0}, {10 - 1e-7, 2e-8}, {0, 1}});
+  ASSERT_TRUE(p.has_value()) << p.error().detail;
+  expect_invariants(*p);
+  EXPECT_EQ(p->size(), 4U);
+  expect_error(make({{0, 0}, {10, 0}, {10, 1}, {10, 1 + 1e-7}, {10, 1 - 1e-7}, {0, 1}}), "reflex");
+}
+
+// Random convex polygons with extra vertices: on the edges (rounded, so a little off the line
+// either way), and in runs of closely spaced points along an edge up to each corner. Every input
+// vertex lies at most the tolerance (1e-12 of the extent, or 1e-14 of the coordinates' magnitude
+// for rounding) outside the stored polygon: nothing is cut off beyond it, however it is sampled.
+TEST(FromPoints, NoInputVertexIsCutOffBeyondTheTolerance) {
+  Rng rng(20261218);
+  int accepted = 0;
+  for (int t = 0; t < 2000; ++t) {
+    const double size = std::pow(10.0, uniform(rng, -3.0, 3.0));
+    const auto corners = testing::random_convex_points(rng, {uniform(rng, -50, 50), 0.0}, size, 6);
+    const double spacing = size * std::pow(10.0, uniform(rng, -12.0, -2.0));
+    std::vector<Vec2> pts;
+    for (std::size_t i = 0; i < corners.size(); ++i) {
+      const Vec2 a = corners[i];
+      const Vec2 b = corners[(i + 1) % corners.size()];
+      const Vec2 d = (b - a) / norm(b - a);
+      pts.push_back(a);
+      for (int k = 1; k <= 8; ++k) pts.push_back(a + d * (spacing * k));  // a run after a
+      pts.push_back(a + (b - a) * uniform(rng, 0.2, 0.8));                // a point mid-edge
+      for (int k = 8; k >= 1; --k) pts.push_back(b - d * (spacing * k));  // a run up to b
+    }
+    const auto p = make(pts);
+    if (!p) continue;  // a run can come out reflex after rounding: refused, never cut
+    ++accepted;
+    expect_invariants(*p);
+    double magnitude = 0.0;
+    for (Vec2 v : pts) magnitude = std::max({magnitude, std::abs(v.x), std::abs(v.y)});
+    const double extent = std::max(p->bbox().size().x, p->bbox().size().y);
+    const double tolerance = std::max(1e-12 * extent, 1e-14 * magnitude);
+    for (Vec2 v : pts) ASSERT_LE(testing::outside_by(*p, v), 1.01 * tolerance) << "case " << t;
+  }
+  EXPECT_GT(accepted, 1800);
+}
+
 TEST(FromPoints, TooFewDistinctVertices) {
   expect_error(make({}), "needs at least 3");
   expect_error(make({{0, 0}, {1, 0}}), "needs at least 3");

@@ -111,6 +111,48 @@ TEST(ShapeCheck, SpikeIsRejected) {
   EXPECT_EQ(e.item, "outer");
 }
 
+// Distance from p to the ring's boundary (its nearest edge), from the vertices alone.
+double to_boundary(const std::vector<Vec2>& ring, Vec2 p) {
+  double best = 1e300;
+  for (std::size_t i = 0; i < ring.size(); ++i) {
+    const Vec2 a = ring[i];
+    const Vec2 d = ring[(i + 1) % ring.size()] - a;
+    const double t = std::clamp(dot(p - a, d) / dot(d, d), 0.0, 1.0);
+    best = std::min(best, norm(p - (a + d * t)));
+  }
+  return best;
+}
+
+// An L-shaped outline whose convex corner (10, 0) and reflex corner (5, 5) are each rounded by
+// an arc of radius 1e-6 in 30 steps. Each step turns by 3 degrees between edges of 5e-8, a cross
+// product far below the tolerance of a 10-unit shape: judged by it, whole arcs were dropped and
+// each corner moved by 3e-7. The clean ring keeps every input vertex within the 1e-11 tolerance
+// of its boundary. And a sharp corner between short edges is a corner, not a zero-width spike.
+TEST(ShapeCheck, FinelySampledCornersAreKept) {
+  std::vector<Vec2> outline{{0, 0}};
+  const auto arc = [&outline](Vec2 centre, double from) {
+    for (int k = 0; k <= 30; ++k) {
+      const double a = from + 0.5 * kPi * k / 30;
+      outline.push_back(centre + 1e-6 * Vec2{std::cos(a), std::sin(a)});
+    }
+  };
+  arc({10 - 1e-6, 1e-6}, -0.5 * kPi);  // convex, turning left
+  outline.push_back({10, 5});
+  for (int k = 0; k <= 30; ++k) {  // reflex, turning right
+    const double a = -0.5 * kPi - 0.5 * kPi * k / 30;
+    outline.push_back(Vec2{5 + 1e-6, 5 + 1e-6} + 1e-6 * Vec2{std::cos(a), std::sin(a)});
+  }
+  outline.push_back({5, 10});
+  outline.push_back({0, 10});
+  const Expected<CleanShape> c = clean_shape({outline, {}});
+  ASSERT_TRUE(c) << c.error().message();
+  for (Vec2 p : outline) EXPECT_LE(to_boundary(c->outer, p), 1e-11) << p.x << " " << p.y;
+  const Shape sharp{{{0, 0}, {10 - 1e-7, 0}, {10, 0}, {10 - 1e-7, 2e-8}, {0, 1}}, {}};
+  const Expected<CleanShape> d = clean_shape(sharp);
+  ASSERT_TRUE(d) << d.error().message();
+  EXPECT_EQ(d->outer.size(), 4u);
+}
+
 TEST(ShapeCheck, NonFiniteVertex) {
   const Error e = error_of({{{0, 0}, {1, 0}, {std::nan(""), 1}}, {}});
   EXPECT_NE(e.detail.find("not finite"), std::string::npos);

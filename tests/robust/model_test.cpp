@@ -107,7 +107,8 @@ TEST(RobustScenario, TinyEllipsesKeepEveryCornerOfTheHazard) {
   // An ellipse far below the hazard's size puts the sum's vertices at a corner within
   // ConvexPolygon's collinearity tolerance of each other: its clean-up used to be able to cut the
   // corner off (as for tiny margins, Margin.TinyMarginsKeepEveryCornerOfTheHazard). Every grown
-  // hazard must hold each hazard vertex at least min(A, B) inside.
+  // hazard must hold each hazard vertex at least min(A, B) inside, less the clean-up's
+  // straightness tolerance (the sum is the exact one to within it, docs/certificate.md 8.1).
   std::mt19937 rng(6);
   for (int t = 0; t < 3000; ++t) {
     const auto h = testing::random_far_hull(rng, 3 + t % 5);
@@ -118,7 +119,9 @@ TEST(RobustScenario, TinyEllipsesKeepEveryCornerOfTheHazard) {
     s.hazards.push_back(*h);
     for (const double a : {1e-12, 1e-10, 1e-8, 1e-6}) {
       const Scenario robust = robust_scenario(s, ErrorBounds{Dispersion{a, 0.5 * a, 0.3}, 0.0});
-      ASSERT_TRUE(holds_with_room(robust.hazards[0], *h, 0.5 * a)) << "hazard " << t << ", a " << a;
+      const double clean_up = 2.0 * straightness_tolerance(robust.hazards[0].vertices());
+      ASSERT_TRUE(holds_with_room(robust.hazards[0], *h, 0.5 * a - clean_up))
+          << "hazard " << t << ", a " << a;
     }
   }
 }
