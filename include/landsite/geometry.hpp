@@ -196,6 +196,19 @@ std::vector<Vec2> convex_hull(std::vector<Vec2> pts);
 /// FORMATS.md "Polygons"). A polygon built from points is the given one to within it.
 double straightness_tolerance(std::span<const Vec2> pts) noexcept;
 
+/// The convex hull of `pts` as a polygon that holds every one of them (each within the
+/// polygon's edges, as max_edge_distance judges it). ConvexPolygon's clean-up may move a nearly
+/// straight run of the hull inward by up to straightness_tolerance; the hull is then mitered out
+/// by twice that. nullopt when the hull has no area.
+std::optional<ConvexPolygon> hull_containing(std::vector<Vec2> pts);
+
+/// polygon (+) conv(points), as hull_containing of the vertex sums: it holds the exact sum of
+/// the two (up to the rounding of each vertex sum), for any convex point set, a segment or a
+/// single point too, which minkowski_sum's edge merge does not take. nullopt when the sum has
+/// no area.
+std::optional<ConvexPolygon> sum_with_points(const ConvexPolygon& polygon,
+                                             std::span<const Vec2> points);
+
 /// True when every vertex of `inner` lies at least `depth` inside `outer`; then `outer`
 /// contains inner (+) disc(depth) (a convex polygon that contains the discs about the vertices
 /// of a convex set contains those about all its points).

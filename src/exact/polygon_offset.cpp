@@ -154,45 +154,43 @@ std::size_t convex_hull_into(std::span<Vec2> pts, std::span<Vec2> out) noexcept 
   return k > 0 ? k - 1 : 0;  // the last point repeats the first
 }
 
+std::vector<Vec2> margin_polygon(double margin, double pad) {
+  // The regular polygon whose edges are tangent to the circle of radius margin + pad: its
+  // vertices lie at (margin + pad) / cos(step / 2), each edge covers kMarginArcStep of the arc.
+  const int n = static_cast<int>(std::lround(2.0 * kPi / kMarginArcStep));
+  const double reach = (margin + pad) / std::cos(0.5 * kMarginArcStep);
+  std::vector<Vec2> g(static_cast<std::size_t>(n));
+  for (int k = 0; k < n; ++k) g[k] = rotate(Vec2{reach, 0.0}, 2.0 * kPi * (k + 0.5) / n);
+  return g;
+}
+
+double margin_pad(const Scenario& scenario, double margin) {
+  double pad = 0.0;
+  for (const ConvexPolygon& h : scenario.hazards) pad = std::max(pad, rounding_pad(h, margin));
+  return pad;
+}
+
+ConvexPolygon grow_polygon_by(const ConvexPolygon& polygon, std::span<const Vec2> growth) {
+  // sum_with_points holds every vertex sum: no corner of the sum is cut off by the polygon
+  // clean-up, however small the growth (a margin of 1e-9 once lost a corner, and an unsafe pose
+  // came back; docs/certificate.md section 7).
+  if (auto p = sum_with_points(polygon, growth)) return std::move(*p);
+  // Not reachable for valid input; the box around everything is still conservative.
+  double reach = 0.0;
+  for (const Vec2 g : growth) reach = std::max({reach, std::abs(g.x), std::abs(g.y)});
+  return box_polygon(polygon.bbox().inflated(reach));
+}
+
 ConvexPolygon grow_polygon(const ConvexPolygon& polygon, double margin) {
   if (!(margin > 0.0)) return polygon;
-  const auto v = polygon.vertices();
-  const auto nrm = polygon.normals();
-  const std::size_t n = v.size();
-  const double grown = margin + rounding_pad(polygon, margin);
-  std::vector<Vec2> pts;
-  pts.reserve(n + 32);
-  for (std::size_t i = 0; i < n; ++i) {
-    // The arc of the disc about vertex i between the normals of its two edges (the vertex's
-    // normal cone), covered by k tangent segments; consecutive tangent lines at normals
-    // u_j, u_{j+1} meet at v_i + grown / cos(phi / 2k) * (their bisector).
-    const Vec2 n_in = nrm[(i + n - 1) % n];
-    const Vec2 n_out = nrm[i];
-    const double phi = std::atan2(cross(n_in, n_out), dot(n_in, n_out));
-    const int k = std::max(1, static_cast<int>(std::ceil(phi / kMarginArcStep - 1e-9)));
-    const double step = phi / k;
-    const double reach = grown / std::cos(0.5 * step);
-    for (int j = 0; j < k; ++j) pts.push_back(v[i] + rotate(n_in, (j + 0.5) * step) * reach);
-  }
-  // A margin far below the polygon's size puts a corner's tangent points so close together that
-  // ConvexPolygon's clean-up of nearly collinear vertices (relative to the polygon's size) can
-  // drop all of them and cut the corner off, leaving the hazard's own vertex outside. So the
-  // result is checked, and such a margin takes the mitered polygon instead (its vertices are
-  // the hazard's, moved out: nothing to drop).
-  if (auto p = ConvexPolygon::from_points(convex_hull(pts));
-      p && holds_with_room(*p, polygon, margin)) {
-    return std::move(*p);
-  }
-  if (auto p = mitered_offset(polygon, grown); p && holds_with_room(*p, polygon, margin)) {
-    return std::move(*p);
-  }
-  // Not reachable for valid input; the box around everything is still conservative.
-  return box_polygon(polygon.bbox().inflated(grown / std::cos(0.5 * kMarginArcStep)));
+  return grow_polygon_by(polygon, margin_polygon(margin, rounding_pad(polygon, margin)));
 }
 
 Scenario grow_hazards(const Scenario& scenario, double margin) {
   Scenario out = scenario;
-  for (ConvexPolygon& h : out.hazards) h = grow_polygon(h, margin);
+  if (!(margin > 0.0)) return out;
+  const std::vector<Vec2> growth = margin_polygon(margin, margin_pad(scenario, margin));
+  for (ConvexPolygon& h : out.hazards) h = grow_polygon_by(h, growth);
   return out;
 }
 

@@ -6,6 +6,7 @@
 
 #include <cstddef>
 #include <span>
+#include <vector>
 
 #include "exact/work_meter.hpp"
 #include "landsite/geometry.hpp"
@@ -46,14 +47,29 @@ std::size_t erode_convex_by(std::span<const Vec2> verts, std::span<const Vec2> n
 /// Allocation-free.
 std::size_t convex_hull_into(std::span<Vec2> pts, std::span<Vec2> out) noexcept;
 
+/// The regular polygon about the origin whose edges, each covering kMarginArcStep of the arc,
+/// are tangent to the circle of radius margin + pad: it contains disc(margin + pad) and lies
+/// within (margin + pad) / cos(kMarginArcStep / 2) of the origin. Vertices only, CCW.
+std::vector<Vec2> margin_polygon(double margin, double pad);
+
+/// The outward pad of grow_hazards: 1e-11 of the largest hazard coordinate (or of the margin),
+/// above the rounding of the grown polygons' vertex sums.
+double margin_pad(const Scenario& scenario, double margin);
+
+/// A convex polygon that holds polygon (+) growth (growth: a convex CCW vertex list about the
+/// origin): sum_with_points, which holds the exact sum.
+ConvexPolygon grow_polygon_by(const ConvexPolygon& polygon, std::span<const Vec2> growth);
+
 /// A convex polygon that contains polygon (+) disc(margin) and lies within
-/// margin / cos(kMarginArcStep / 2) of the polygon: every edge moved out by the margin, every
-/// vertex's arc covered by tangent segments of at most kMarginArcStep each. margin <= 0
-/// returns the polygon unchanged.
+/// (margin + 2 pad) / cos(kMarginArcStep / 2) of the polygon, pad = 1e-11 of its largest
+/// coordinate: polygon (+) margin_polygon(margin, pad). margin <= 0 returns the polygon
+/// unchanged.
 ConvexPolygon grow_polygon(const ConvexPolygon& polygon, double margin);
 
-/// The scenario with every hazard grown by `margin` (grow_polygon); region, lander, target and
-/// weights unchanged.
+/// The scenario with every hazard grown by `margin`: hazard (+) margin_polygon(margin,
+/// margin_pad(scenario, margin)), the same polygon for every hazard (so that the exact solver's
+/// bound can relax the hazards themselves, docs/certificate.md section 8.1); region, lander,
+/// target and weights unchanged.
 Scenario grow_hazards(const Scenario& scenario, double margin);
 
 }  // namespace landsite

@@ -233,4 +233,58 @@ std::optional<ConvexPolygon> mitered_offset(const ConvexPolygon& polygon, double
   return std::move(*p);
 }
 
+namespace {
+
+// The points of `hull` (CCW) that are not vertices of `polygon`, built from it by
+// ConvexPolygon::from_points: its vertices are a subsequence of the hull's, in the same cyclic
+// order, so one walk finds the dropped ones.
+std::vector<Vec2> dropped_points(std::span<const Vec2> hull, const ConvexPolygon& polygon) {
+  const auto kept = polygon.vertices();
+  std::size_t at = 0;
+  while (at < hull.size() && !(hull[at] == kept[0])) ++at;
+  std::vector<Vec2> dropped;
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < hull.size(); ++i) {
+    const Vec2 p = hull[(at + i) % hull.size()];
+    if (k < kept.size() && p == kept[k]) {
+      ++k;
+    } else {
+      dropped.push_back(p);
+    }
+  }
+  return dropped;
+}
+
+bool holds_points(const ConvexPolygon& polygon, std::span<const Vec2> pts) noexcept {
+  for (const Vec2 p : pts) {
+    if (!(max_edge_distance(polygon.vertices(), polygon.normals(), p) <= 0.0)) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+std::optional<ConvexPolygon> hull_containing(std::vector<Vec2> pts) {
+  const std::vector<Vec2> hull = convex_hull(std::move(pts));
+  auto p = ConvexPolygon::from_points(hull);
+  if (!p) return std::nullopt;
+  // The kept vertices are hull points themselves; only the dropped ones can lie outside, by at
+  // most the straightness tolerance t. If one does, every edge moved out by 2t holds it again.
+  const std::vector<Vec2> dropped = dropped_points(hull, *p);
+  if (holds_points(*p, dropped)) return std::move(*p);
+  auto wide = mitered_offset(*p, 2.0 * straightness_tolerance(hull));
+  if (!wide || !holds_points(*wide, hull)) return std::nullopt;
+  return wide;
+}
+
+std::optional<ConvexPolygon> sum_with_points(const ConvexPolygon& polygon,
+                                             std::span<const Vec2> points) {
+  std::vector<Vec2> sums;
+  sums.reserve(polygon.size() * points.size());
+  for (const Vec2 v : polygon.vertices()) {
+    for (const Vec2 p : points) sums.push_back(v + p);
+  }
+  return hull_containing(std::move(sums));
+}
+
 }  // namespace landsite

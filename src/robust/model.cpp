@@ -14,8 +14,8 @@ namespace {
 // constructed polygon a superset despite it (far below the verify tolerance of 1e-9 D_sr).
 constexpr double kRoundingPad = 1.0 + 1e-12;
 
-ConvexPolygon hull_polygon(const std::vector<Vec2>& pts, const ConvexPolygon& fallback) {
-  if (auto p = ConvexPolygon::from_points(convex_hull(pts))) return std::move(*p);
+ConvexPolygon hull_polygon(std::vector<Vec2> pts, const ConvexPolygon& fallback) {
+  if (auto p = hull_containing(std::move(pts))) return std::move(*p);
   // Not reachable: the points contain a polygon of positive area.
   return fallback;
 }
@@ -75,20 +75,16 @@ Scenario robust_scenario(const Scenario& scenario, const ErrorBounds& bounds) {
     const std::vector<Vec2> ellipse = ellipse_polygon(d);
     double reach = 0.0;  // of the ellipse polygon: it lies in disc(reach)
     for (const Vec2 e : ellipse) reach = std::max(reach, norm(e) * kRoundingPad);
-    std::vector<Vec2> pts;
     for (ConvexPolygon& h : out.hazards) {
       // The Minkowski sum of two convex polygons is the hull of their vertex sums (the
       // ellipse polygon may be a segment, which minkowski_sum's edge merge does not take).
-      pts.clear();
-      for (const Vec2 hv : h.vertices()) {
-        for (const Vec2 e : ellipse) pts.push_back(hv + e);
-      }
-      ConvexPolygon grown = hull_polygon(pts, h);
-      // The sum holds every hazard vertex at least min(A, B) inside, less what ConvexPolygon's
-      // clean-up may take off the hull (its straightness tolerance) and the rounding of the
-      // sums (far below it). An ellipse near that tolerance can fail the check
-      // (docs/certificate.md 8.1); the hazard mitered by the polygon's reach then contains
-      // hazard (+) disc(reach), so the sum as well.
+      // Not empty: the sum contains a polygon of positive area.
+      ConvexPolygon grown = sum_with_points(h, ellipse).value_or(h);
+      // A guard: the sum (hull_containing holds every vertex sum) holds every hazard vertex at
+      // least min(A, B) inside, less the rounding of the sums, which the straightness
+      // tolerance of the clean-up bounds generously. Should it not, the hazard mitered by the
+      // polygon's reach contains hazard (+) disc(reach), so the sum as well
+      // (docs/certificate.md 8.1).
       const double clean_up = 2.0 * straightness_tolerance(grown.vertices());
       if (!holds_with_room(grown, h, std::min(d.a, d.b) - clean_up)) {
         if (auto wide = mitered_offset(h, reach)) grown = std::move(*wide);

@@ -160,6 +160,11 @@ SolveResult Planner::Impl::solve(Vec2 target, const SolveSettings& settings) {
     // (grow_hazards: the grown polygons contain hazard (+) disc(margin)).
     if (!grown || grown_margin != settings.margin) {
       grown = std::make_unique<Planner>(grow_hazards(scenario, settings.margin), options);
+      // Every grown hazard holds the hazard (+) one polygon: the exact method's bound relaxes
+      // the hazards themselves and adds it (docs/certificate.md section 8.1, "Relaxing grown
+      // hazards").
+      grown->set_hazard_growth(
+          scenario.hazards, margin_polygon(settings.margin, margin_pad(scenario, settings.margin)));
       grown_margin = settings.margin;
     }
     SolveSettings inner = settings;

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <vector>
@@ -40,10 +41,13 @@ TEST(Margin, GrownPolygonContainsTheDiscSumAndStaysCloseToIt) {
             << "trial " << trial;
       }
     }
-    // Not much more: every vertex of the grown polygon within margin / cos(7.5 deg) of h.
+    // Not much more: every vertex of the grown polygon within (margin + pad) / cos(7.5 deg) of
+    // h, the pad 1e-11 of its largest coordinate (polygon_offset.hpp).
+    double largest = margin;
+    for (const Vec2 v : h.vertices()) largest = std::max({largest, std::abs(v.x), std::abs(v.y)});
+    const double reach = (margin + 1e-11 * largest) / std::cos(0.5 * kMarginArcStep);
     for (const Vec2 v : g.vertices()) {
-      EXPECT_LE(distance_to_polygon(h, v), margin / std::cos(0.5 * kMarginArcStep) * (1 + 1e-9))
-          << "trial " << trial;
+      EXPECT_LE(distance_to_polygon(h, v), reach * (1 + 1e-9)) << "trial " << trial;
     }
     EXPECT_LE(g.size(), h.size() + 24 + 1);
   }
@@ -128,10 +132,17 @@ TEST(Margin, CertifiedOptimumWithAMarginMatchesTheGrownScenarioSolvedDirectly) {
   const SolveResult a = with_margin.solve(*s.target, settings);
   const SolveResult b = grown.solve(*s.target, SolveSettings{});
   ASSERT_EQ(a.status, Status::kOptimal);
+  ASSERT_EQ(b.status, Status::kOptimal);
   ASSERT_TRUE(a.pose && b.pose);
-  EXPECT_EQ(a.pose->t, b.pose->t);
-  EXPECT_EQ(a.offset, b.offset);
-  EXPECT_EQ(a.bound, b.bound);
+  // The same problem, certified twice: with a margin the bound relaxes the hazards themselves
+  // and adds the margin polygon (docs/certificate.md 8.1), so the bounds differ, but each
+  // optimum is within the tolerance of the other, and no bound exceeds either optimum.
+  const double tol = SolveSettings{}.tolerance_or_default() * s.d_sr();
+  EXPECT_NEAR(a.offset, b.offset, tol);
+  EXPECT_LE(a.bound, b.offset + 1e-12);
+  EXPECT_LE(b.bound, a.offset + 1e-12);
+  EXPECT_GE(a.bound, a.offset - tol);
+  EXPECT_EQ(verify(grow_hazards(s, 0.2), *a.pose).safe, true);
 }
 
 void expect_ranked_and_separated(const Scenario& s, const SolveResult& r, double separation) {

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -179,6 +180,38 @@ TEST(ConvexHull, DropsInteriorCollinearAndDuplicatePoints) {
   EXPECT_EQ(convex_hull({{0, 0}, {1, 1}, {2, 2}}), (std::vector<Vec2>{{0, 0}, {2, 2}}));
   EXPECT_EQ(convex_hull({{3, 3}, {3, 3}}), (std::vector<Vec2>{{3, 3}}));
   EXPECT_TRUE(convex_hull({}).empty());
+}
+
+// Sums of far-off polygons (coordinates up to 50) and tiny regular polygons (radius 1e-12 to
+// 1e-6): the hull's runs of nearly straight vertices are where ConvexPolygon's clean-up drops
+// vertices, each within its straightness tolerance of the kept edge, some outside it.
+// sum_with_points holds every vertex sum (by the independent orientation test, to its
+// rounding); the cleaned hull alone does not, in a good share of the cases.
+TEST(SumWithPoints, HoldsEveryVertexSum) {
+  Rng rng(11);
+  int cut = 0;
+  int cases = 0;
+  for (int t = 0; t < 3000; ++t) {
+    const Vec2 centre{uniform(rng, -50, 50), uniform(rng, -50, 50)};
+    const ConvexPolygon h = testing::random_convex(rng, centre, uniform(rng, 0.05, 4.0));
+    const double radius = std::pow(10.0, uniform(rng, -12.0, -6.0));
+    std::vector<Vec2> small;
+    for (int k = 0; k < 24; ++k) small.push_back(rotate(Vec2{radius, 0.0}, 2.0 * kPi * k / 24));
+    std::vector<Vec2> sums;
+    for (const Vec2 v : h.vertices()) {
+      for (const Vec2 g : small) sums.push_back(v + g);
+    }
+    const auto sum = sum_with_points(h, small);
+    ASSERT_TRUE(sum.has_value()) << "case " << t;
+    ++cases;
+    for (const Vec2 p : sums) ASSERT_LE(testing::outside_by(*sum, p), 1e-14) << "case " << t;
+    const auto plain = ConvexPolygon::from_points(convex_hull(sums));
+    ASSERT_TRUE(plain.has_value());
+    double worst = 0.0;
+    for (const Vec2 p : sums) worst = std::max(worst, testing::outside_by(*plain, p));
+    cut += worst > 1e-14 ? 1 : 0;
+  }
+  EXPECT_GT(cut, cases / 4) << "the cases exercise the clean-up's drops (about half do)";
 }
 
 TEST(EdgeNormals, UnitOutwardPerpendicular) {
