@@ -94,6 +94,7 @@ void HeadingSolver::set_hazard_growth(std::vector<ConvexPolygon> base, std::vect
   growth_ = std::move(growth);
   growth_normals_.resize(growth_.size());
   unit_normals(growth_, growth_normals_);
+  set_coarse_growth();
   std::size_t base_max = 0;
   for (const ConvexPolygon& k : base_hazards_) base_max = std::max(base_max, k.size());
   std::size_t piece_max = 0;
@@ -103,6 +104,34 @@ void HeadingSolver::set_hazard_growth(std::vector<ConvexPolygon> base, std::vect
   relaxed_normals_.resize(relaxed_.size());
   compute_vertex_gaps(growth_.empty() ? std::span<const ConvexPolygon>(scenario_.hazards)
                                       : std::span<const ConvexPolygon>(base_hazards_));
+}
+
+// Any convex polygon inside the growth gives a valid bound (R (+) E' lies in R (+) E for E' in
+// E), only a looser one: by at most `deficit`, how far a dropped vertex lies beyond the edge
+// that replaces it. On a wide interval the rotation already loosens the bound by about
+// r_max w, the farthest lander vertex's sweep, so the coarse polygon (every other vertex: 8
+// of the dispersion's 16, 12 of the margin's 24) costs little there and makes every relaxed
+// obstacle that many vertices smaller; it is used where r_max w is at least 12 deficits (4, 8,
+// 12, 16 and 32 tried on the paper map: 12 and 16 fared best, 2.6% fewer instructions for the
+// robust solve, 5% for a margin). Narrow intervals keep the whole growth, so the bound still
+// meets the exact solve as they shrink.
+void HeadingSolver::set_coarse_growth() {
+  coarse_growth_.clear();
+  coarse_min_width_ = kInf;
+  const std::size_t n = growth_.size();
+  if (n < 8 || n % 2 != 0) return;
+  double deficit = 0.0;
+  for (std::size_t i = 0; i < n; i += 2) {
+    const Vec2 a = growth_[i];
+    const Vec2 b = growth_[(i + 2) % n];
+    coarse_growth_.push_back(a);
+    deficit = std::max(deficit, cross(b - a, a - growth_[i + 1]) / norm(b - a));
+  }
+  coarse_growth_normals_.resize(coarse_growth_.size());
+  unit_normals(coarse_growth_, coarse_growth_normals_);
+  double r_max = 0.0;
+  for (const double r : piece_radius_) r_max = std::max(r_max, r);
+  if (r_max > 0.0) coarse_min_width_ = 12.0 * deficit / r_max;
 }
 
 // Room for the workspaces before the first solve (docs/certificate.md section 4, "Time limit"):
@@ -223,6 +252,7 @@ void HeadingSolver::erode_obstacles(const ObstacleSet& from, double half_width, 
   const double merge_tol = 1e-3 * scenario_.tolerance();
   const std::uint32_t hazard_count = static_cast<std::uint32_t>(scenario_.hazards.size());
   find_foot_points(half_width, extra + merge_tol, centre);
+  coarse_now_ = 2.0 * std::abs(half_width) >= coarse_min_width_;
   for (std::size_t i = 0; i < from.size(); ++i) {
     const std::uint32_t tag = from.tag(i);
     const auto v = from.vertices(i);
@@ -527,15 +557,17 @@ void HeadingSolver::commit_relaxed(std::span<const Vec2> relaxed, std::uint32_t 
     return;
   }
   // R subset of H (+) A(theta) for every theta of the interval implies R (+) E subset of
-  // (H (+) E) (+) A(theta): Minkowski sums keep inclusions (docs/certificate.md section 8.1).
-  const std::size_t room = relaxed.size() + growth_.size();
+  // (H (+) E) (+) A(theta): Minkowski sums keep inclusions (docs/certificate.md section 8.1);
+  // so does R (+) E' for the coarse E' inside E (set_coarse_growth).
+  const std::span<const Vec2> e = coarse_now_ ? coarse_growth_ : growth_;
+  const std::span<const Vec2> e_normals = coarse_now_ ? coarse_growth_normals_ : growth_normals_;
+  const std::size_t room = relaxed.size() + e.size();
   if (relaxed_normals_.size() < relaxed.size()) relaxed_normals_.resize(relaxed.size());
   const std::span<Vec2> normals{relaxed_normals_.data(), relaxed.size()};
   unit_normals(relaxed, normals);
   const std::span<Vec2> slot = to.reserve_vertices(room);
   to.commit_with_normals(
-      minkowski_sum(relaxed, normals, growth_, growth_normals_, slot, to.reserved_normals(room)),
-      tag);
+      minkowski_sum(relaxed, normals, e, e_normals, slot, to.reserved_normals(room)), tag);
 }
 
 std::optional<FreePoint> HeadingSolver::free_point(const ObstacleSet& obstacles, Vec2 target,

@@ -146,6 +146,7 @@ class HeadingSolver {
   // Appends the relaxed obstacle `relaxed` (convex, CCW), plus the hazard growth if any.
   void commit_relaxed(std::span<const Vec2> relaxed, std::uint32_t tag, ObstacleSet& to);
   void compute_vertex_gaps(std::span<const ConvexPolygon> hazards);
+  void set_coarse_growth();
   // half_width < 0: the exact per-heading solve; >= 0: the interval bound.
   std::optional<FreePoint> solve_within(double theta_rad, double half_width, Vec2 target,
                                         double limit);
@@ -174,6 +175,12 @@ class HeadingSolver {
   std::vector<ConvexPolygon> base_hazards_;  // set_hazard_growth: hazard k is base (+) growth
   std::vector<Vec2> growth_;
   std::vector<Vec2> growth_normals_;
+  // Every other vertex of growth_, inside it, for the bounds of wide intervals (set_hazard_growth,
+  // docs/certificate.md 8.1): used when the interval is at least coarse_min_width_ wide.
+  std::vector<Vec2> coarse_growth_;
+  std::vector<Vec2> coarse_growth_normals_;
+  double coarse_min_width_ = kInf;
+  bool coarse_now_ = false;            // erode_obstacles: this bound adds coarse_growth_
   ObstacleSet base_obstacles_;         // base hazard (+) A(theta_m), one per obstacle of obstacles_
   ObstacleSet base_scratch_;           // the same for an obstacle of another set
   std::vector<Vec2> relaxed_;          // hull of the relaxed base obstacle
