@@ -158,18 +158,19 @@ Expected<ConvexPolygon> ConvexPolygon::from_points(std::span<const Vec2> pts) {
     std::reverse(v.begin(), v.end());
     std::reverse(index.begin(), index.end());
   }
-  // Reject reflex vertices: a turn to the right, or a straight one that doubles back (a
-  // zero-width spike). Both are judged by distance, as the clean-up below is: how far the end of
-  // the shorter edge lies from the line of the longer one, |turn| / longer edge. A cross product
-  // alone would call a sharp corner sampled at fine spacing a spike (its edges are short, so
-  // their cross product is small whatever the angle).
+  // Reject reflex vertices: a turn to the right beyond eps_area, or one that doubles back. A
+  // slight right turn is rounding of a straight run (densely sampled noisy outlines have many)
+  // and is accepted; the clean-up below drops it, which only adds a sliver. Doubling back is a
+  // right turn of more than 90 degrees, or a left turn so slight that the end of the shorter
+  // edge lies within `off` of the longer one's line (a zero-width spike): judged by distance,
+  // since a cross product alone would call a sharp corner between short edges a spike.
   double total_turn = 0.0;  // sum of the exterior angles, radians
   for (std::size_t i = 0; i < n; ++i) {
     const Vec2 in = v[i] - v[(i + n - 1) % n];
     const Vec2 out = v[(i + 1) % n] - v[i];
     const double turn = cross(in, out);
     const double slack = off * std::max(norm(in), norm(out));
-    if (turn < -slack || (std::abs(turn) <= slack && dot(in, out) < 0.0)) {
+    if (turn < -eps_area || (dot(in, out) < 0.0 && turn <= slack)) {
       return invalid("is not convex (reflex vertex " + std::to_string(index[i]) + ")");
     }
     total_turn += std::atan2(turn, dot(in, out));

@@ -141,6 +141,37 @@ TEST(FromPoints, SharpCornerWithShortEdgesIsNotASpike) {
   expect_error(make({{0, 0}, {10, 0}, {10, 1}, {10, 1 + 1e-7}, {10, 1 - 1e-7}, {0, 1}}), "reflex");
 }
 
+// Densely sampled sides: 5000 points on a straight side (runs longer than the clean-up's 64 are
+// joined by later passes: 4 vertices come out), and 5000 points on arcs of radius 1e7, whose
+// coordinates are rounded to 2e-9 (the square root's). The arc that bulges out by 2e-7 is kept
+// to within the tolerance (the clean-up used to drop all of it: a 4-gon 2e-7 short); the one
+// that bulges in, a run of slight right turns by rounding, is accepted and replaced by its chord.
+TEST(FromPoints, DenselySampledSidesKeepTheirShape) {
+  const auto sampled = [](double sag_sign) {
+    std::vector<Vec2> pts;
+    const double r = 1e7;
+    for (int i = 0; i <= 5000; ++i) {
+      const double x = 4.0 * i / 5000;
+      pts.push_back({x, sag_sign * (r - std::sqrt(r * r - (x - 2) * (x - 2)))});
+    }
+    pts.push_back({4, 4});
+    pts.push_back({0, 4});
+    return pts;
+  };
+  const auto straight = make(sampled(0.0));
+  ASSERT_TRUE(straight.has_value()) << straight.error().detail;
+  EXPECT_EQ(straight->size(), 4U);
+  for (const double sign : {1.0, -1.0}) {
+    const std::vector<Vec2> pts = sampled(sign);
+    const auto p = make(pts);
+    ASSERT_TRUE(p.has_value()) << p.error().detail;
+    expect_invariants(*p);
+    for (Vec2 v : pts) ASSERT_LE(testing::outside_by(*p, v), 4e-12) << sign << " " << v.x;
+    if (sign > 0.0) EXPECT_GT(p->size(), 20U);  // the outward bulge keeps vertices
+    if (sign < 0.0) EXPECT_EQ(p->size(), 4U);   // the inward one is its chord
+  }
+}
+
 // Random convex polygons with extra vertices: on the edges (rounded, so a little off the line
 // either way), and in runs of closely spaced points along an edge up to each corner. Every input
 // vertex lies at most the tolerance (1e-12 of the extent, or 1e-14 of the coordinates' magnitude

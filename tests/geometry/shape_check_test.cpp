@@ -153,6 +153,19 @@ TEST(ShapeCheck, FinelySampledCornersAreKept) {
   EXPECT_EQ(d->outer.size(), 4u);
 }
 
+// A straight side sampled at 20,000 points: the clean-up stays linear (runs of more than 64
+// dropped vertices are joined by later passes) and the ring comes out a square.
+TEST(ShapeCheck, DenselySampledStraightSideIsOneEdge) {
+  std::vector<Vec2> outline;
+  for (int i = 0; i < 20000; ++i) outline.push_back({10.0 * i / 20000, 0.0});
+  outline.push_back({10, 0});
+  outline.push_back({10, 10});
+  outline.push_back({0, 10});
+  const Expected<CleanShape> c = clean_shape({outline, {}});
+  ASSERT_TRUE(c) << c.error().message();
+  EXPECT_EQ(c->outer, (std::vector<Vec2>{{0, 0}, {10, 0}, {10, 10}, {0, 10}}));
+}
+
 TEST(ShapeCheck, NonFiniteVertex) {
   const Error e = error_of({{{0, 0}, {1, 0}, {std::nan(""), 1}}, {}});
   EXPECT_NE(e.detail.find("not finite"), std::string::npos);
