@@ -3,6 +3,7 @@
 // neighbours are dropped (docs/FORMATS.md "Polygons", docs/shapes.md "Validation").
 
 #include <cstddef>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -20,5 +21,10 @@ namespace landsite::detail {
 // closer than `tolerance`; its lexicographically smallest vertex, a corner of its hull, is always
 // kept.
 std::vector<std::size_t> vertices_off_the_line(std::span<const Vec2> ring, double tolerance);
+
+// The polygon of convex_hull's output: ConvexPolygon::from_points' straightness clean-up
+// without its quadratic checks, which a hull (simple, CCW, collinear points dropped) cannot
+// fail. nullopt when no area is left. For hull_containing, which builds thousands per map.
+std::optional<ConvexPolygon> polygon_of_hull(std::span<const Vec2> hull);
 
 }  // namespace landsite::detail

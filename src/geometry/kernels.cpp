@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "geometry/assert.hpp"
+#include "geometry/flat_vertices.hpp"
 #include "landsite/geometry.hpp"
 
 namespace landsite {
@@ -255,6 +256,20 @@ std::vector<Vec2> dropped_points(std::span<const Vec2> hull, const ConvexPolygon
   return dropped;
 }
 
+// Every turn strictly to the left: minkowski_sum's edge merge takes such a list (a segment or a
+// single point it does not).
+bool strictly_convex_ccw(std::span<const Vec2> pts) noexcept {
+  const std::size_t n = pts.size();
+  if (n < 3) return false;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec2 a = pts[i];
+    const Vec2 b = pts[(i + 1) % n];
+    const Vec2 c = pts[(i + 2) % n];
+    if (!(cross(b - a, c - b) > 0.0)) return false;
+  }
+  return signed_area2(pts) > 0.0;
+}
+
 bool holds_points(const ConvexPolygon& polygon, std::span<const Vec2> pts) noexcept {
   for (const Vec2 p : pts) {
     if (!(max_edge_distance(polygon.vertices(), polygon.normals(), p) <= 0.0)) return false;
@@ -266,7 +281,7 @@ bool holds_points(const ConvexPolygon& polygon, std::span<const Vec2> pts) noexc
 
 std::optional<ConvexPolygon> hull_containing(std::vector<Vec2> pts) {
   const std::vector<Vec2> hull = convex_hull(std::move(pts));
-  auto p = ConvexPolygon::from_points(hull);
+  auto p = detail::polygon_of_hull(hull);
   if (!p) return std::nullopt;
   // The kept vertices are hull points themselves; only the dropped ones can lie outside, by at
   // most the straightness tolerance t. If one does, every edge moved out by 2t holds it again.
@@ -280,9 +295,16 @@ std::optional<ConvexPolygon> hull_containing(std::vector<Vec2> pts) {
 std::optional<ConvexPolygon> sum_with_points(const ConvexPolygon& polygon,
                                              std::span<const Vec2> points) {
   std::vector<Vec2> sums;
-  sums.reserve(polygon.size() * points.size());
-  for (const Vec2 v : polygon.vertices()) {
-    for (const Vec2 p : points) sums.push_back(v + p);
+  if (strictly_convex_ccw(points)) {
+    // The sum's vertices are vertex sums found by the edge merge, in O(n + m): the hull of all
+    // n m sums would give the same polygon, at the cost of sorting them.
+    sums.resize(polygon.size() + points.size());
+    sums.resize(minkowski_sum(polygon.vertices(), points, sums));
+  } else {
+    sums.reserve(polygon.size() * points.size());
+    for (const Vec2 v : polygon.vertices()) {
+      for (const Vec2 p : points) sums.push_back(v + p);
+    }
   }
   return hull_containing(std::move(sums));
 }

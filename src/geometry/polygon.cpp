@@ -198,6 +198,15 @@ double straightness_tolerance(std::span<const Vec2> pts) noexcept {
   return std::max(1e-12 * scale_of(pts), 1e-14 * magnitude_of(pts));
 }
 
+std::optional<ConvexPolygon> detail::polygon_of_hull(std::span<const Vec2> hull) {
+  if (hull.size() < 3) return std::nullopt;
+  const double off = straightness_tolerance(hull);
+  const std::vector<Vec2> kept = without_straight_vertices({hull.begin(), hull.end()}, off);
+  // As from_points' zero-area test: a cross product of two edges below scale x off is zero.
+  if (kept.size() < 3 || !(signed_area2(kept) > scale_of(hull) * off)) return std::nullopt;
+  return ConvexPolygon::from_ccw_unchecked(kept);
+}
+
 ConvexPolygon ConvexPolygon::from_ccw_unchecked(std::span<const Vec2> ccw) {
   LANDSITE_ASSERT(ccw.size() >= 3);
   LANDSITE_ASSERT(signed_area2(ccw) > 0.0);
