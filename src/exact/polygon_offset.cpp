@@ -186,12 +186,15 @@ ConvexPolygon grow_polygon(const ConvexPolygon& polygon, double margin) {
   return grow_polygon_by(polygon, margin_polygon(margin, rounding_pad(polygon, margin)));
 }
 
-Scenario grow_hazards(const Scenario& scenario, double margin) {
+Scenario grow_hazards_by(const Scenario& scenario, std::span<const Vec2> growth) {
   Scenario out = scenario;
-  if (!(margin > 0.0)) return out;
-  const std::vector<Vec2> growth = margin_polygon(margin, margin_pad(scenario, margin));
   for (ConvexPolygon& h : out.hazards) h = grow_polygon_by(h, growth);
   return out;
+}
+
+Scenario grow_hazards(const Scenario& scenario, double margin) {
+  if (!(margin > 0.0)) return scenario;
+  return grow_hazards_by(scenario, margin_polygon(margin, margin_pad(scenario, margin)));
 }
 
 }  // namespace landsite

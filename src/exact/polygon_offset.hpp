@@ -66,6 +66,10 @@ ConvexPolygon grow_polygon_by(const ConvexPolygon& polygon, std::span<const Vec2
 /// unchanged.
 ConvexPolygon grow_polygon(const ConvexPolygon& polygon, double margin);
 
+/// The scenario with every hazard replaced by grow_polygon_by(hazard, growth); region, lander,
+/// target and weights unchanged.
+Scenario grow_hazards_by(const Scenario& scenario, std::span<const Vec2> growth);
+
 /// The scenario with every hazard grown by `margin`: hazard (+) margin_polygon(margin,
 /// margin_pad(scenario, margin)), the same polygon for every hazard (so that the exact solver's
 /// bound can relax the hazards themselves, docs/certificate.md section 8.1); region, lander,

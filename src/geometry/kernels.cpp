@@ -210,12 +210,19 @@ std::vector<Vec2> convex_hull(std::vector<Vec2> pts) {
   return hull;
 }
 
+namespace {
+
+// Every point at least `depth` inside the polygon (contains with a tolerance of -depth).
+bool holds_points(const ConvexPolygon& polygon, std::span<const Vec2> pts, double depth) noexcept {
+  return std::all_of(pts.begin(), pts.end(),
+                     [&](const Vec2 p) { return contains(polygon, p, -depth); });
+}
+
+}  // namespace
+
 bool holds_with_room(const ConvexPolygon& outer, const ConvexPolygon& inner,
                      double depth) noexcept {
-  for (const Vec2 v : inner.vertices()) {
-    if (!(max_edge_distance(outer.vertices(), outer.normals(), v) <= -depth)) return false;
-  }
-  return true;
+  return holds_points(outer, inner.vertices(), depth);
 }
 
 std::optional<ConvexPolygon> mitered_offset(const ConvexPolygon& polygon, double d) {
@@ -270,13 +277,6 @@ bool strictly_convex_ccw(std::span<const Vec2> pts) noexcept {
   return signed_area2(pts) > 0.0;
 }
 
-bool holds_points(const ConvexPolygon& polygon, std::span<const Vec2> pts) noexcept {
-  for (const Vec2 p : pts) {
-    if (!(max_edge_distance(polygon.vertices(), polygon.normals(), p) <= 0.0)) return false;
-  }
-  return true;
-}
-
 }  // namespace
 
 std::optional<ConvexPolygon> hull_containing(std::vector<Vec2> pts) {
@@ -286,9 +286,9 @@ std::optional<ConvexPolygon> hull_containing(std::vector<Vec2> pts) {
   // The kept vertices are hull points themselves; only the dropped ones can lie outside, by at
   // most the straightness tolerance t. If one does, every edge moved out by 2t holds it again.
   const std::vector<Vec2> dropped = dropped_points(hull, *p);
-  if (holds_points(*p, dropped)) return std::move(*p);
+  if (holds_points(*p, dropped, 0.0)) return std::move(*p);
   auto wide = mitered_offset(*p, 2.0 * straightness_tolerance(hull));
-  if (!wide || !holds_points(*wide, hull)) return std::nullopt;
+  if (!wide || !holds_points(*wide, hull, 0.0)) return std::nullopt;
   return wide;
 }
 

@@ -77,7 +77,7 @@ bool proper_crossing(Vec2 a, Vec2 b, Vec2 c, Vec2 d, double eps_area) {
 // the given one to within the tolerance, never a corner cut off. A kept vertex whose turn is not
 // a strict left turn (rounding of a nearly straight run) is then dropped as well; that only
 // adds the sliver between it and its neighbours' edge.
-std::vector<Vec2> without_straight_vertices(const std::vector<Vec2>& v, double tolerance) {
+std::vector<Vec2> without_straight_vertices(std::span<const Vec2> v, double tolerance) {
   std::vector<Vec2> kept;
   for (std::size_t i : detail::vertices_off_the_line(v, tolerance)) kept.push_back(v[i]);
   for (bool changed = true; changed && kept.size() >= 3;) {  // until every turn is to the left
@@ -201,7 +201,7 @@ double straightness_tolerance(std::span<const Vec2> pts) noexcept {
 std::optional<ConvexPolygon> detail::polygon_of_hull(std::span<const Vec2> hull) {
   if (hull.size() < 3) return std::nullopt;
   const double off = straightness_tolerance(hull);
-  const std::vector<Vec2> kept = without_straight_vertices({hull.begin(), hull.end()}, off);
+  const std::vector<Vec2> kept = without_straight_vertices(hull, off);
   // As from_points' zero-area test: a cross product of two edges below scale x off is zero.
   if (kept.size() < 3 || !(signed_area2(kept) > scale_of(hull) * off)) return std::nullopt;
   return ConvexPolygon::from_ccw_unchecked(kept);

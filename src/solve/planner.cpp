@@ -159,12 +159,13 @@ SolveResult Planner::Impl::solve(Vec2 target, const SolveSettings& settings) {
     // Safety margin: every method solves, and verifies against, the hazards grown by it
     // (grow_hazards: the grown polygons contain hazard (+) disc(margin)).
     if (!grown || grown_margin != settings.margin) {
-      grown = std::make_unique<Planner>(grow_hazards(scenario, settings.margin), options);
       // Every grown hazard holds the hazard (+) one polygon: the exact method's bound relaxes
       // the hazards themselves and adds it (docs/certificate.md section 8.1, "Relaxing grown
-      // hazards").
-      grown->set_hazard_growth(
-          scenario.hazards, margin_polygon(settings.margin, margin_pad(scenario, settings.margin)));
+      // hazards"), so both are given the same polygon.
+      const std::vector<Vec2> growth =
+          margin_polygon(settings.margin, margin_pad(scenario, settings.margin));
+      grown = std::make_unique<Planner>(grow_hazards_by(scenario, growth), options);
+      grown->set_hazard_growth(scenario.hazards, growth);
       grown_margin = settings.margin;
     }
     SolveSettings inner = settings;
