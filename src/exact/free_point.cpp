@@ -287,6 +287,16 @@ std::span<const Vec2> core_of(const ObstacleSet& obstacles, std::size_t i, const
   return {ws.core.data() + ws.core_begin[i], ws.core_size[i]};
 }
 
+// Deeper than `depth` behind every edge; the first edge that p is not behind settles it.
+bool behind_every_edge(const ObstacleSet& obstacles, std::size_t i, Vec2 p, double depth) noexcept {
+  const auto v = obstacles.vertices(i);
+  const auto n = obstacles.normals(i);
+  for (std::size_t e = 0; e < v.size(); ++e) {
+    if (!(dot(n[e], p - v[e]) < -depth)) return false;
+  }
+  return true;
+}
+
 bool inside(const ObstacleSet& obstacles, std::size_t i, const FreePointQuery& q, Vec2 p,
             FreePointWorkspace* ws) {
   // Deeper than inside_tol inside the obstacle implies as deep inside its box.
@@ -294,13 +304,7 @@ bool inside(const ObstacleSet& obstacles, std::size_t i, const FreePointQuery& q
   if (ws != nullptr && obstacles.vertices(i).size() > kBinarySearchVertices) {
     return strictly_inside_convex(core_of(obstacles, i, q, *ws), p);
   }
-  // Deeper than inside_tol behind every edge; the first edge that p is not behind settles it.
-  const auto v = obstacles.vertices(i);
-  const auto n = obstacles.normals(i);
-  for (std::size_t e = 0; e < v.size(); ++e) {
-    if (!(dot(n[e], p - v[e]) < -q.inside_tol)) return false;
-  }
-  return true;
+  return behind_every_edge(obstacles, i, p, q.inside_tol);
 }
 
 // is_free, testing first the obstacle that blocked the previous candidate: candidates come in
@@ -409,6 +413,10 @@ bool is_free_hinted(const ObstacleSet& obstacles, const FreePointQuery& q, Vec2 
 }
 
 }  // namespace
+
+bool deeper_than(const ObstacleSet& obstacles, std::size_t i, Vec2 p, double depth) noexcept {
+  return obstacles.box(i).inflated(-depth).contains(p) && behind_every_edge(obstacles, i, p, depth);
+}
 
 bool is_free(const ObstacleSet& obstacles, const FreePointQuery& q, Vec2 p) noexcept {
   std::size_t hint = obstacles.size();

@@ -97,6 +97,9 @@ double weighted_distance_to_box(Vec2 weights, Vec2 target, const Box2& box) noex
 /// The W-closest point of segment [a, b] to `target`.
 Vec2 weighted_projection(Vec2 weights, Vec2 a, Vec2 b, Vec2 target) noexcept;
 
+/// True when p lies deeper than `depth` inside obstacle i (behind every edge by more).
+bool deeper_than(const ObstacleSet& obstacles, std::size_t i, Vec2 p, double depth) noexcept;
+
 /// True when p is in the region (within inside_tol) and no obstacle contains p deeper than
 /// inside_tol.
 bool is_free(const ObstacleSet& obstacles, const FreePointQuery& q, Vec2 p) noexcept;

@@ -203,11 +203,13 @@ void HeadingSolver::build_obstacles(double theta_rad, const Box2& query_box, Vec
     }
   }
   const std::uint32_t hazard_count = static_cast<std::uint32_t>(scenario_.hazards.size());
-  // With grown hazards (set_hazard_growth) the interval bounds relax base (+) A(theta), so the
-  // exact obstacles of the solver's own set come with those sums, one per obstacle and in the
-  // same order: the two bounds of a node share them.
-  const bool with_base = !growth_.empty() && &out == &obstacles_;
-  base_obstacles_.clear();
+  // With grown hazards (set_hazard_growth) the interval bounds relax base (+) A(theta): built
+  // for the solver's own set as its obstacles are relaxed (relax_one), and shared by the two
+  // bounds of a node.
+  if (&out == &obstacles_) {
+    base_obstacles_.clear();
+    base_slot_.clear();
+  }
   for (std::size_t h = 0; h < rotated_.size() && !near_.empty(); ++h) {
     for (std::uint32_t k : near_) {
       const ConvexPolygon& hazard = scenario_.hazards[k];
@@ -222,7 +224,6 @@ void HeadingSolver::build_obstacles(double theta_rad, const Box2& query_box, Vec
       const std::size_t n = minkowski_sum(hazard.vertices(), hazard.normals(), rotated_[h],
                                           rotated_normals_[h], slot, out.reserved_normals(room));
       out.commit_with_normals(n, static_cast<std::uint32_t>(h) * hazard_count + k);
-      if (with_base) add_base_obstacle(h, k, base_obstacles_);
     }
   }
   for (std::size_t i = 0; i < keep_outs_.size(); ++i) {
@@ -244,50 +245,104 @@ void HeadingSolver::add_base_obstacle(std::size_t h, std::size_t k, ObstacleSet&
                           0);
 }
 
-void HeadingSolver::erode_obstacles(const ObstacleSet& from, double half_width, double extra,
-                                    Vec2 centre, ObstacleSet& to) {
-  to.clear();
+void HeadingSolver::begin_relaxation(double half_width, double extra, Vec2 centre) {
+  const double merge_tol = 1e-3 * scenario_.tolerance();
+  find_foot_points(half_width, extra + merge_tol, centre);
+  coarse_now_ = 2.0 * std::abs(half_width) >= coarse_min_width_;
+}
+
+void HeadingSolver::relax_one(std::size_t i, double half_width, double extra, Vec2 centre) {
   // Dropping near-duplicate vertices of an eroded obstacle only shrinks it (see erode_convex);
   // 1e-12 D_sr is far below any length that matters and far above rounding.
   const double merge_tol = 1e-3 * scenario_.tolerance();
   const std::uint32_t hazard_count = static_cast<std::uint32_t>(scenario_.hazards.size());
-  find_foot_points(half_width, extra + merge_tol, centre);
-  coarse_now_ = 2.0 * std::abs(half_width) >= coarse_min_width_;
-  for (std::size_t i = 0; i < from.size(); ++i) {
-    const std::uint32_t tag = from.tag(i);
-    const auto v = from.vertices(i);
-    // Once stopped, `to` is incomplete: the caller sees stopped() and uses nothing of it.
-    if (meter_.charge(4 * static_cast<std::int64_t>(v.size()))) return;
-    if (tag < kKeepOutTag) {
-      const std::size_t h = tag / hazard_count;
-      const std::size_t k = tag % hazard_count;
-      if (growth_.empty()) {
-        relax_obstacle(v, from.normals(i), h, k, tag, half_width, extra, centre, to);
-        continue;
-      }
-      // Grown hazards: relax base (+) A(theta_m), built with the obstacles or now.
-      const bool cached = &from == &obstacles_ && i < base_obstacles_.size();
-      if (!cached) {
-        base_scratch_.clear();
-        add_base_obstacle(h, k, base_scratch_);
-      }
-      const ObstacleSet& base = cached ? base_obstacles_ : base_scratch_;
-      const std::size_t b = cached ? i : 0;
-      relax_obstacle(base.vertices(b), base.normals(b), h, k, tag, half_width, extra, centre, to);
-      continue;
+  const std::uint32_t tag = obstacles_.tag(i);
+  const auto v = obstacles_.vertices(i);
+  // Once stopped, eroded_ is incomplete: the caller sees stopped() and uses nothing of it.
+  if (meter_.charge(4 * static_cast<std::int64_t>(v.size()))) return;
+  if (tag < kKeepOutTag) {
+    const std::size_t h = tag / hazard_count;
+    const std::size_t k = tag % hazard_count;
+    if (growth_.empty()) {
+      relax_obstacle(v, obstacles_.normals(i), h, k, tag, half_width, extra, centre, eroded_);
+      return;
     }
-    // A keep-out does not turn; about F + centre it moves by R(delta) centre - centre, at most
-    // |centre| 2 sin(w / 2) (docs/certificate.md section 3, "Kind 3").
-    const double moved = norm(centre) * 2.0 * std::sin(0.5 * std::min(std::abs(half_width), kPi));
-    if (clip_.size() < 2 * v.size()) clip_.resize(2 * v.size());  // keep-outs: 64 vertices
-    const std::span<Vec2> slot = to.reserve_vertices(2 * v.size());
-    const std::size_t m = erode_convex(v, from.normals(i), extra + moved, merge_tol, slot,
-                                       {clip_.data(), 2 * v.size()});
-    if (m == 0) {
-      to.cancel();
-    } else {
-      to.commit(m, tag);
+    // Grown hazards: relax base (+) A(theta_m), built the first time a bound of this node needs
+    // it.
+    if (base_slot_.size() < obstacles_.size()) base_slot_.resize(obstacles_.size(), kNoBase);
+    if (base_slot_[i] == kNoBase) {
+      base_slot_[i] = static_cast<std::uint32_t>(base_obstacles_.size());
+      add_base_obstacle(h, k, base_obstacles_);
     }
+    const std::size_t b = base_slot_[i];
+    relax_obstacle(base_obstacles_.vertices(b), base_obstacles_.normals(b), h, k, tag, half_width,
+                   extra, centre, eroded_);
+    return;
+  }
+  // A keep-out does not turn; about F + centre it moves by R(delta) centre - centre, at most
+  // |centre| 2 sin(w / 2) (docs/certificate.md section 3, "Kind 3").
+  const double moved = norm(centre) * 2.0 * std::sin(0.5 * std::min(std::abs(half_width), kPi));
+  if (clip_.size() < 2 * v.size()) clip_.resize(2 * v.size());  // keep-outs: 64 vertices
+  const std::span<Vec2> slot = eroded_.reserve_vertices(2 * v.size());
+  const std::size_t m = erode_convex(v, obstacles_.normals(i), extra + moved, merge_tol, slot,
+                                     {clip_.data(), 2 * v.size()});
+  if (m == 0) {
+    eroded_.cancel();
+  } else {
+    eroded_.commit(m, tag);
+  }
+}
+
+// The interval bound's nearest free point, relaxing only the obstacles that can matter
+// (docs/certificate.md section 4, "Lazy relaxation"). The free set of any subset of the relaxed
+// obstacles holds the free set of all of them, so its nearest point is never farther: still a
+// lower bound. Each relaxed obstacle lies inside its exact one C_hk(theta_m), so a point that no
+// exact obstacle of the rest holds deeper than the depth test's tolerance is free of their
+// relaxed obstacles too; once the nearest free point of the subset is such a point, it is the
+// nearest free point of the whole set. Otherwise the obstacles that hold it are relaxed and
+// added, and the query runs again: a handful of rounds, each on a few obstacles, where relaxing
+// every obstacle within the limit cost more than the queries (about half of them end up
+// relaxed on the paper map).
+std::optional<FreePoint> HeadingSolver::relaxed_free_point(double half_width, Vec2 centre,
+                                                           double limit, Vec2 sweep, double grow) {
+  eroded_.clear();
+  begin_relaxation(half_width, bound_slack_, centre);
+  // Half the free-point query's own depth tolerance (free_point()): a relaxed obstacle, inside
+  // its exact one up to rounding, then holds the point by less than the query counts as inside.
+  const double depth = 0.05 * scenario_.tolerance();
+  relaxed_mark_.assign(obstacles_.size(), 0);
+  // Adds obstacle i's relaxation; true when it holds p as the query would count it.
+  const auto relax_holding = [&](std::size_t i, Vec2 p) {
+    relaxed_mark_[i] = 1;
+    const std::size_t before = eroded_.size();
+    relax_one(i, half_width, bound_slack_, centre);
+    return eroded_.size() > before && deeper_than(eroded_, before, p, 2.0 * depth);
+  };
+  // The obstacles that hold the target are nearly always among those that matter.
+  for (std::size_t i = 0; i < obstacles_.size(); ++i) {
+    if (deeper_than(obstacles_, i, prepared_target_, depth)) relax_holding(i, prepared_target_);
+  }
+  for (;;) {
+    if (meter_.expired()) return std::nullopt;
+    const auto found = free_point(eroded_, prepared_target_, limit, sweep, grow);
+    if (!found || meter_.charge(static_cast<std::int64_t>(obstacles_.size()))) return found;
+    bool blocked = false;
+    for (std::size_t i = 0; i < obstacles_.size(); ++i) {
+      if (relaxed_mark_[i] != 0 || !deeper_than(obstacles_, i, found->p, depth)) continue;
+      if (meter_.charge(static_cast<std::int64_t>(obstacles_.vertices(i).size()))) {
+        return std::nullopt;
+      }
+      blocked = relax_holding(i, found->p) || blocked;
+    }
+    if (!blocked) return found;
+  }
+}
+
+void HeadingSolver::relax_prepared(double half_width, Vec2 centre) {
+  eroded_.clear();
+  begin_relaxation(std::abs(half_width), bound_slack_, centre);
+  for (std::size_t i = 0; i < obstacles_.size() && !meter_.expired(); ++i) {
+    relax_one(i, std::abs(half_width), bound_slack_, centre);
   }
 }
 
@@ -451,7 +506,7 @@ void HeadingSolver::relax_obstacle(std::span<const Vec2> exact, std::span<const 
       // Testing every edge of a large hazard for every point would cost the square of its
       // vertices: such a point is left out instead (the hull only shrinks).
       if (!inside && nh <= kMaxTestedVertices) {
-        meter_.charge(static_cast<std::int64_t>(nh));  // read by erode_obstacles' next step
+        meter_.charge(static_cast<std::int64_t>(nh));  // read by relaxed_free_point
         const Vec2 p = hv[hj] + d;
         inside = true;
         for (std::size_t e = 0; e < nh && inside; ++e) {
@@ -597,9 +652,8 @@ std::optional<FreePoint> HeadingSolver::solve_within(double theta_rad, double ha
   build_obstacles(theta_rad, reach_box(target, limit), target, limit, obstacles_);
   if (meter_.expired()) return std::nullopt;
   if (half_width < 0.0) return free_point(obstacles_, target, limit);
-  erode_obstacles(obstacles_, half_width, bound_slack_, {0.0, 0.0}, eroded_);
-  if (meter_.expired()) return std::nullopt;
-  return free_point(eroded_, target, limit);
+  prepared_target_ = target;
+  return relaxed_free_point(half_width, {0.0, 0.0}, limit, {0.0, 0.0}, 0.0);
 }
 
 std::optional<FreePoint> HeadingSolver::search(double theta_rad, double half_width, Vec2 target,
@@ -637,9 +691,7 @@ void HeadingSolver::prepare(double theta_rad, Vec2 target, double limit) {
 }
 
 std::optional<FreePoint> HeadingSolver::prepared_bound(double half_width, double limit) {
-  erode_obstacles(obstacles_, std::abs(half_width), bound_slack_, {0.0, 0.0}, eroded_);
-  if (meter_.expired()) return std::nullopt;
-  return free_point(eroded_, prepared_target_, limit);
+  return relaxed_free_point(std::abs(half_width), {0.0, 0.0}, limit, {0.0, 0.0}, 0.0);
 }
 
 std::optional<FreePoint> HeadingSolver::prepared_solve(double limit) {
@@ -658,12 +710,10 @@ std::optional<FreePoint> HeadingSolver::prepared_bound_about(Vec2 centre, double
   const double w = std::min(std::abs(half_width), kPi);
   const double c = norm(centre);
   if (c == 0.0) return prepared_bound(half_width, limit);
-  erode_obstacles(obstacles_, w, bound_slack_, centre, eroded_);
-  if (meter_.expired()) return std::nullopt;
   const double w_max = std::sqrt(std::max(scenario_.weights.x, scenario_.weights.y));
   const double sag = w_max * c * 2.0 * std::sin(0.5 * w) * std::sin(0.5 * w) * (1.0 + 1e-12);
   const double grow = c * 2.0 * std::sin(0.5 * w) * (1.0 + 1e-12);
-  auto found = free_point(eroded_, prepared_target_, limit + sag, perp(centre) * std::sin(w), grow);
+  auto found = relaxed_free_point(w, centre, limit + sag, perp(centre) * std::sin(w), grow);
   if (!found) return std::nullopt;
   found->distance = std::max(0.0, found->distance - sag);
   return found;

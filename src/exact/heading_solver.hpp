@@ -91,8 +91,12 @@ class HeadingSolver {
 
   /// The obstacles of the last local solve (for pictures and tests).
   [[nodiscard]] const ObstacleSet& obstacles() const noexcept { return obstacles_; }
-  /// The relaxed obstacles of the last interval bound (for tests).
+  /// The relaxed obstacles of the last interval bound (for tests): only those the bound needed
+  /// (docs/certificate.md section 4, "Lazy relaxation"), or all of them after relax_prepared().
   [[nodiscard]] const ObstacleSet& bound_obstacles() const noexcept { return eroded_; }
+  /// Relaxes every prepared obstacle for the interval of that half-width, the lander turning
+  /// about F + centre, into bound_obstacles() (for tests and pictures).
+  void relax_prepared(double half_width, Vec2 centre);
 
   /// Builds C_hk(theta) for the hazards whose boxes meet `query_box` into `out`; the tag of
   /// C_hk is h * hazard_count + k. Obstacles whose box is at W-distance >= limit from target
@@ -124,17 +128,22 @@ class HeadingSolver {
 
  private:
   void reserve_workspaces(std::size_t largest_obstacle);
-  // Writes the obstacles `from` (built at the heading of rotated_) relaxed for the interval
-  // bound of half-width w into `to`; keep-outs are eroded by `extra`, C_hk as in
-  // relax_obstacle.
-  void erode_obstacles(const ObstacleSet& from, double half_width, double extra, Vec2 centre,
-                       ObstacleSet& to);
-  // Appends to `to` a convex subset of every C_hk(theta), |theta - theta_m| <= w (see the
-  // comment in the .cpp file); `exact` is C_hk(theta_m), A = rotated_[h]. The lander turns
-  // about F + centre, and the set is a subset of C_hk(theta) + R(theta - theta_m) centre - centre.
+  // The relaxation of the prepared obstacles (built at the heading of rotated_) for the
+  // interval bound of half-width w, in two steps: what one bound shares (the kind-2b points,
+  // the growth to add), then obstacle i of obstacles_, appended to eroded_ (keep-outs eroded by
+  // `extra`, C_hk as in relax_obstacle).
+  void begin_relaxation(double half_width, double extra, Vec2 centre);
+  void relax_one(std::size_t i, double half_width, double extra, Vec2 centre);
+  // The nearest free point outside the relaxations of the prepared obstacles, relaxing only
+  // those that can hold it (the .cpp file; docs/certificate.md section 4).
+  std::optional<FreePoint> relaxed_free_point(double half_width, Vec2 centre, double limit,
+                                              Vec2 sweep, double grow);
   // Fills foot_ with the kind-2b point of every lander edge for the interval bound about to
   // relax the obstacles (edge_foot_point in the .cpp; nullopt where there is none).
   void find_foot_points(double half_width, double margin, Vec2 centre);
+  // Appends to `to` a convex subset of every C_hk(theta), |theta - theta_m| <= w (see the
+  // comment in the .cpp file); `exact` is C_hk(theta_m), A = rotated_[h]. The lander turns
+  // about F + centre, and the set is a subset of C_hk(theta) + R(theta - theta_m) centre - centre.
   void relax_obstacle(std::span<const Vec2> exact, std::span<const Vec2> exact_normals,
                       std::size_t h, std::size_t k, std::uint32_t tag, double half_width,
                       double extra, Vec2 centre, ObstacleSet& to);
@@ -180,11 +189,13 @@ class HeadingSolver {
   std::vector<Vec2> coarse_growth_;
   std::vector<Vec2> coarse_growth_normals_;
   double coarse_min_width_ = kInf;
-  bool coarse_now_ = false;            // erode_obstacles: this bound adds coarse_growth_
-  ObstacleSet base_obstacles_;         // base hazard (+) A(theta_m), one per obstacle of obstacles_
-  ObstacleSet base_scratch_;           // the same for an obstacle of another set
-  std::vector<Vec2> relaxed_;          // hull of the relaxed base obstacle
-  std::vector<Vec2> relaxed_normals_;  // commit_relaxed's scratch
+  bool coarse_now_ = false;     // begin_relaxation: this bound adds coarse_growth_
+  ObstacleSet base_obstacles_;  // base hazard (+) A(theta_m), built as obstacles_ are relaxed
+  static constexpr std::uint32_t kNoBase = 0xFFFFFFFFu;
+  std::vector<std::uint32_t> base_slot_;     // per obstacle of obstacles_: its base, or kNoBase
+  std::vector<unsigned char> relaxed_mark_;  // relaxed_free_point: obstacle i relaxed already
+  std::vector<Vec2> relaxed_;                // hull of the relaxed base obstacle
+  std::vector<Vec2> relaxed_normals_;        // commit_relaxed's scratch
   std::span<const ConvexPolygon> keep_outs_;
   ObstacleSet obstacles_;  // exact, at the last heading built
   ObstacleSet eroded_;     // the interval bound's

@@ -106,6 +106,7 @@ TEST(IntervalBound, RelaxedObstaclesLieInsideTheExactOnesAtEveryHeadingOfTheInte
     for (const double w : {0.4, 0.1, 0.01, 1e-4}) {
       const double theta_m = -kPi + 2.0 * kPi * unit(rng);
       relaxed.interval_bound(theta_m, w, target, 3.0);
+      relaxed.relax_prepared(w, {0.0, 0.0});  // all of them, not only those the bound needed
       const ObstacleSet& r = relaxed.bound_obstacles();
       ASSERT_GT(r.size(), 0u);
       for (int j = 0; j < 8; ++j) {

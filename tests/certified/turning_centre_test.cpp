@@ -80,6 +80,7 @@ TEST(TurningCentre, RelaxedObstaclesHoldAtEveryHeadingAboutAnyCentre) {
       for (const Vec2 c : {random_centre, Vec2{0.0, 0.0}}) {
         solver.prepare(theta_m, *s.target, 3.0);
         solver.prepared_bound_about(c, w, 3.0);
+        solver.relax_prepared(w, c);  // all of them, not only those the bound needed
         const ObstacleSet& r = solver.bound_obstacles();
         ASSERT_GT(r.size(), 0u);
         for (int j = 0; j < 12; ++j) {
@@ -113,6 +114,7 @@ TEST(TurningCentre, RoundPiecesRelaxedObstaclesHoldAtEveryHeading) {
       const double theta_m = -kPi + 2.0 * kPi * unit(rng);
       solver.prepare(theta_m, *s.target, 3.0);
       solver.prepared_bound_about({0.0, 0.0}, w, 3.0);
+      solver.relax_prepared(w, {0.0, 0.0});
       const ObstacleSet& r = solver.bound_obstacles();
       ASSERT_GT(r.size(), 0u);
       for (int j = 0; j < 12; ++j) {
@@ -150,6 +152,7 @@ TEST(TurningCentre, GrownHazardsRelaxedAsBasePlusGrowthHoldAtEveryHeading) {
       for (const Vec2 c : {random_centre, Vec2{0.0, 0.0}}) {
         solver.prepare(theta_m, *s.target, 3.0);
         const auto b = solver.prepared_bound_about(c, w, 3.0);
+        solver.relax_prepared(w, c);
         const ObstacleSet& r = solver.bound_obstacles();
         // About a far centre a wide interval can erode every obstacle away; about F, never.
         if (c.x == 0.0 && c.y == 0.0) {

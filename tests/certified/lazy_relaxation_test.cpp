@@ -1,0 +1,89 @@
+// The interval bound relaxes only the obstacles that can hold its answer (docs/certificate.md
+// section 4, "Lazy relaxation"). Against the bound computed the plain way: every prepared
+// obstacle relaxed, and one nearest-free-point query over all of them.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+#include <string>
+
+#include "core/hazard_index.hpp"
+#include "exact/free_point.hpp"
+#include "exact/heading_solver.hpp"
+#include "landsite/robust.hpp"
+#include "support/maps.hpp"
+
+namespace landsite {
+namespace {
+
+using testing::lopsided_lander;
+using testing::paper_lander;
+using testing::random_map;
+
+// The bound about F from all relaxed obstacles of the last prepare(), with the query the solver
+// itself makes (the region, the W-norm, a tenth of the tolerance as the depth that counts).
+std::optional<FreePoint> bound_from_every_obstacle(HeadingSolver& solver, const Scenario& s,
+                                                   Vec2 target, double half_width, double limit) {
+  solver.relax_prepared(half_width, {0.0, 0.0});
+  FreePointQuery q;
+  q.target = target;
+  q.weights = s.weights;
+  q.region = s.region;
+  q.limit = limit;
+  q.inside_tol = 0.1 * s.tolerance();
+  FreePointWorkspace ws;
+  return nearest_free_point(solver.bound_obstacles(), q, ws);
+}
+
+void expect_same_bound(const Scenario& s, HeadingSolver& solver, unsigned seed, int& compared) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  for (int i = 0; i < 60; ++i) {
+    const Vec2 target{10.0 * unit(rng), 10.0 * unit(rng)};
+    const double theta_m = -kPi + 2.0 * kPi * unit(rng);
+    const double w = std::pow(10.0, -4.0 * unit(rng));
+    const double limit = 0.5 + 3.0 * unit(rng);
+    solver.prepare(theta_m, target, limit);
+    const auto lazy = solver.prepared_bound(w, limit);
+    const auto full = bound_from_every_obstacle(solver, s, target, w, limit);
+    const std::string where = "seed " + std::to_string(seed) + " case " + std::to_string(i);
+    ASSERT_EQ(lazy.has_value(), full.has_value()) << where;
+    if (!lazy) continue;
+    // The same point set, so the same nearest distance up to the rounding of the candidates.
+    EXPECT_NEAR(lazy->distance, full->distance, 1e-12) << where;
+    ++compared;
+  }
+}
+
+TEST(LazyRelaxation, GivesTheBoundOfEveryRelaxedObstacle) {
+  int compared = 0;
+  for (unsigned seed = 71; seed < 75; ++seed) {
+    const Scenario s =
+        random_map(seed, 30, 10.0, 0.2, 1.5, seed % 2 ? lopsided_lander() : paper_lander());
+    const HazardIndex index(s.hazards);
+    HeadingSolver solver(s, index);
+    expect_same_bound(s, solver, seed, compared);
+  }
+  EXPECT_GT(compared, 150);  // most cases have a free point within the limit
+}
+
+TEST(LazyRelaxation, GivesTheBoundOfEveryRelaxedObstacleWithGrownHazards) {
+  int compared = 0;
+  for (unsigned seed = 81; seed < 85; ++seed) {
+    const Scenario original =
+        random_map(seed, 30, 10.0, 0.2, 1.5, seed % 2 ? lopsided_lander() : paper_lander());
+    ErrorBounds bounds;
+    bounds.dispersion = {0.25, 0.1, 0.3 * seed};
+    bounds.heading_error_rad = 0.03;
+    const Scenario s = robust_scenario(original, bounds);
+    const HazardIndex index(s.hazards);
+    HeadingSolver solver(s, index);
+    solver.set_hazard_growth(original.hazards, ellipse_polygon(bounds.dispersion));
+    expect_same_bound(s, solver, seed, compared);
+  }
+  EXPECT_GT(compared, 100);
+}
+
+}  // namespace
+}  // namespace landsite
