@@ -22,10 +22,11 @@ namespace landsite {
 /// max(a, b) (1 / cos(pi / 16) - 1) < 1.97 % of max(a, b) outside the ellipse (32 sides: 0.49 %,
 /// but the exact solve on the paper map took 1.5 times as long).
 inline constexpr int kEllipseSides = 16;
-/// Largest heading step of a piece's rotation hull: the tangent points lie within
-/// r (1 / cos(2 deg) - 1) < 6.1e-4 r outside the arcs that the vertices sweep (a heading error
-/// of up to 2 degrees takes one step: three points per vertex; 2-degree steps took 1.2 times as
-/// long on the paper map and are within 1.6e-4 r, far below the hull's own 2 r sin(D / 2)).
+/// Largest heading step of a piece's rotation hull: each arc between two steps lies within its
+/// sagitta r (1 - cos(2 deg)) < 6.1e-4 r of its chord (a heading error of up to 2 degrees takes
+/// one step: two copies of the piece; smaller steps add copies for little: the hull's own
+/// 2 r sin(D / 2) dominates, and with the earlier tangent-point hull 2-degree steps took 1.2 times
+/// as long on the paper map).
 inline constexpr double kRotationStepRad = 4.0 * kPi / 180.0;
 
 /// A convex polygon containing the ellipse: the regular kEllipseSides-gon circumscribing the
@@ -34,10 +35,10 @@ inline constexpr double kRotationStepRad = 4.0 * kPi / 180.0;
 /// an axis is 0.
 std::vector<Vec2> ellipse_polygon(const Dispersion& dispersion);
 
-/// A convex polygon containing the union of R(d) piece over |d| <= half_range: the hull of
-/// every vertex rotated to the headings -h, -h + step, ..., h and of the tangent points
-/// R(mid) v / cos(step / 2) between them (each vertex's arc lies in the triangle of its two ends
-/// and their tangent point). half_range = 0 returns the piece.
+/// A convex polygon containing the union of R(d) piece over |d| <= half_range: the hull of the
+/// piece rotated to the headings -h, -h + step, ..., h, with its edges moved out by the largest
+/// sagitta of a vertex's arc over one step (each arc lies within it of its chord, which the hull
+/// holds) and its corners mitered. half_range = 0 returns the piece.
 ConvexPolygon rotation_hull(const ConvexPolygon& piece, double half_range);
 
 /// The conservative scenario: every hazard replaced by the hull of hazard (+) ellipse polygon

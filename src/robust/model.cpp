@@ -54,18 +54,24 @@ ConvexPolygon rotation_hull(const ConvexPolygon& piece, double half_range) {
   if (!(half_range > 0.0)) return piece;
   const int steps = std::max(1, static_cast<int>(std::ceil(2.0 * half_range / kRotationStepRad)));
   const double step = 2.0 * half_range / steps;
-  const double tangent_reach = kRoundingPad / std::cos(0.5 * step);
   std::vector<Vec2> pts;
-  pts.reserve(piece.size() * (2 * steps + 1));
+  pts.reserve(piece.size() * (steps + 1));
   for (const Vec2 v : piece.vertices()) {
-    // The arc of v between headings d_j and d_j + step lies in the triangle of its ends and
-    // the meeting point of their tangents, R(d_j + step / 2) v / cos(step / 2).
     for (int j = 0; j <= steps; ++j) pts.push_back(rotate(v, -half_range + j * step));
-    for (int j = 0; j < steps; ++j) {
-      pts.push_back(rotate(v, -half_range + (j + 0.5) * step) * tangent_reach);
-    }
   }
-  return hull_polygon(pts, piece);
+  const ConvexPolygon copies = hull_polygon(pts, piece);
+  // The arc of v between headings d_j and d_j + step lies within its sagitta
+  // |v| (1 - cos(step / 2)) = 2 |v| sin^2(step / 4) of the chord between its ends, which the
+  // hull of the rotated copies holds; so the hull with its edges moved out by the largest
+  // sagitta holds every arc. 2 t more covers the polygon clean-up of the offset (which moves
+  // the boundary by less than its straightness tolerance t, as in hull_containing), and a
+  // relative 1e-12 the rounding of the rotations, some 1e-16 of a coordinate.
+  const double r = piece.radius_about({0.0, 0.0});
+  const double quarter = std::sin(0.25 * step);
+  const double sagitta = 2.0 * r * quarter * quarter * kRoundingPad + 1e-12 * r;
+  const double clean_up = 2.0 * straightness_tolerance(copies.vertices());
+  // Not reachable otherwise: an offset of a valid polygon is valid.
+  return mitered_offset(copies, sagitta + clean_up).value_or(copies);
 }
 
 Scenario robust_scenario(const Scenario& scenario, const ErrorBounds& bounds) {

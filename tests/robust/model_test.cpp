@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -74,11 +75,26 @@ TEST(RotationHull, SlackBoundsTheDistanceToTheSweptSet) {
     const ErrorBounds bounds{{}, deg * kPi / 180.0};
     const double slack = model_slack(s, bounds).lander_slack;
     EXPECT_GT(slack, 0.0);
-    // Analytic bound: a vertex at radius r moves 2 r sin(d / 2) under rotation, and the tangent
-    // points add r (1 / cos(step / 2) - 1).
-    EXPECT_LE(slack, s.lander_radius() * (2.0 * std::sin(bounds.heading_error_rad / 2.0) +
-                                          1.0 / std::cos(kRotationStepRad / 2.0) - 1.0) +
-                         1e-12);
+    // Analytic bound (docs/certificate.md 8.1): a vertex of the copies' hull is a vertex at
+    // radius r turned by at most D, 2 r sin(D / 2) from it, and the offset by the sagitta
+    // r (1 - cos(step / 2)) moves it by that over cos(phi / 2), phi the exterior angle, at most
+    // the piece's largest.
+    const int steps =
+        static_cast<int>(std::ceil(2.0 * bounds.heading_error_rad / kRotationStepRad));
+    const double step = 2.0 * bounds.heading_error_rad / std::max(1, steps);
+    double bound = 0.0;
+    for (const ConvexPolygon& piece : s.lander) {
+      const double r = piece.radius_about({0.0, 0.0});
+      const auto nrm = piece.normals();
+      double half_cos = 1.0;  // cos(phi / 2) of the sharpest corner
+      for (std::size_t i = 0; i < nrm.size(); ++i) {
+        const double c = dot(nrm[(i + nrm.size() - 1) % nrm.size()], nrm[i]);
+        half_cos = std::min(half_cos, std::sqrt(0.5 * (1.0 + c)));
+      }
+      bound = std::max(bound, r * (2.0 * std::sin(bounds.heading_error_rad / 2.0) +
+                                   (1.0 - std::cos(step / 2.0)) / half_cos));
+    }
+    EXPECT_LE(slack, bound + 1e-9) << deg << " degrees";
   }
 }
 
