@@ -14,6 +14,15 @@ namespace {
 // to verify's tolerance, so splitting cannot tighten the bound any more.
 constexpr double kMinHalfWidth = 1e-10;
 
+// The bound about the contact centre (kind 3) is taken only on intervals at most this wide each
+// side (radians, about 1.7 degrees): it wins where the bound about F loses r_h w to first order
+// at two contacts of a near-optimal interval, and on wider intervals it rarely discards one or
+// changes the order of the search. Half-widths are pi / 2^k (16 root intervals halved), so
+// this takes 0.0245 and below. Every half-width gives valid bounds; on 200 paper-map targets
+// taking it everywhere cost 7% more instructions (plain and robust), 0.05 cost 1-2% more and
+// 0.01 3% more (docs/certificate.md section 4).
+constexpr double kNarrowHalfWidth = 0.03;
+
 // Min-heap on the lower bound; ties open the wider interval first.
 template <class N>
 bool heap_after(const N& a, const N& b) {
@@ -135,8 +144,8 @@ bool ExactSolver::evaluate(const Node& node, double parent_lower, Vec2 target, O
   if (lower >= cut()) return discard(lower);
   // Turning about the crossing of the contact normals at the relaxed optimum makes both
   // contacts second order in the half-width (docs/certificate.md section 3, "Kind 3"); the
-  // larger of two valid bounds is valid.
-  if (b && b->distance > 0.0) {
+  // larger of two valid bounds is valid. Only narrow intervals take it (kNarrowHalfWidth).
+  if (b && b->distance > 0.0 && node.half_width <= kNarrowHalfWidth) {
     if (const auto centre = heading_.contact_centre(b->p)) {
       bool cut_short = false;
       const auto bound_about = heading_.prepared_bound_about(*centre, node.half_width, bound_limit);
