@@ -154,6 +154,7 @@ void HeadingSolver::reserve_workspaces(std::size_t largest_obstacle) {
   const std::size_t all = pieces * hazard_vertices + scenario_.hazards.size() * lander_vertices;
   const std::size_t vertices = std::min(kCap, all);
   obstacles_.reserve(vertices, std::min(kCap, pairs));
+  pending_.reserve(std::min(kCap, pairs));
   eroded_.reserve(2 * vertices, std::min(kCap, pairs));
   free_ws_.edges.reserve(vertices);
   free_ws_.candidates.reserve(2 * vertices);
@@ -180,9 +181,17 @@ Box2 HeadingSolver::reach_box(Vec2 target, double limit) const noexcept {
   return {{target.x - rx, target.y - ry}, {target.x + rx, target.y + ry}};
 }
 
-void HeadingSolver::build_obstacles(double theta_rad, const Box2& query_box, Vec2 target,
-                                    double limit, ObstacleSet& out) {
+void HeadingSolver::collect_pairs(double theta_rad, const Box2& query_box, Vec2 target,
+                                  double limit, ObstacleSet& out) {
   out.clear();
+  pending_.clear();
+  // With grown hazards (set_hazard_growth) the interval bounds relax base (+) A(theta): built
+  // for the solver's own set as its obstacles are relaxed (relax_one), and shared by the two
+  // bounds of a node.
+  if (&out == &obstacles_) {
+    base_obstacles_.clear();
+    base_slot_.clear();
+  }
   if (meter_.expired()) return;
   index_.query(query_box, near_);
   if (meter_.charge(static_cast<std::int64_t>(near_.size()))) return;
@@ -202,28 +211,15 @@ void HeadingSolver::build_obstacles(double theta_rad, const Box2& query_box, Vec
       piece_box_[h] = box;
     }
   }
-  const std::uint32_t hazard_count = static_cast<std::uint32_t>(scenario_.hazards.size());
-  // With grown hazards (set_hazard_growth) the interval bounds relax base (+) A(theta): built
-  // for the solver's own set as its obstacles are relaxed (relax_one), and shared by the two
-  // bounds of a node.
-  if (&out == &obstacles_) {
-    base_obstacles_.clear();
-    base_slot_.clear();
-  }
   for (std::size_t h = 0; h < rotated_.size() && !near_.empty(); ++h) {
     for (std::uint32_t k : near_) {
-      const ConvexPolygon& hazard = scenario_.hazards[k];
-      const Box2& hb = hazard.bbox();
+      // The box of hazard (+) piece is the sum of their boxes, to the last bit: the merge's
+      // extreme vertices are sums of extreme vertices.
+      const Box2& hb = scenario_.hazards[k].bbox();
       const Box2 sum_box{hb.min + piece_box_[h].min, hb.max + piece_box_[h].max};
       if (meter_.charge(1)) return;
       if (weighted_distance_to_box(scenario_.weights, target, sum_box) >= limit) continue;
-      // The merge and the normals: eight units per vertex of the sum (work_meter.hpp).
-      if (meter_.charge(8 * static_cast<std::int64_t>(hazard.size() + rotated_[h].size()))) return;
-      const std::size_t room = hazard.size() + rotated_[h].size();
-      const auto slot = out.reserve_vertices(room);
-      const std::size_t n = minkowski_sum(hazard.vertices(), hazard.normals(), rotated_[h],
-                                          rotated_normals_[h], slot, out.reserved_normals(room));
-      out.commit_with_normals(n, static_cast<std::uint32_t>(h) * hazard_count + k);
+      pending_.push_back({static_cast<std::uint32_t>(h), k, sum_box});
     }
   }
   for (std::size_t i = 0; i < keep_outs_.size(); ++i) {
@@ -233,6 +229,49 @@ void HeadingSolver::build_obstacles(double theta_rad, const Box2& query_box, Vec
     std::copy(ko.vertices().begin(), ko.vertices().end(), slot.begin());
     out.commit(ko.size(), kKeepOutTag + static_cast<std::uint32_t>(i));
   }
+}
+
+void HeadingSolver::append_obstacle(const PendingPair& pair, ObstacleSet& out) {
+  const ConvexPolygon& hazard = scenario_.hazards[pair.k];
+  const std::span<const Vec2> piece = rotated_[pair.h];
+  // The merge and the normals: eight units per vertex of the sum (work_meter.hpp).
+  if (meter_.charge(8 * static_cast<std::int64_t>(hazard.size() + piece.size()))) return;
+  const std::size_t room = hazard.size() + piece.size();
+  const auto slot = out.reserve_vertices(room);
+  const std::size_t n = minkowski_sum(hazard.vertices(), hazard.normals(), piece,
+                                      rotated_normals_[pair.h], slot, out.reserved_normals(room));
+  const std::uint32_t hazard_count = static_cast<std::uint32_t>(scenario_.hazards.size());
+  out.commit_with_normals(n, pair.h * hazard_count + pair.k);
+}
+
+void HeadingSolver::build_obstacles(double theta_rad, const Box2& query_box, Vec2 target,
+                                    double limit, ObstacleSet& out) {
+  collect_pairs(theta_rad, query_box, target, limit, out);
+  for (const PendingPair& pair : pending_) {
+    if (meter_.expired()) return;
+    append_obstacle(pair, out);
+  }
+  pending_.clear();
+}
+
+// Builds the exact obstacles lazily (docs/certificate.md section 4, "Lazy relaxation"): an
+// obstacle holds p deeper than `depth` only if its box does, so the pairs whose box does not are
+// left for later.
+bool HeadingSolver::build_holding(Vec2 p, double depth) {
+  bool held = false;
+  std::size_t kept = 0;
+  for (std::size_t j = 0; j < pending_.size(); ++j) {
+    if (!pending_[j].box.inflated(-depth).contains(p)) {
+      pending_[kept++] = pending_[j];
+      continue;
+    }
+    const std::size_t built = obstacles_.size();
+    append_obstacle(pending_[j], obstacles_);
+    if (meter_.expired()) return false;  // the caller sees stopped() and uses nothing
+    held = deeper_than(obstacles_, built, p, depth) || held;
+  }
+  pending_.resize(kept);
+  return held;
 }
 
 void HeadingSolver::add_base_obstacle(std::size_t h, std::size_t k, ObstacleSet& out) {
@@ -310,6 +349,8 @@ std::optional<FreePoint> HeadingSolver::relaxed_free_point(double half_width, Ve
   // Half the free-point query's own depth tolerance (free_point()): a relaxed obstacle, inside
   // its exact one up to rounding, then holds the point by less than the query counts as inside.
   const double depth = 0.05 * scenario_.tolerance();
+  // Every obstacle that may hold the target built first (build_holding).
+  build_holding(prepared_target_, depth);
   relaxed_mark_.assign(obstacles_.size(), 0);
   // Adds obstacle i's relaxation; true when it holds p as the query would count it.
   const auto relax_holding = [&](std::size_t i, Vec2 p) {
@@ -326,6 +367,9 @@ std::optional<FreePoint> HeadingSolver::relaxed_free_point(double half_width, Ve
     if (meter_.expired()) return std::nullopt;
     const auto found = free_point(eroded_, prepared_target_, limit, sweep, grow);
     if (!found || meter_.charge(static_cast<std::int64_t>(obstacles_.size()))) return found;
+    build_holding(found->p, depth);
+    if (meter_.expired()) return std::nullopt;
+    relaxed_mark_.resize(obstacles_.size(), 0);
     bool blocked = false;
     for (std::size_t i = 0; i < obstacles_.size(); ++i) {
       if (relaxed_mark_[i] != 0 || !deeper_than(obstacles_, i, found->p, depth)) continue;
@@ -339,6 +383,8 @@ std::optional<FreePoint> HeadingSolver::relaxed_free_point(double half_width, Ve
 }
 
 void HeadingSolver::relax_prepared(double half_width, Vec2 centre) {
+  for (const PendingPair& pair : pending_) append_obstacle(pair, obstacles_);
+  pending_.clear();
   eroded_.clear();
   begin_relaxation(std::abs(half_width), bound_slack_, centre);
   for (std::size_t i = 0; i < obstacles_.size() && !meter_.expired(); ++i) {
@@ -649,10 +695,9 @@ std::optional<FreePoint> HeadingSolver::free_point(const ObstacleSet& obstacles,
 
 std::optional<FreePoint> HeadingSolver::solve_within(double theta_rad, double half_width,
                                                      Vec2 target, double limit) {
-  build_obstacles(theta_rad, reach_box(target, limit), target, limit, obstacles_);
+  prepare(theta_rad, target, limit);
   if (meter_.expired()) return std::nullopt;
-  if (half_width < 0.0) return free_point(obstacles_, target, limit);
-  prepared_target_ = target;
+  if (half_width < 0.0) return prepared_solve(limit);
   return relaxed_free_point(half_width, {0.0, 0.0}, limit, {0.0, 0.0}, 0.0);
 }
 
@@ -687,15 +732,29 @@ std::optional<FreePoint> HeadingSolver::interval_bound(double theta_m, double ha
 
 void HeadingSolver::prepare(double theta_rad, Vec2 target, double limit) {
   prepared_target_ = target;
-  build_obstacles(theta_rad, reach_box(target, limit), target, limit, obstacles_);
+  collect_pairs(theta_rad, reach_box(target, limit), target, limit, obstacles_);
 }
 
 std::optional<FreePoint> HeadingSolver::prepared_bound(double half_width, double limit) {
   return relaxed_free_point(std::abs(half_width), {0.0, 0.0}, limit, {0.0, 0.0}, 0.0);
 }
 
+// The exact obstacles built lazily, as the relaxed ones are (relaxed_free_point): the nearest
+// free point of the obstacles built so far is the answer once no obstacle left unbuilt can hold
+// it, which its box tells (an obstacle holds a point deeper than the query's depth only if its
+// box does).
 std::optional<FreePoint> HeadingSolver::prepared_solve(double limit) {
-  return free_point(obstacles_, prepared_target_, limit);
+  const double depth = 0.1 * scenario_.tolerance();  // the query's (free_point())
+  build_holding(prepared_target_, depth);
+  for (;;) {
+    if (meter_.expired()) return std::nullopt;
+    const auto found = free_point(obstacles_, prepared_target_, limit);
+    if (!found || meter_.expired()) return found;
+    if (!build_holding(found->p, depth)) {
+      if (meter_.expired()) return std::nullopt;
+      return found;
+    }
+  }
 }
 
 // Kind 3 (docs/certificate.md section 3): with the lander turning about F + c, the pose

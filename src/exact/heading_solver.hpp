@@ -89,7 +89,8 @@ class HeadingSolver {
   /// alternatives), in the surface frame; the span must outlive its use. Empty by default.
   void set_keep_outs(std::span<const ConvexPolygon> keep_outs) noexcept { keep_outs_ = keep_outs; }
 
-  /// The obstacles of the last local solve (for pictures and tests).
+  /// The exact obstacles built at the prepared heading so far: only those whose box holds a
+  /// point that a query asked about (docs/certificate.md section 4, "Lazy relaxation").
   [[nodiscard]] const ObstacleSet& obstacles() const noexcept { return obstacles_; }
   /// The relaxed obstacles of the last interval bound (for tests): only those the bound needed
   /// (docs/certificate.md section 4, "Lazy relaxation"), or all of them after relax_prepared().
@@ -98,10 +99,11 @@ class HeadingSolver {
   /// about F + centre, into bound_obstacles() (for tests and pictures).
   void relax_prepared(double half_width, Vec2 centre);
 
-  /// Builds C_hk(theta) for the hazards whose boxes meet `query_box` into `out`; the tag of
-  /// C_hk is h * hazard_count + k. Obstacles whose box is at W-distance >= limit from target
-  /// are skipped. Keep-outs follow, tagged kKeepOutTag + their index. Once stopped(), `out` is
-  /// incomplete.
+  /// Builds C_hk(theta) for the hazards whose boxes meet `query_box` into `out`, all of them at
+  /// once (for tests and pictures; the solves build theirs lazily); the tag of C_hk is
+  /// h * hazard_count + k. Obstacles whose box is at W-distance >= limit from target are
+  /// skipped. Keep-outs come first, tagged kKeepOutTag + their index. Once stopped(), `out` is
+  /// incomplete. What was prepared is lost: prepare() again before the prepared calls.
   void build_obstacles(double theta_rad, const Box2& query_box, Vec2 target, double limit,
                        ObstacleSet& out);
 
@@ -127,7 +129,20 @@ class HeadingSolver {
   static constexpr std::uint32_t kKeepOutTag = 0xF0000000u;
 
  private:
+  // A (piece, hazard) pair within the limit whose obstacle is not built yet, and its box.
+  struct PendingPair {
+    std::uint32_t h, k;
+    Box2 box;
+  };
   void reserve_workspaces(std::size_t largest_obstacle);
+  // Rotates the pieces to theta_rad and lists in pending_ the pairs of build_obstacles(); the
+  // keep-outs go to `out` at once.
+  void collect_pairs(double theta_rad, const Box2& query_box, Vec2 target, double limit,
+                     ObstacleSet& out);
+  void append_obstacle(const PendingPair& pair, ObstacleSet& out);
+  // Builds into obstacles_ every pending pair whose box holds p deeper than `depth`; true when
+  // one of them holds p deeper than `depth`.
+  bool build_holding(Vec2 p, double depth);
   // The relaxation of the prepared obstacles (built at the heading of rotated_) for the
   // interval bound of half-width w, in two steps: what one bound shares (the kind-2b points,
   // the growth to add), then obstacle i of obstacles_, appended to eroded_ (keep-outs eroded by
@@ -197,8 +212,9 @@ class HeadingSolver {
   std::vector<Vec2> relaxed_;                // hull of the relaxed base obstacle
   std::vector<Vec2> relaxed_normals_;        // commit_relaxed's scratch
   std::span<const ConvexPolygon> keep_outs_;
-  ObstacleSet obstacles_;  // exact, at the last heading built
-  ObstacleSet eroded_;     // the interval bound's
+  ObstacleSet obstacles_;             // exact, at the prepared heading: those built so far
+  std::vector<PendingPair> pending_;  // the rest
+  ObstacleSet eroded_;                // the interval bound's
   Vec2 prepared_target_;
   double bound_slack_ = 0.0;
   FreePointWorkspace free_ws_;

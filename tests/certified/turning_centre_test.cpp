@@ -231,8 +231,9 @@ TEST(TurningCentre, NearestFreePointToASegmentAgainstSampledPoints) {
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   for (int i = 0; i < 30; ++i) {
     const Vec2 target{10.0 * unit(rng), 10.0 * unit(rng)};
-    solver.prepare(-kPi + 2.0 * kPi * unit(rng), target, 2.0 * s.d_sr());
-    const ObstacleSet& obstacles = solver.obstacles();
+    ObstacleSet obstacles;
+    solver.build_obstacles(-kPi + 2.0 * kPi * unit(rng), s.region.inflated(20.0), target,
+                           2.0 * s.d_sr(), obstacles);
     FreePointQuery q;
     q.target = target;
     q.weights = i % 2 ? Vec2{1.0, 2.5} : Vec2{1.0, 1.0};
