@@ -74,7 +74,7 @@ void add_edge(const FreePointQuery& q, const Box2& reach, Vec2 a, Vec2 b, std::u
     const Vec2 proj = interior ? a + e * t : (t <= 0.0 ? a : b);
     const double d = weighted_offset(q.weights, proj, q.target);
     if (d >= q.limit) return;  // the nearest point of the edge is out of reach
-    if (interior) ws.candidates.push_back({d, proj});
+    if (interior && d >= ws.blocked_within) ws.candidates.push_back({d, proj});
   } else {
     const Vec2 s0 = q.target - q.sweep;
     const Vec2 s1 = q.target + q.sweep;
@@ -82,7 +82,7 @@ void add_edge(const FreePointQuery& q, const Box2& reach, Vec2 a, Vec2 b, std::u
     const auto add = [&](Vec2 p) {
       const double d = target_distance(q, p);
       nearest = std::min(nearest, d);
-      if (d < q.limit) ws.candidates.push_back({d, p});
+      if (d < q.limit && d >= ws.blocked_within) ws.candidates.push_back({d, p});
     };
     for (const Vec2 end : {s0, s1}) {
       const double t = along(end);
@@ -94,7 +94,10 @@ void add_edge(const FreePointQuery& q, const Box2& reach, Vec2 a, Vec2 b, std::u
     if (nearest >= q.limit) return;
   }
   const double da = target_distance(q, a);
-  if (da < q.limit) ws.candidates.push_back({da, a});
+  if (da < q.limit && da >= ws.blocked_within) ws.candidates.push_back({da, a});
+  // An edge within the blocked distance all along (the distance is convex along it, so
+  // largest at an end) has no crossing that could be free.
+  if (da < ws.blocked_within && target_distance(q, b) < ws.blocked_within) return;
   ws.edges.push_back({a, b, box, owner});
 }
 
@@ -103,7 +106,7 @@ void add_crossing(const FreePointQuery& q, const FreePointWorkspace::Edge& e,
   if (!e.box.intersects(f.box)) return;
   if (const auto x = segment_intersection(e.a, e.b, f.a, f.b)) {
     const double d = target_distance(q, *x);
-    if (d < q.limit) ws.candidates.push_back({d, *x});
+    if (d < q.limit && d >= ws.blocked_within) ws.candidates.push_back({d, *x});
   }
 }
 
@@ -423,6 +426,29 @@ bool is_free(const ObstacleSet& obstacles, const FreePointQuery& q, Vec2 p) noex
   return is_free_hinted(obstacles, q, p, hint, nullptr);
 }
 
+namespace {
+
+// The W-distance from the target within which every point lies deeper than inside_tol in
+// obstacle i, so that no candidate closer than it can be free: depth (the least distance inside
+// the edges) is 1-Lipschitz, smallest over the target segment at an end (it is concave on the
+// obstacle), and a W-distance d is at least sqrt(min(qx, qy)) times the Euclidean one. 0 when
+// the target is not that deep in it.
+double blocked_radius(const ObstacleSet& obstacles, std::size_t i, const FreePointQuery& q) {
+  const auto v = obstacles.vertices(i);
+  const auto n = obstacles.normals(i);
+  const Vec2 ends[2] = {q.target - q.sweep, q.target + q.sweep};
+  double depth = kInf;
+  for (std::size_t e = 0; e < v.size(); ++e) {
+    for (const Vec2 end : ends) depth = std::min(depth, dot(n[e], v[e] - end));
+  }
+  const double room = depth - q.inside_tol;
+  if (!(room > 0.0)) return 0.0;
+  // Less a relative 1e-9 for the rounding of the distances compared with it.
+  return room * std::sqrt(std::min(q.weights.x, q.weights.y)) * (1.0 - 1e-9);
+}
+
+}  // namespace
+
 std::optional<FreePoint> nearest_free_point(const ObstacleSet& obstacles, const FreePointQuery& q,
                                             FreePointWorkspace& ws) {
   // The grid's two passes and the depth cores' set-up touch every obstacle a few times.
@@ -440,6 +466,9 @@ std::optional<FreePoint> nearest_free_point(const ObstacleSet& obstacles, const 
     return FreePoint{q.target, 0.0};
   }
   if (stopped()) return std::nullopt;
+  // Candidates nearer than this lie deep inside the obstacle that holds the target.
+  ws.blocked_within =
+      target_hint < obstacles.size() ? blocked_radius(obstacles, target_hint, q) : 0.0;
   ws.candidates.clear();
   ws.edges.clear();
   const Box2 reach = reach_box(q);

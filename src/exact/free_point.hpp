@@ -63,6 +63,9 @@ class FreePointWorkspace {
     Box2 box;
   };
   std::vector<Candidate> candidates;
+  // Candidates nearer than this to the target are not kept: they lie deeper than inside_tol in
+  // the obstacle that holds the target (nearest_free_point).
+  double blocked_within = 0.0;
   std::vector<Edge> edges;
   std::vector<Group> groups;
   std::vector<std::uint32_t> order;               // groups by the left side of their box

@@ -78,6 +78,24 @@ std::optional<double> nearest_reference(const ObstacleSet& obs, const FreePointQ
   return best;
 }
 
+void add_obstacle(ObstacleSet& obs, const std::vector<Vec2>& v, int tag) {
+  const auto slot = obs.reserve_vertices(v.size());
+  std::copy(v.begin(), v.end(), slot.begin());
+  obs.commit(v.size(), static_cast<std::uint32_t>(tag));
+}
+
+// The query's answer against the reference; true when there is one.
+bool expect_reference_answer(const ObstacleSet& obs, const FreePointQuery& q,
+                             FreePointWorkspace& ws, int trial) {
+  const auto got = nearest_free_point(obs, q, ws);
+  const auto want = nearest_reference(obs, q);
+  EXPECT_EQ(got.has_value(), want.has_value()) << "trial " << trial;
+  if (!got || !want) return false;
+  EXPECT_NEAR(got->distance, *want, 1e-12) << "trial " << trial;
+  EXPECT_FALSE(blocked_reference(obs, got->p, q.inside_tol * (1.0 + 1e-3))) << "trial " << trial;
+  return true;
+}
+
 TEST(LargeObstacles, NearestFreePointMatchesBruteForce) {
   std::mt19937 rng(2000);
   std::uniform_real_distribution<double> coord(2.0, 8.0);
@@ -90,10 +108,7 @@ TEST(LargeObstacles, NearestFreePointMatchesBruteForce) {
     obs.clear();
     const int count = 2 + trial % 5;
     for (int k = 0; k < count; ++k) {
-      const auto v = round_obstacle(rng, {coord(rng), coord(rng)}, radius(rng), sides(rng));
-      const auto slot = obs.reserve_vertices(v.size());
-      std::copy(v.begin(), v.end(), slot.begin());
-      obs.commit(v.size(), static_cast<std::uint32_t>(k));
+      add_obstacle(obs, round_obstacle(rng, {coord(rng), coord(rng)}, radius(rng), sides(rng)), k);
     }
     FreePointQuery q;
     // Targets inside an obstacle make every edge's projection a candidate.
@@ -103,15 +118,39 @@ TEST(LargeObstacles, NearestFreePointMatchesBruteForce) {
     q.weights = trial % 3 == 0 ? Vec2{1.0, 2.5} : Vec2{1.0, 1.0};
     q.region = {{0.0, 0.0}, {10.0, 10.0}};
     q.inside_tol = 1e-9;
-    const auto got = nearest_free_point(obs, q, ws);
-    const auto want = nearest_reference(obs, q);
-    ASSERT_EQ(got.has_value(), want.has_value()) << "trial " << trial;
-    if (!got) continue;
-    ++found;
-    EXPECT_NEAR(got->distance, *want, 1e-12) << "trial " << trial;
-    EXPECT_FALSE(blocked_reference(obs, got->p, q.inside_tol * (1.0 + 1e-3)));
+    found += expect_reference_answer(obs, q, ws, trial) ? 1 : 0;
   }
   EXPECT_GT(found, 50);
+}
+
+// A target deep inside an obstacle, which others overlap: the candidates nearer than the
+// target's depth are left out as blocked (free_point.cpp, blocked_radius), and the answer is
+// still the brute-force one, in the round and the elongated W-norm.
+TEST(LargeObstacles, NearestFreePointFromDeepInsideMatchesBruteForce) {
+  std::mt19937 rng(2001);
+  std::uniform_real_distribution<double> coord(3.0, 7.0);
+  std::uniform_real_distribution<double> radius(0.8, 2.0);
+  std::uniform_int_distribution<int> sides(3, 40);
+  FreePointWorkspace ws;
+  int found = 0;
+  for (int trial = 0; trial < 200; ++trial) {
+    ObstacleSet obs;
+    obs.clear();
+    const Vec2 centre{coord(rng), coord(rng)};
+    const int count = 2 + trial % 6;
+    for (int k = 0; k < count; ++k) {
+      // The first around the target, the others near it.
+      const Vec2 c = k == 0 ? centre : centre + Vec2{coord(rng) - 5.0, coord(rng) - 5.0} * 0.8;
+      add_obstacle(obs, round_obstacle(rng, c, radius(rng), sides(rng)), k);
+    }
+    FreePointQuery q;
+    q.target = centre + Vec2{coord(rng) - 5.0, coord(rng) - 5.0} * 0.1;
+    q.weights = trial % 3 == 0 ? Vec2{1.0, 6.0} : (trial % 3 == 1 ? Vec2{0.2, 1.0} : Vec2{1, 1});
+    q.region = {{0.0, 0.0}, {10.0, 10.0}};
+    q.inside_tol = 1e-9;
+    found += expect_reference_answer(obs, q, ws, trial) ? 1 : 0;
+  }
+  EXPECT_GT(found, 150);
 }
 
 }  // namespace
