@@ -213,8 +213,8 @@ void HeadingSolver::collect_pairs(double theta_rad, const Box2& query_box, Vec2 
   }
   for (std::size_t h = 0; h < rotated_.size() && !near_.empty(); ++h) {
     for (std::uint32_t k : near_) {
-      // The box of hazard (+) piece is the sum of their boxes, to the last bit: the merge's
-      // extreme vertices are sums of extreme vertices.
+      // The box of hazard (+) piece is the sum of their boxes (the merge's extreme vertices are
+      // sums of extreme vertices), up to a rounding far below any depth build_holding asks.
       const Box2& hb = scenario_.hazards[k].bbox();
       const Box2 sum_box{hb.min + piece_box_[h].min, hb.max + piece_box_[h].max};
       if (meter_.charge(1)) return;
@@ -258,6 +258,7 @@ void HeadingSolver::build_obstacles(double theta_rad, const Box2& query_box, Vec
 // obstacle holds p deeper than `depth` only if its box does, so the pairs whose box does not are
 // left for later.
 bool HeadingSolver::build_holding(Vec2 p, double depth) {
+  if (meter_.charge(static_cast<std::int64_t>(pending_.size()))) return false;  // a box test each
   bool held = false;
   std::size_t kept = 0;
   for (std::size_t j = 0; j < pending_.size(); ++j) {

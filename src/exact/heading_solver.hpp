@@ -50,9 +50,9 @@ class HeadingSolver {
                                           double limit = kInf);
 
   /// Both bounds of one heading interval share the obstacles at its middle heading: prepare()
-  /// builds C_hk(theta_rad) for points W-closer than `limit` (finite) to the target, then
-  /// prepared_bound() and prepared_solve() answer as interval_bound() and solve() would with
-  /// any limit up to the prepared one.
+  /// lists the C_hk(theta_rad) that can hold points W-closer than `limit` (finite) to the
+  /// target, built as the queries need them, then prepared_bound() and prepared_solve() answer
+  /// as interval_bound() and solve() would with any limit up to the prepared one.
   void prepare(double theta_rad, Vec2 target, double limit);
   std::optional<FreePoint> prepared_bound(double half_width, double limit);
   std::optional<FreePoint> prepared_solve(double limit);
