@@ -96,18 +96,30 @@ bool expect_reference_answer(const ObstacleSet& obs, const FreePointQuery& q,
   return true;
 }
 
+// Checks `trials` cases against the reference: `make(trial, obs)` draws the obstacles into obs
+// and returns the query (its region and tolerance are set here). Returns how many had an answer.
+template <class Make>
+int count_reference_answers(int trials, Make make) {
+  FreePointWorkspace ws;
+  int found = 0;
+  for (int trial = 0; trial < trials; ++trial) {
+    ObstacleSet obs;
+    obs.clear();
+    FreePointQuery q = make(trial, obs);
+    q.region = {{0.0, 0.0}, {10.0, 10.0}};
+    q.inside_tol = 1e-9;
+    found += expect_reference_answer(obs, q, ws, trial) ? 1 : 0;
+  }
+  return found;
+}
+
 TEST(LargeObstacles, NearestFreePointMatchesBruteForce) {
   std::mt19937 rng(2000);
   std::uniform_real_distribution<double> coord(2.0, 8.0);
   std::uniform_real_distribution<double> radius(0.5, 1.5);
   std::uniform_int_distribution<int> sides(3, 300);
-  FreePointWorkspace ws;
-  int found = 0;
-  for (int trial = 0; trial < 60; ++trial) {
-    ObstacleSet obs;
-    obs.clear();
-    const int count = 2 + trial % 5;
-    for (int k = 0; k < count; ++k) {
+  const int found = count_reference_answers(60, [&](int trial, ObstacleSet& obs) {
+    for (int k = 0; k < 2 + trial % 5; ++k) {
       add_obstacle(obs, round_obstacle(rng, {coord(rng), coord(rng)}, radius(rng), sides(rng)), k);
     }
     FreePointQuery q;
@@ -116,10 +128,8 @@ TEST(LargeObstacles, NearestFreePointMatchesBruteForce) {
                    ? obs.vertices(0)[0] * 0.5 + obs.vertices(0)[1] * 0.5 - Vec2{0.05, 0.05}
                    : Vec2{coord(rng), coord(rng)};
     q.weights = trial % 3 == 0 ? Vec2{1.0, 2.5} : Vec2{1.0, 1.0};
-    q.region = {{0.0, 0.0}, {10.0, 10.0}};
-    q.inside_tol = 1e-9;
-    found += expect_reference_answer(obs, q, ws, trial) ? 1 : 0;
-  }
+    return q;
+  });
   EXPECT_GT(found, 50);
 }
 
@@ -131,14 +141,9 @@ TEST(LargeObstacles, NearestFreePointFromDeepInsideMatchesBruteForce) {
   std::uniform_real_distribution<double> coord(3.0, 7.0);
   std::uniform_real_distribution<double> radius(0.8, 2.0);
   std::uniform_int_distribution<int> sides(3, 40);
-  FreePointWorkspace ws;
-  int found = 0;
-  for (int trial = 0; trial < 200; ++trial) {
-    ObstacleSet obs;
-    obs.clear();
+  const int found = count_reference_answers(200, [&](int trial, ObstacleSet& obs) {
     const Vec2 centre{coord(rng), coord(rng)};
-    const int count = 2 + trial % 6;
-    for (int k = 0; k < count; ++k) {
+    for (int k = 0; k < 2 + trial % 6; ++k) {
       // The first around the target, the others near it.
       const Vec2 c = k == 0 ? centre : centre + Vec2{coord(rng) - 5.0, coord(rng) - 5.0} * 0.8;
       add_obstacle(obs, round_obstacle(rng, c, radius(rng), sides(rng)), k);
@@ -146,10 +151,8 @@ TEST(LargeObstacles, NearestFreePointFromDeepInsideMatchesBruteForce) {
     FreePointQuery q;
     q.target = centre + Vec2{coord(rng) - 5.0, coord(rng) - 5.0} * 0.1;
     q.weights = trial % 3 == 0 ? Vec2{1.0, 6.0} : (trial % 3 == 1 ? Vec2{0.2, 1.0} : Vec2{1, 1});
-    q.region = {{0.0, 0.0}, {10.0, 10.0}};
-    q.inside_tol = 1e-9;
-    found += expect_reference_answer(obs, q, ws, trial) ? 1 : 0;
-  }
+    return q;
+  });
   EXPECT_GT(found, 150);
 }
 
