@@ -4,7 +4,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <numeric>
 #include <string>
+#include <vector>
 
 #include "geometry/assert.hpp"
 #include "geometry/flat_vertices.hpp"
@@ -71,6 +73,54 @@ bool proper_crossing(Vec2 a, Vec2 b, Vec2 c, Vec2 d, double eps_area) {
   return opposite(d1, d2) && opposite(d3, d4);
 }
 
+// True when two vertices of v lie within eps_len of each other. Only pairs whose x differ by at
+// most twice that can (the factor covers the rounding of the norm), so a pass in x order tests
+// a few neighbours per vertex instead of every pair: linear after the sort for any polygon that
+// is not stacked in x. The quadratic loop in from_points then runs only to name the first pair.
+bool any_two_within(std::span<const Vec2> v, double eps_len) {
+  std::vector<std::size_t> order(v.size());
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  std::sort(order.begin(), order.end(),
+            [&](std::size_t a, std::size_t b) { return v[a].x < v[b].x; });
+  for (std::size_t a = 0; a < order.size(); ++a) {
+    for (std::size_t b = a + 1; b < order.size(); ++b) {
+      if (v[order[b]].x - v[order[a]].x > 2.0 * eps_len) break;
+      if (norm(v[order[a]] - v[order[b]]) <= eps_len) return true;
+    }
+  }
+  return false;
+}
+
+// True when two edges of the ring v that do not share a vertex cross properly (proper_crossing).
+// Such edges meet, so their boxes do (padded by `pad` against rounding): a sweep in x compares
+// each edge only with the edges whose x range holds its left end, at most a few for a convex
+// ring, where the loop over every pair in from_points (which then names the first crossing)
+// took seconds for 20,000 vertices.
+bool any_proper_crossing(std::span<const Vec2> v, double eps_area, double pad) {
+  const std::size_t n = v.size();
+  const auto left = [&](std::size_t i) { return std::min(v[i].x, v[(i + 1) % n].x) - pad; };
+  const auto right = [&](std::size_t i) { return std::max(v[i].x, v[(i + 1) % n].x) + pad; };
+  const auto low = [&](std::size_t i) { return std::min(v[i].y, v[(i + 1) % n].y) - pad; };
+  const auto high = [&](std::size_t i) { return std::max(v[i].y, v[(i + 1) % n].y) + pad; };
+  std::vector<std::size_t> order(n);
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  std::sort(order.begin(), order.end(),
+            [&](std::size_t a, std::size_t b) { return left(a) < left(b); });
+  std::vector<std::size_t> active;
+  for (const std::size_t e : order) {
+    std::erase_if(active, [&](std::size_t f) { return right(f) < left(e); });
+    for (const std::size_t f : active) {
+      const std::size_t i = std::min(e, f);
+      const std::size_t j = std::max(e, f);
+      if (j < i + 2 || (i == 0 && j == n - 1)) continue;  // edges that share a vertex
+      if (high(f) < low(e) || high(e) < low(f)) continue;
+      if (proper_crossing(v[i], v[(i + 1) % n], v[j], v[(j + 1) % n], eps_area)) return true;
+    }
+    active.push_back(e);
+  }
+  return false;
+}
+
 // The vertices of the validated ring v (CCW, no reflex vertex beyond the tolerance) that are
 // not on the straight line of their kept neighbours: each dropped vertex lies within
 // `tolerance` of the kept edge that replaces it (flat_vertices.hpp), so the stored polygon is
@@ -131,7 +181,8 @@ Expected<ConvexPolygon> ConvexPolygon::from_points(std::span<const Vec2> pts) {
     return invalid("has " + std::to_string(v.size()) + " distinct vertices, needs at least 3" +
                    merge_note(eps_len, scale, magnitude_of(pts)));
   }
-  for (std::size_t i = 0; i < v.size(); ++i) {
+  const bool near_pair = any_two_within(v, eps_len);
+  for (std::size_t i = 0; i < v.size() && near_pair; ++i) {
     for (std::size_t j = i + 1; j < v.size(); ++j) {
       if (norm(v[i] - v[j]) <= eps_len) {
         return invalid("vertices " + std::to_string(index[i]) + " and " + std::to_string(index[j]) +
@@ -140,7 +191,8 @@ Expected<ConvexPolygon> ConvexPolygon::from_points(std::span<const Vec2> pts) {
     }
   }
   const std::size_t n = v.size();
-  for (std::size_t i = 0; i < n; ++i) {
+  const bool crossing = any_proper_crossing(v, eps_area, eps_len);
+  for (std::size_t i = 0; i < n && crossing; ++i) {
     for (std::size_t j = i + 2; j < n; ++j) {
       if (i == 0 && j == n - 1) continue;  // adjacent through the closing edge
       if (proper_crossing(v[i], v[(i + 1) % n], v[j], v[(j + 1) % n], eps_area)) {

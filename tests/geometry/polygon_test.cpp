@@ -167,8 +167,11 @@ TEST(FromPoints, DenselySampledSidesKeepTheirShape) {
     ASSERT_TRUE(p.has_value()) << p.error().detail;
     expect_invariants(*p);
     for (Vec2 v : pts) ASSERT_LE(testing::outside_by(*p, v), 4e-12) << sign << " " << v.x;
-    if (sign > 0.0) EXPECT_GT(p->size(), 20U);  // the outward bulge keeps vertices
-    if (sign < 0.0) EXPECT_EQ(p->size(), 4U);   // the inward one is its chord
+    if (sign > 0.0) {
+      EXPECT_GT(p->size(), 20U);  // the outward bulge keeps vertices
+    } else {
+      EXPECT_EQ(p->size(), 4U);  // the inward one is its chord
+    }
   }
 }
 
@@ -231,6 +234,60 @@ TEST(FromPoints, ZeroArea) {
 TEST(FromPoints, RepeatedVertexThatIsNotConsecutive) {
   // A figure that passes through (1, 1) twice.
   expect_error(make({{0, 0}, {1, 1}, {2, 0}, {2, 2}, {1, 1}, {0, 2}}), "same point");
+}
+
+// from_points finds two vertices at one point, and two edges that cross, by passes in x order
+// before it names the first such pair with a loop over every pair. Against the loops written
+// here: random convex rings, some with two vertices swapped (edges that cross), some with a
+// vertex copied to within 1e-15 of the ring's size of another one. Cases whose crossings are
+// not clear-cut (a cross product within 1e-9 of zero) are left out.
+TEST(FromPoints, PairChecksFindEveryRepeatedPointAndCrossing) {
+  Rng rng(77);
+  int repeated = 0;
+  int crossing = 0;
+  for (int trial = 0; trial < 3000; ++trial) {
+    const int n = 4 + trial % 37;
+    std::vector<double> angles(n);
+    for (double& a : angles) a = uniform(rng, 0.0, 2.0 * kPi);
+    std::sort(angles.begin(), angles.end());
+    std::vector<Vec2> ring;
+    for (const double a : angles)
+      ring.push_back({5.0 + 3.0 * std::cos(a), 5.0 + 2.0 * std::sin(a)});
+    const auto pick = [&] { return static_cast<std::size_t>(uniform(rng, 0.0, n - 1e-9)); };
+    if (trial % 3 == 1) std::swap(ring[pick()], ring[pick()]);
+    if (trial % 3 == 2) {
+      const std::size_t i = pick();
+      const std::size_t j = (i + 2 + pick() % (n - 3)) % n;  // not a neighbour of i
+      ring[j] = ring[i] + Vec2{3e-15, -2e-15};
+    }
+    bool same_point = false;
+    bool crosses = false;
+    bool clear_cut = true;
+    for (int i = 0; i < n; ++i) {
+      for (int j = i + 1; j < n; ++j) {
+        same_point = same_point || norm(ring[i] - ring[j]) < 1e-13;
+        if (j < i + 2 || (i == 0 && j == n - 1)) continue;
+        const Vec2 a = ring[i], b = ring[(i + 1) % n], c = ring[j], d = ring[(j + 1) % n];
+        const double d1 = cross(b - a, c - a), d2 = cross(b - a, d - a);
+        const double d3 = cross(d - c, a - c), d4 = cross(d - c, b - c);
+        for (const double x : {d1, d2, d3, d4}) clear_cut = clear_cut && std::abs(x) > 1e-9;
+        crosses = crosses || (d1 * d2 < 0.0 && d3 * d4 < 0.0);
+      }
+    }
+    if (!clear_cut && !same_point) continue;
+    const auto got = make(ring);
+    if (same_point) {
+      ++repeated;
+      expect_error(got, "same point");
+    } else if (crosses) {
+      ++crossing;
+      expect_error(got, "cross)");
+    } else {
+      EXPECT_TRUE(got.has_value()) << "trial " << trial << ": " << got.error().detail;
+    }
+  }
+  EXPECT_GT(repeated, 500);
+  EXPECT_GT(crossing, 300);
 }
 
 TEST(FromPoints, NonConvex) {
