@@ -17,10 +17,10 @@ constexpr double kMinHalfWidth = 1e-10;
 // The bound about the contact centre (kind 3) is taken only on intervals at most this wide each
 // side (radians, about 1.7 degrees): it wins where the bound about F loses r_h w to first order
 // at two contacts of a near-optimal interval, and on wider intervals it rarely discards one or
-// changes the order of the search. Half-widths are pi / 2^k (16 root intervals halved), so
-// this takes 0.0245 and below. Every half-width gives valid bounds; on 200 paper-map targets
-// taking it everywhere cost 7% more instructions (plain and robust), 0.05 cost 1-2% more and
-// 0.01 3% more (docs/certificate.md section 4).
+// changes the order of the search. With the paper lander (period pi / 2, 16 root intervals
+// halved) half-widths are pi / 2^k, and this takes 0.0245 and below. Every half-width gives
+// valid bounds; on 200 paper-map targets taking it everywhere cost 7% more instructions (plain
+// and robust), 0.05 cost 1-2% more and 0.01 3% more (docs/certificate.md section 3).
 constexpr double kNarrowHalfWidth = 0.03;
 
 // Min-heap on the lower bound; ties open the wider interval first.
