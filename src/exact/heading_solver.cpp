@@ -268,7 +268,13 @@ bool HeadingSolver::build_holding(Vec2 p, double depth) {
     }
     const std::size_t built = obstacles_.size();
     append_obstacle(pending_[j], obstacles_);
-    if (meter_.expired()) return false;  // the caller sees stopped() and uses nothing
+    if (obstacles_.size() == built) {
+      // The meter stopped the build: the caller sees stopped() and uses nothing, and the pairs
+      // not built stay pending, so the lists stay whole.
+      for (; j < pending_.size(); ++j) pending_[kept++] = pending_[j];
+      pending_.resize(kept);
+      return false;
+    }
     held = deeper_than(obstacles_, built, p, depth) || held;
   }
   pending_.resize(kept);
