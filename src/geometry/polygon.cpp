@@ -5,7 +5,9 @@
 #include <cmath>
 #include <cstdio>
 #include <numeric>
+#include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "geometry/assert.hpp"
@@ -73,30 +75,40 @@ bool proper_crossing(Vec2 a, Vec2 b, Vec2 c, Vec2 d, double eps_area) {
   return opposite(d1, d2) && opposite(d3, d4);
 }
 
-// True when two vertices of v lie within eps_len of each other. Only pairs whose x differ by at
-// most twice that can (the factor covers the rounding of the norm), so a pass in x order tests
-// a few neighbours per vertex instead of every pair: linear after the sort for any polygon that
-// is not stacked in x. The quadratic loop in from_points then runs only to name the first pair.
-bool any_two_within(std::span<const Vec2> v, double eps_len) {
+// A pair of indices (i < j) found by the passes below; they keep the first in (i, j) order, the
+// pair a loop over every pair would name.
+using IndexPair = std::optional<std::pair<std::size_t, std::size_t>>;
+
+void keep_first(IndexPair& first, std::size_t a, std::size_t b) {
+  const std::pair<std::size_t, std::size_t> p{std::min(a, b), std::max(a, b)};
+  if (!first || p < *first) first = p;
+}
+
+// The first pair of vertices of v within eps_len of each other. Only pairs whose x differ by at
+// most twice that can be (the factor covers the rounding of the norm), so a pass in x order
+// tests a few neighbours per vertex instead of every pair: linear after the sort for any polygon
+// that is not stacked in x.
+IndexPair first_pair_within(std::span<const Vec2> v, double eps_len) {
   std::vector<std::size_t> order(v.size());
   std::iota(order.begin(), order.end(), std::size_t{0});
   std::sort(order.begin(), order.end(),
             [&](std::size_t a, std::size_t b) { return v[a].x < v[b].x; });
+  IndexPair first;
   for (std::size_t a = 0; a < order.size(); ++a) {
     for (std::size_t b = a + 1; b < order.size(); ++b) {
       if (v[order[b]].x - v[order[a]].x > 2.0 * eps_len) break;
-      if (norm(v[order[a]] - v[order[b]]) <= eps_len) return true;
+      if (norm(v[order[a]] - v[order[b]]) <= eps_len) keep_first(first, order[a], order[b]);
     }
   }
-  return false;
+  return first;
 }
 
-// True when two edges of the ring v that do not share a vertex cross properly (proper_crossing).
-// Such edges meet, so their boxes do (padded by `pad` against rounding): a sweep in x compares
-// each edge only with the edges whose x range holds its left end, at most a few for a convex
-// ring, where the loop over every pair in from_points (which then names the first crossing)
-// took seconds for 20,000 vertices.
-bool any_proper_crossing(std::span<const Vec2> v, double eps_area, double pad) {
+// The first pair of edges of the ring v (edge i from vertex i) that do not share a vertex and
+// cross properly (proper_crossing). Such edges meet, so their boxes do (padded by `pad` against
+// rounding): a sweep in x compares each edge only with the edges whose x range holds its left
+// end, at most a few for a convex ring, where a loop over every pair took seconds for 20,000
+// vertices.
+IndexPair first_proper_crossing(std::span<const Vec2> v, double eps_area, double pad) {
   const std::size_t n = v.size();
   const auto left = [&](std::size_t i) { return std::min(v[i].x, v[(i + 1) % n].x) - pad; };
   const auto right = [&](std::size_t i) { return std::max(v[i].x, v[(i + 1) % n].x) + pad; };
@@ -107,6 +119,7 @@ bool any_proper_crossing(std::span<const Vec2> v, double eps_area, double pad) {
   std::sort(order.begin(), order.end(),
             [&](std::size_t a, std::size_t b) { return left(a) < left(b); });
   std::vector<std::size_t> active;
+  IndexPair first;
   for (const std::size_t e : order) {
     std::erase_if(active, [&](std::size_t f) { return right(f) < left(e); });
     for (const std::size_t f : active) {
@@ -114,11 +127,13 @@ bool any_proper_crossing(std::span<const Vec2> v, double eps_area, double pad) {
       const std::size_t j = std::max(e, f);
       if (j < i + 2 || (i == 0 && j == n - 1)) continue;  // edges that share a vertex
       if (high(f) < low(e) || high(e) < low(f)) continue;
-      if (proper_crossing(v[i], v[(i + 1) % n], v[j], v[(j + 1) % n], eps_area)) return true;
+      if (proper_crossing(v[i], v[(i + 1) % n], v[j], v[(j + 1) % n], eps_area)) {
+        keep_first(first, i, j);
+      }
     }
     active.push_back(e);
   }
-  return false;
+  return first;
 }
 
 // The vertices of the validated ring v (CCW, no reflex vertex beyond the tolerance) that are
@@ -181,25 +196,16 @@ Expected<ConvexPolygon> ConvexPolygon::from_points(std::span<const Vec2> pts) {
     return invalid("has " + std::to_string(v.size()) + " distinct vertices, needs at least 3" +
                    merge_note(eps_len, scale, magnitude_of(pts)));
   }
-  const bool near_pair = any_two_within(v, eps_len);
-  for (std::size_t i = 0; i < v.size() && near_pair; ++i) {
-    for (std::size_t j = i + 1; j < v.size(); ++j) {
-      if (norm(v[i] - v[j]) <= eps_len) {
-        return invalid("vertices " + std::to_string(index[i]) + " and " + std::to_string(index[j]) +
-                       " are the same point" + merge_note(eps_len, scale, magnitude_of(pts)));
-      }
-    }
+  if (const IndexPair same = first_pair_within(v, eps_len)) {
+    return invalid("vertices " + std::to_string(index[same->first]) + " and " +
+                   std::to_string(index[same->second]) + " are the same point" +
+                   merge_note(eps_len, scale, magnitude_of(pts)));
   }
   const std::size_t n = v.size();
-  const bool crossing = any_proper_crossing(v, eps_area, eps_len);
-  for (std::size_t i = 0; i < n && crossing; ++i) {
-    for (std::size_t j = i + 2; j < n; ++j) {
-      if (i == 0 && j == n - 1) continue;  // adjacent through the closing edge
-      if (proper_crossing(v[i], v[(i + 1) % n], v[j], v[(j + 1) % n], eps_area)) {
-        return invalid("is self-intersecting (its edges from vertex " + std::to_string(index[i]) +
-                       " and from vertex " + std::to_string(index[j]) + " cross)");
-      }
-    }
+  if (const IndexPair crossing = first_proper_crossing(v, eps_area, eps_len)) {
+    return invalid("is self-intersecting (its edges from vertex " +
+                   std::to_string(index[crossing->first]) + " and from vertex " +
+                   std::to_string(index[crossing->second]) + " cross)");
   }
   const double area2 = signed_area2(v);
   if (std::abs(area2) <= eps_area) {

@@ -236,11 +236,11 @@ TEST(FromPoints, RepeatedVertexThatIsNotConsecutive) {
   expect_error(make({{0, 0}, {1, 1}, {2, 0}, {2, 2}, {1, 1}, {0, 2}}), "same point");
 }
 
-// from_points finds two vertices at one point, and two edges that cross, by passes in x order
-// before it names the first such pair with a loop over every pair. Against the loops written
-// here: random convex rings, some with two vertices swapped (edges that cross), some with a
-// vertex copied to within 1e-15 of the ring's size of another one. Cases whose crossings are
-// not clear-cut (a cross product within 1e-9 of zero) are left out.
+// from_points finds two vertices at one point, and two edges that cross, by passes in x order,
+// and names the first such pair in index order. Against loops over every pair written here: random
+// convex rings, some with two vertices swapped (edges that cross), some with a vertex copied to
+// within 1e-15 of the ring's size of another one. Cases whose crossings are not clear-cut (a cross
+// product within 1e-9 of zero) are left out.
 TEST(FromPoints, PairChecksFindEveryRepeatedPointAndCrossing) {
   Rng rng(77);
   int repeated = 0;
@@ -260,28 +260,33 @@ TEST(FromPoints, PairChecksFindEveryRepeatedPointAndCrossing) {
       const std::size_t j = (i + 2 + pick() % (n - 3)) % n;  // not a neighbour of i
       ring[j] = ring[i] + Vec2{3e-15, -2e-15};
     }
-    bool same_point = false;
-    bool crosses = false;
+    // The first pair in (i, j) order of each kind, as the message names it.
+    std::string same_point;
+    std::string crosses;
     bool clear_cut = true;
     for (int i = 0; i < n; ++i) {
       for (int j = i + 1; j < n; ++j) {
-        same_point = same_point || norm(ring[i] - ring[j]) < 1e-13;
+        if (same_point.empty() && norm(ring[i] - ring[j]) < 1e-13) {
+          same_point = "vertices " + std::to_string(i) + " and " + std::to_string(j) + " are";
+        }
         if (j < i + 2 || (i == 0 && j == n - 1)) continue;
         const Vec2 a = ring[i], b = ring[(i + 1) % n], c = ring[j], d = ring[(j + 1) % n];
         const double d1 = cross(b - a, c - a), d2 = cross(b - a, d - a);
         const double d3 = cross(d - c, a - c), d4 = cross(d - c, b - c);
         for (const double x : {d1, d2, d3, d4}) clear_cut = clear_cut && std::abs(x) > 1e-9;
-        crosses = crosses || (d1 * d2 < 0.0 && d3 * d4 < 0.0);
+        if (crosses.empty() && d1 * d2 < 0.0 && d3 * d4 < 0.0) {
+          crosses = "from vertex " + std::to_string(i) + " and from vertex " + std::to_string(j);
+        }
       }
     }
-    if (!clear_cut && !same_point) continue;
+    if (!clear_cut && same_point.empty()) continue;
     const auto got = make(ring);
-    if (same_point) {
+    if (!same_point.empty()) {
       ++repeated;
-      expect_error(got, "same point");
-    } else if (crosses) {
+      expect_error(got, same_point);
+    } else if (!crosses.empty()) {
       ++crossing;
-      expect_error(got, "cross)");
+      expect_error(got, crosses);
     } else {
       EXPECT_TRUE(got.has_value()) << "trial " << trial << ": " << got.error().detail;
     }
