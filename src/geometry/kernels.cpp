@@ -99,7 +99,9 @@ std::size_t lowest_vertex(std::span<const Vec2> p) noexcept {
 }
 
 // The merge of minkowski_sum; with normals (both spans non-empty) it also writes each edge's
-// normal, that of the input edge the step takes.
+// normal, that of the input edge the step takes. The current edges are kept from one step to
+// the next and only the polygon that advances reads its next vertex: this merge runs for every
+// obstacle of a solve.
 std::size_t merge_sum(std::span<const Vec2> a, std::span<const Vec2> a_normals,
                       std::span<const Vec2> b, std::span<const Vec2> b_normals, std::span<Vec2> out,
                       std::span<Vec2> out_normals) noexcept {
@@ -107,34 +109,48 @@ std::size_t merge_sum(std::span<const Vec2> a, std::span<const Vec2> a_normals,
   const bool normals = !out_normals.empty();
   const std::size_t n = a.size();
   const std::size_t m = b.size();
+  const auto after = [](std::size_t k, std::size_t size) { return k + 1 == size ? 0 : k + 1; };
+  std::size_t ia = lowest_vertex(a);  // the current vertices, kept without a division
+  std::size_t ib = lowest_vertex(b);
+  std::size_t ia1 = after(ia, n);
+  std::size_t ib1 = after(ib, m);
+  Vec2 ea = a[ia1] - a[ia];  // the current edges, a[ia] -> a[ia1] and b[ib] -> b[ib1]
+  Vec2 eb = b[ib1] - b[ib];
   std::size_t i = 0;  // edges of a taken
   std::size_t j = 0;
-  std::size_t ia = lowest_vertex(a);  // the current vertices, kept without a division: this
-  std::size_t ib = lowest_vertex(b);  // merge runs for every obstacle of a solve
   std::size_t count = 0;
   // Both edge sequences start at the lowest vertex, so their angles increase from 0 to 2 pi:
   // merging them by angle walks the sum's boundary (de Berg et al., Ch. 13).
-  while (i < n || j < m) {
-    const std::size_t ia1 = ia + 1 == n ? 0 : ia + 1;
-    const std::size_t ib1 = ib + 1 == m ? 0 : ib + 1;
-    const Vec2 pa = a[ia];
-    const Vec2 pb = b[ib];
-    const double c = (i < n && j < m) ? cross(a[ia1] - pa, b[ib1] - pb) : (i < n ? 1.0 : -1.0);
+  while (i < n && j < m) {
+    const double c = cross(ea, eb);
     if (normals) {
       // The edge from this vertex is a's when a advances alone or with b (parallel), else b's.
       out_normals[count] = c < 0.0 ? b_normals[ib] : a_normals[ia];
     }
-    out[count++] = pa + pb;
+    out[count++] = a[ia] + b[ib];
     // Parallel edges (c == 0) merge into one: no collinear vertex in the output. Written as
     // "not less" and "not greater" so that a NaN advances both, as a tie does, and ends.
     if (!(c < 0.0)) {
       ++i;
       ia = ia1;
+      ia1 = after(ia, n);
+      ea = a[ia1] - a[ia];
     }
     if (!(c > 0.0)) {
       ++j;
       ib = ib1;
+      ib1 = after(ib, m);
+      eb = b[ib1] - b[ib];
     }
+  }
+  // One polygon's edges are all taken: the other's remaining edges follow in order.
+  for (; i < n; ++i, ia = after(ia, n)) {
+    if (normals) out_normals[count] = a_normals[ia];
+    out[count++] = a[ia] + b[ib];
+  }
+  for (; j < m; ++j, ib = after(ib, m)) {
+    if (normals) out_normals[count] = b_normals[ib];
+    out[count++] = a[ia] + b[ib];
   }
   return count;
 }
