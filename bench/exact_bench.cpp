@@ -1,5 +1,6 @@
 // Method "exact" (the certified optimum over every heading) on the bundled paper map: the
-// paper's target, random targets (median per target, the figure of docs/scale.md), and its two
+// paper's target, random targets (median per target, the figure of docs/scale.md; also robust,
+// and the robust model solved as a plain map, docs/certificate.md 8.4), and its two
 // kernels, the exact per-heading solve and the interval bound. Every answer is checked before
 // anything is timed: each pose passes verify, each status is `optimal` with a bound within the
 // tolerance, and the optimum is never worse than a dense sweep (720 exact headings). Also the tail
@@ -24,6 +25,7 @@
 #include "core/hazard_index.hpp"
 #include "exact/heading_solver.hpp"
 #include "experiments/trials.hpp"
+#include "landsite/robust.hpp"
 #include "landsite/scenario.hpp"
 #include "landsite/solve.hpp"
 #include "landsite/verify.hpp"
@@ -103,12 +105,33 @@ void BM_ExactPaperMapTarget(benchmark::State& state) {
 }
 BENCHMARK(BM_ExactPaperMapTarget)->Unit(benchmark::kMicrosecond);
 
+// The error bounds of docs/certificate.md 8.4: dispersion 0.2 x 0.1 at 30 degrees, heading
+// error 2 degrees.
+ErrorBounds bench_error_bounds() {
+  ErrorBounds bounds;
+  bounds.dispersion = {0.2, 0.1, 30.0 * kPi / 180.0};
+  bounds.heading_error_rad = 2.0 * kPi / 180.0;
+  return bounds;
+}
+
+// What BM_ExactPaperMapRandomTargets solves: the plain problem, the robust one, or the robust
+// model (hazards grown by the ellipse polygon, pieces replaced by their rotation hulls) solved
+// as a plain map, which prices the model apart from the solver's handling of it (8.4).
+enum class RandomTargetsProblem { kPlain = 0, kRobust = 1, kRobustModelAsMap = 2 };
+
 // Random targets over the whole region, each solved in turn; the counters give the median and
 // the tail of the CPU time per target, and the median wall time that the solver reports.
+// Argument: a RandomTargetsProblem. A robust pose is checked against the robust model.
 void BM_ExactPaperMapRandomTargets(benchmark::State& state) {
-  const Scenario s = load_example("paper_map.json");
+  const auto problem = static_cast<RandomTargetsProblem>(state.range(0));
+  const Scenario map = load_example("paper_map.json");
+  const Scenario model = robust_scenario(map, bench_error_bounds());
+  const Scenario& s = problem == RandomTargetsProblem::kRobustModelAsMap ? model : map;
+  const Scenario& checked = problem == RandomTargetsProblem::kPlain ? map : model;
   Planner planner(s);
-  const SolveSettings settings;
+  Planner sweep_planner(checked);
+  SolveSettings settings;
+  if (problem == RandomTargetsProblem::kRobust) settings.error_bounds = bench_error_bounds();
   std::mt19937_64 rng(2024);
   std::uniform_real_distribution<double> x(s.region.min.x, s.region.max.x);
   std::uniform_real_distribution<double> y(s.region.min.y, s.region.max.y);
@@ -119,7 +142,8 @@ void BM_ExactPaperMapRandomTargets(benchmark::State& state) {
   for (std::size_t i = 0; i < targets.size(); ++i) {
     const SolveResult r = planner.solve(targets[i], settings);
     // The dense sweep costs ~100 times the certified solve: check a quarter of the targets.
-    if (const std::string e = check(s, r, i % 4 == 0 ? &planner : nullptr); !e.empty()) {
+    if (const std::string e = check(checked, r, i % 4 == 0 ? &sweep_planner : nullptr);
+        !e.empty()) {
       state.SkipWithError(e.c_str());
       return;
     }
@@ -145,7 +169,12 @@ void BM_ExactPaperMapRandomTargets(benchmark::State& state) {
   state.counters["blocked_pct"] = 100.0 * blocked / static_cast<double>(targets.size());
   state.SetItemsProcessed(state.iterations());
 }
-BENCHMARK(BM_ExactPaperMapRandomTargets)->Iterations(2000)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_ExactPaperMapRandomTargets)
+    ->Arg(static_cast<int>(RandomTargetsProblem::kPlain))
+    ->Arg(static_cast<int>(RandomTargetsProblem::kRobust))
+    ->Arg(static_cast<int>(RandomTargetsProblem::kRobustModelAsMap))
+    ->Iterations(2000)
+    ->Unit(benchmark::kMicrosecond);
 
 void BM_ExactGridMapTarget(benchmark::State& state) {
   const Scenario s = load_example("grid_map.json");
