@@ -58,35 +58,47 @@ HeadingSolver::HeadingSolver(const Scenario& scenario, const HazardIndex& index)
   for (const ConvexPolygon& k : scenario.hazards) hazard_max = std::max(hazard_max, k.size());
   piece_box_.resize(scenario.lander.size());
   near_.reserve(scenario.hazards.size());
-  compute_vertex_gaps(scenario.hazards);
+  reset_vertex_gaps(scenario.hazards);
   clip_.resize(2 * (piece_max + hazard_max));
   reserve_workspaces(piece_max + hazard_max);
 }
 
 // Per hazard vertex, its room to the edges that do not meet it (the interval bound uses it to
-// skip most membership tests). Quadratic in the vertices: a larger hazard gets room 0, and its
-// kind-2 points are then left out (relax_obstacle).
-void HeadingSolver::compute_vertex_gaps(std::span<const ConvexPolygon> hazards) {
-  vertex_gap_.clear();
+// skip most membership tests). Quadratic in the vertices, so found for a hazard only when a bound
+// first relaxes one of its obstacles (vertex_gaps): a solve touches a few dozen hazards of a map
+// of thousands, and the sweep and MIQP methods relax none. Here only the room is made.
+void HeadingSolver::reset_vertex_gaps(std::span<const ConvexPolygon> hazards) {
   gap_begin_.clear();
-  gap_begin_.reserve(hazards.size() + 1);
+  gap_begin_.reserve(hazards.size());
+  std::size_t total = 0;
   for (const ConvexPolygon& hz : hazards) {
-    gap_begin_.push_back(vertex_gap_.size());
-    const auto v = hz.vertices();
-    const auto nrm = hz.normals();
-    if (v.size() > kMaxTestedVertices) {
-      vertex_gap_.insert(vertex_gap_.end(), v.size(), 0.0);
-      continue;
-    }
-    for (std::size_t j = 0; j < v.size(); ++j) {
-      double room = kInf;
-      for (std::size_t e = 0; e < v.size(); ++e) {
-        if (e == j || (e + 1) % v.size() == j) continue;  // the two edges at vertex j
-        room = std::min(room, dot(nrm[e], v[e] - v[j]));
-      }
-      vertex_gap_.push_back(room);
-    }
+    gap_begin_.push_back(total);
+    total += hz.size();
   }
+  vertex_gap_.assign(total, 0.0);
+  gap_ready_.assign(hazards.size(), 0);
+}
+
+// A larger hazard than kMaxTestedVertices keeps room 0, and its kind-2 points are then left out
+// (relax_obstacle).
+const double* HeadingSolver::vertex_gaps(std::size_t k) {
+  double* gap = &vertex_gap_[gap_begin_[k]];
+  if (gap_ready_[k] != 0) return gap;
+  gap_ready_[k] = 1;
+  const ConvexPolygon& hz = growth_.empty() ? scenario_.hazards[k] : base_hazards_[k];
+  const auto v = hz.vertices();
+  const auto nrm = hz.normals();
+  if (v.size() > kMaxTestedVertices) return gap;
+  meter_.charge(static_cast<std::int64_t>(v.size() * v.size()));  // read by the caller's loop
+  for (std::size_t j = 0; j < v.size(); ++j) {
+    double room = kInf;
+    for (std::size_t e = 0; e < v.size(); ++e) {
+      if (e == j || (e + 1) % v.size() == j) continue;  // the two edges at vertex j
+      room = std::min(room, dot(nrm[e], v[e] - v[j]));
+    }
+    gap[j] = room;
+  }
+  return gap;
 }
 
 void HeadingSolver::set_hazard_growth(std::vector<ConvexPolygon> base, std::vector<Vec2> growth) {
@@ -102,8 +114,8 @@ void HeadingSolver::set_hazard_growth(std::vector<ConvexPolygon> base, std::vect
   base_obstacles_.reserve(obstacles_.capacity(), scenario_.lander.size() * base_hazards_.size());
   relaxed_.resize(4 * base_max + 5 * piece_max + 1);  // relax_obstacle's points, at most
   relaxed_normals_.resize(relaxed_.size());
-  compute_vertex_gaps(growth_.empty() ? std::span<const ConvexPolygon>(scenario_.hazards)
-                                      : std::span<const ConvexPolygon>(base_hazards_));
+  reset_vertex_gaps(growth_.empty() ? std::span<const ConvexPolygon>(scenario_.hazards)
+                                    : std::span<const ConvexPolygon>(base_hazards_));
 }
 
 // Any convex polygon inside the growth gives a valid bound (R (+) E' lies in R (+) E for E' in
@@ -507,7 +519,7 @@ void HeadingSolver::relax_obstacle(std::span<const Vec2> exact, std::span<const 
   const auto hv = hazard.vertices();
   const auto hn = hazard.normals();
   const std::size_t nh = hv.size();
-  const double* gap = &vertex_gap_[gap_begin_[k]];
+  const double* gap = vertex_gaps(k);
   const std::span<const Vec2> av = rotated_[h];
   const std::size_t na = av.size();
   const std::size_t need = 3 * exact.size() + nh + 2 * na;

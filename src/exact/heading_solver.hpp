@@ -169,7 +169,10 @@ class HeadingSolver {
   void commit_hull(std::span<Vec2> points, std::uint32_t tag, ObstacleSet& to);
   // Appends the relaxed obstacle `relaxed` (convex, CCW), plus the hazard growth if any.
   void commit_relaxed(std::span<const Vec2> relaxed, std::uint32_t tag, ObstacleSet& to);
-  void compute_vertex_gaps(std::span<const ConvexPolygon> hazards);
+  // Room for every hazard's vertex gaps, none found yet; vertex_gaps(k) finds hazard k's the
+  // first time it is asked (the .cpp file).
+  void reset_vertex_gaps(std::span<const ConvexPolygon> hazards);
+  const double* vertex_gaps(std::size_t k);
   void set_coarse_growth();
   // half_width < 0: the exact per-heading solve; >= 0: the interval bound.
   std::optional<FreePoint> solve_within(double theta_rad, double half_width, Vec2 target,
@@ -192,6 +195,7 @@ class HeadingSolver {
   std::vector<Vec2> clip_;                   // erosion scratch
   std::vector<double> vertex_gap_;           // per hazard vertex: room to its non-adjacent edges
   std::vector<std::size_t> gap_begin_;       // hazard k's first entry in vertex_gap_
+  std::vector<unsigned char> gap_ready_;     // hazard k's entries found (vertex_gaps)
   std::vector<Vec2> points_;                 // of the relaxed obstacle, before the hull
   std::vector<std::optional<Vec2>> foot_;    // kind-2b point per lander edge (find_foot_points)
   std::vector<std::size_t> foot_begin_;      // piece h's first entry in foot_
