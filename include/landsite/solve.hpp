@@ -1,8 +1,10 @@
 #pragma once
 /// \file solve.hpp
-/// One interface for every method: a `Planner` is set up once per scenario (it allocates and
-/// indexes), then `solve(target, settings)` returns a `SolveResult` for each target, whatever
-/// the method, so callers never branch on it. Every returned pose has passed `verify`.
+/// One interface for every method: a `Planner` is set up once per scenario (it indexes the
+/// hazards; each method's solver, with its workspaces, is built on the first solve that uses
+/// the method, before that solve's clock starts), then `solve(target, settings)` returns a
+/// `SolveResult` for each target, whatever the method, so callers never branch on it. Every
+/// returned pose has passed `verify`.
 
 #include <memory>
 #include <span>
@@ -46,6 +48,9 @@ class Planner {
   // Robust poses (docs/certificate.md section 8.1): every hazard of the scenario is
   // base_hazards[k] (+) growth, in map coordinates; the exact method's interval bound uses it.
   void set_hazard_growth(std::span<const ConvexPolygon> base_hazards, std::span<const Vec2> growth);
+  // Builds the method's solver now rather than in the first solve that uses it (a robust solve
+  // builds its model's planner inside its own time limit).
+  void prepare(Method method);
 
   struct Impl;
   std::unique_ptr<Impl> impl_;

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <optional>
 
 #include "circle/circle_solver.hpp"
 #include "core/hazard_index.hpp"
@@ -26,25 +27,48 @@ struct Planner::Impl {
         scenario(frame.to_local(map)),
         options(o),
         index(scenario.hazards,
-              o.scan_every_hazard ? HazardIndex::Mode::kScan : HazardIndex::Mode::kTree),
-        sweep(scenario, index),
-        exact(scenario, index),
-        circle(scenario, index),
-        miqp(scenario, index) {}
+              o.scan_every_hazard ? HazardIndex::Mode::kScan : HazardIndex::Mode::kTree) {}
+
+  // Builds the method's solver unless it is built already. A solver sizes its workspaces when it
+  // is built, so this runs before a solve's clock starts (docs/certificate.md section 4, "Time
+  // limit"); a planner that only ever solves with one method builds only that method's solver.
+  void prepare(Method method) {
+    switch (method) {
+      case Method::kExact:
+        exact_solver();
+        return;
+      case Method::kSweep:
+        if (!sweep) sweep.emplace(scenario, index);
+        return;
+      case Method::kCircle:
+        if (!circle) circle.emplace(scenario, index);
+        return;
+      case Method::kFine:
+      case Method::kCoarse:
+        if (!miqp) miqp.emplace(scenario, index);
+        return;
+    }
+  }
+
+  ExactSolver& exact_solver() {
+    if (!exact) exact.emplace(scenario, index);
+    return *exact;
+  }
 
   // The method's own answer (docs/design.md "Adding a method": the one switch over methods;
   // -Werror=switch makes a method without a solver a compile error).
   SolveResult dispatch(Vec2 target, const SolveSettings& settings, const SolveContext& ctx) {
+    prepare(settings.method);
     switch (settings.method) {
       case Method::kExact:
-        return exact.solve(target, settings, ctx);
+        return exact->solve(target, settings, ctx);
       case Method::kSweep:
-        return sweep.solve(target, settings, ctx);
+        return sweep->solve(target, settings, ctx);
       case Method::kCircle:
-        return circle.solve(target, settings, ctx);
+        return circle->solve(target, settings, ctx);
       case Method::kFine:
       case Method::kCoarse:
-        return miqp.solve(target, settings, ctx);
+        return miqp->solve(target, settings, ctx);
     }
     return SolveResult{};  // unreachable: every enumerator has a case
   }
@@ -63,10 +87,11 @@ struct Planner::Impl {
   // The scenario that the last solve verified its poses against (the grown one with --margin).
   const Scenario* verified = nullptr;
   HazardIndex index;
-  SweepSolver sweep;
-  ExactSolver exact;
-  CircleSolver circle;
-  MiqpSolver miqp;
+  // Each built by prepare, on the first solve with its method.
+  std::optional<SweepSolver> sweep;
+  std::optional<ExactSolver> exact;
+  std::optional<CircleSolver> circle;
+  std::optional<MiqpSolver> miqp;
   // The same scenario with every hazard grown by `grown_margin`, built on the first solve with
   // that margin and kept for the next ones (--margin).
   std::unique_ptr<Planner> grown;
@@ -136,8 +161,10 @@ void Planner::set_hazard_growth(std::span<const ConvexPolygon> base_hazards,
   std::vector<ConvexPolygon> base;
   base.reserve(base_hazards.size());
   for (const ConvexPolygon& h : base_hazards) base.push_back(impl_->frame.to_local(h));
-  impl_->exact.set_hazard_growth(std::move(base), {growth.begin(), growth.end()});
+  impl_->exact_solver().set_hazard_growth(std::move(base), {growth.begin(), growth.end()});
 }
+
+void Planner::prepare(Method method) { impl_->prepare(method); }
 
 SolveResult Planner::solve(Vec2 target, const SolveSettings& settings) {
   if (settings.error_bounds || settings.min_safe_probability) {
@@ -153,6 +180,7 @@ SolveResult Planner::solve(Vec2 target, const SolveSettings& settings) {
 
 // In the local frame.
 SolveResult Planner::Impl::solve(Vec2 target, const SolveSettings& settings) {
+  if (settings.margin == 0.0) prepare(settings.method);
   const auto start = std::chrono::steady_clock::now();
   verified = &scenario;
   if (settings.margin > 0.0) {
@@ -166,6 +194,7 @@ SolveResult Planner::Impl::solve(Vec2 target, const SolveSettings& settings) {
           margin_polygon(settings.margin, margin_pad(scenario, settings.margin));
       grown = std::make_unique<Planner>(grow_hazards_by(scenario, growth), options);
       grown->set_hazard_growth(scenario.hazards, growth);
+      grown->prepare(settings.method);
       grown_margin = settings.margin;
     }
     SolveSettings inner = settings;

@@ -29,7 +29,9 @@ class RobustPlanning {
                            const Deadline& deadline);
   SolveResult solve_probability(Vec2 target, const SolveSettings& settings,
                                 const Deadline& deadline);
-  Planner& planner_for(const ErrorBounds& bounds);
+  // The planner of the conservative scenario for `bounds`, built (with the method's solver, so
+  // that build_cost_ holds all of it) when it is not cached.
+  Planner& planner_for(const ErrorBounds& bounds, Method method);
   // The planner of the conservative scenario for `bounds` when it is built already, else null.
   [[nodiscard]] Planner* cached_planner(const ErrorBounds& bounds) const;
 

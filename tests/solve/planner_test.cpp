@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "landsite/landsite.hpp"
 #include "support/alloc_counter.hpp"
 #include "support/maps.hpp"
@@ -129,6 +131,51 @@ TEST(Planner, WarmExactSolveDoesNotAllocate) {
   ASSERT_TRUE(second.pose.has_value());
   EXPECT_EQ(second.pose->t, first.pose->t);
   EXPECT_EQ(second.offset, first.offset);
+}
+
+// Each method's solver is built on the first solve with that method (Planner::Impl::prepare):
+// a planner that ran every other method first, plain, with a margin and with error bounds,
+// answers each method exactly as a planner that never ran another.
+TEST(Planner, EachMethodAnswersAsIfItRanAlone) {
+  const Scenario s = testing::load_example("paper_map");
+  const std::vector<Vec2> targets{*s.target, {7.3, 11.9}, {14.0, 4.5}};
+  ErrorBounds bounds;
+  bounds.dispersion = {0.15, 0.05, 0.4};
+  bounds.heading_error_rad = 0.02;
+  const auto settings_for = [&](Method m, int variant) {
+    SolveSettings settings;
+    settings.method = m;
+    if (m == Method::kSweep) settings.headings = 36;
+    if (m == Method::kFine || m == Method::kCoarse) {
+      settings.miqp = MiqpSettings{};
+      settings.miqp->reference_angles = 2;
+    }
+    if (variant == 1) settings.margin = 0.1;
+    if (variant == 2) settings.error_bounds = bounds;
+    return settings;
+  };
+  for (int variant = 0; variant < 3; ++variant) {
+    Planner shared(s);
+    for (const MethodInfo& m : kMethods) {
+      Planner alone(s);
+      // The MIQP methods are the slowest: one target each.
+      const bool miqp = m.id == Method::kFine || m.id == Method::kCoarse;
+      for (const Vec2 t : miqp ? std::vector<Vec2>{targets.front()} : targets) {
+        const SolveSettings settings = settings_for(m.id, variant);
+        const SolveResult a = alone.solve(t, settings);
+        const SolveResult b = shared.solve(t, settings);
+        ASSERT_EQ(a.status, b.status) << m.name << " variant " << variant;
+        // Every target of the paper map has a safe pose nearby, so nothing is compared vacuously.
+        ASSERT_TRUE(a.pose.has_value() && b.pose.has_value()) << m.name << " variant " << variant;
+        EXPECT_EQ(a.pose->t, b.pose->t) << m.name << " variant " << variant;
+        EXPECT_EQ(a.pose->theta, b.pose->theta) << m.name << " variant " << variant;
+        EXPECT_EQ(a.offset, b.offset) << m.name << " variant " << variant;
+        // NaN where the method proves no bound.
+        EXPECT_TRUE(a.bound == b.bound || (std::isnan(a.bound) && std::isnan(b.bound)))
+            << m.name << " variant " << variant << ": " << a.bound << " " << b.bound;
+      }
+    }
+  }
 }
 
 TEST(Planner, ScanningEveryHazardGivesTheSameAnswers) {
