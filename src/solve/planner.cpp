@@ -194,9 +194,11 @@ SolveResult Planner::Impl::solve(Vec2 target, const SolveSettings& settings) {
           margin_polygon(settings.margin, margin_pad(scenario, settings.margin));
       grown = std::make_unique<Planner>(grow_hazards_by(scenario, growth), options);
       grown->set_hazard_growth(scenario.hazards, growth);
-      grown->prepare(settings.method);
       grown_margin = settings.margin;
     }
+    // Also when the grown planner is kept but the method is new to it: building the solver
+    // then counts against the limit as the growing does, not after the inner clock starts.
+    grown->prepare(settings.method);
     SolveSettings inner = settings;
     inner.margin = 0.0;
     // The time spent growing counts against the limit too.
