@@ -30,8 +30,9 @@ struct Planner::Impl {
               o.scan_every_hazard ? HazardIndex::Mode::kScan : HazardIndex::Mode::kTree) {}
 
   // Builds the method's solver unless it is built already. A solver sizes its workspaces when it
-  // is built, so this runs before a solve's clock starts (docs/certificate.md section 4, "Time
-  // limit"); a planner that only ever solves with one method builds only that method's solver.
+  // is built, so solve runs this before its clock starts (docs/certificate.md section 4, "Time
+  // limit"); a margin solve runs it for the grown planner inside its own clock, with the growing.
+  // A planner that only ever solves with one method builds only that method's solver.
   void prepare(Method method) {
     switch (method) {
       case Method::kExact:
@@ -58,7 +59,7 @@ struct Planner::Impl {
   // The method's own answer (docs/design.md "Adding a method": the one switch over methods;
   // -Werror=switch makes a method without a solver a compile error).
   SolveResult dispatch(Vec2 target, const SolveSettings& settings, const SolveContext& ctx) {
-    prepare(settings.method);
+    prepare(settings.method);  // a no-op after solve's: no path reaches a solver unbuilt
     switch (settings.method) {
       case Method::kExact:
         return exact->solve(target, settings, ctx);
