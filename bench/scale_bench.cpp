@@ -30,6 +30,7 @@
 #include "landsite/scenario.hpp"
 #include "landsite/solve.hpp"
 #include "landsite/verify.hpp"
+#include "solve/reference_planner.hpp"
 
 namespace landsite {
 namespace {
@@ -78,7 +79,7 @@ std::string check(const Scenario& s, const SolveResult& r) {
 void run(benchmark::State& state, int count, double side) {
   const Scenario s = field(count, side);
   Planner planner(s);
-  Planner scanning(s, PlannerOptions{.scan_every_hazard = true});
+  Planner scanning = make_scanning_planner(s);
   const SolveSettings settings;  // method exact by default
   std::mt19937_64 rng(7);
   std::uniform_real_distribution<double> x(s.region.min.x, s.region.max.x);

@@ -86,8 +86,9 @@ struct MethodInfo {
   int rank;                  ///< order in tables: the certified optimum first, baselines last
 };
 
-/// Every method, in the order of the Method enumerators (checked at compile time below).
-inline constexpr std::array<MethodInfo, 5> kMethods{{
+/// Every method, in the order of the Method enumerators; its size is deduced from the rows, so
+/// that a missing row fails the count check below instead of leaving an empty one.
+inline constexpr auto kMethods = std::to_array<MethodInfo>({
     {Method::kSweep,
      "sweep",
      "the exact nearest safe point at each of --headings evenly spaced headings",
@@ -123,7 +124,8 @@ inline constexpr std::array<MethodInfo, 5> kMethods{{
      kCommonOptions | OptionSet{SolveOption::kFootprintRadius},
      0x9467bd,
      3},
-}};
+});
+static_assert(kMethods.size() == kMethodCount, "every Method needs its row in kMethods");
 
 namespace detail {
 constexpr bool rows_follow_enum() {

@@ -24,14 +24,19 @@ enum class Status : std::uint8_t {
   kNoSolution,  ///< the search stopped (limit, time) with no safe pose and no proof
 };
 
-/// The solution methods; each has one row in the method table (landsite/methods.hpp).
+/// The solution methods; each has one row in the method table (landsite/methods.hpp) and one
+/// solver factory (src/solve/solver_factories.cpp), both checked against kCount at compile time.
 enum class Method : std::uint8_t {
   kSweep,   ///< exact nearest safe point at each heading of an even sweep
   kExact,   ///< certified branch and bound over heading intervals
   kFine,    ///< the paper's MIQP, fine search set (hazard face normals)
   kCoarse,  ///< the paper's MIQP, coarse search set (+/- the S axes)
   kCircle,  ///< non-conforming baseline: the lander's enclosing circle
+  kCount,   ///< not a method: the number of methods (a new method goes before it)
 };
+
+/// How many methods there are.
+inline constexpr std::size_t kMethodCount = static_cast<std::size_t>(Method::kCount);
 
 /// Every status, in enumerator order.
 inline constexpr std::array<Status, 4> kStatuses{Status::kOptimal, Status::kFeasible,

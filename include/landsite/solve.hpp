@@ -7,7 +7,6 @@
 /// returned pose has passed `verify`.
 
 #include <memory>
-#include <span>
 
 #include "landsite/geometry.hpp"
 #include "landsite/methods.hpp"
@@ -18,18 +17,11 @@
 
 namespace landsite {
 
-/// How a Planner is built (not per solve).
-struct PlannerOptions {
-  /// Scan every hazard instead of querying the spatial index: the reference that tests
-  /// compare the index against (both give the same answers); slow on large maps.
-  bool scan_every_hazard = false;
-};
-
 /// Set up once per scenario; solve many targets. Not thread-safe: use one Planner per thread.
 class Planner {
  public:
   /// Preconditions: validate(scenario) holds (the loader guarantees it).
-  explicit Planner(Scenario scenario, PlannerOptions options = {});
+  explicit Planner(Scenario scenario);
   ~Planner();
   Planner(Planner&&) noexcept;
   Planner& operator=(Planner&&) noexcept;
@@ -43,16 +35,12 @@ class Planner {
   /// usage error: an option that the method would ignore is never silently dropped).
   SolveResult solve(Vec2 target, const SolveSettings& settings);
 
- private:
-  friend class RobustPlanning;
-  // Robust poses (docs/certificate.md section 8.1): every hazard of the scenario is
-  // base_hazards[k] (+) growth, in map coordinates; the exact method's interval bound uses it.
-  void set_hazard_growth(std::span<const ConvexPolygon> base_hazards, std::span<const Vec2> growth);
-  // Builds the method's solver now rather than in the first solve that uses it (a robust solve
-  // builds its model's planner inside its own time limit).
-  void prepare(Method method);
-
+  /// The library's own way to build a Planner of another kind (src/solve/reference_planner.hpp);
+  /// Impl is not defined outside the library.
   struct Impl;
+  explicit Planner(std::unique_ptr<Impl> impl) noexcept;
+
+ private:
   std::unique_ptr<Impl> impl_;
 };
 

@@ -30,18 +30,19 @@
 #include "circle/free_centre.hpp"
 #include "core/hazard_index.hpp"
 #include "core/solve_context.hpp"
+#include "core/solver.hpp"
 #include "landsite/scenario.hpp"
-#include "landsite/solve.hpp"
 
 namespace landsite {
 
-class CircleSolver {
+class CircleSolver final : public Solver {
  public:
   /// Both must outlive the solver.
   CircleSolver(const Scenario& scenario, const HazardIndex& index);
 
   /// The circle method's result for `target` (see the file comment).
-  SolveResult solve(Vec2 target, const SolveSettings& settings, const SolveContext& ctx = {});
+  SolveResult solve(Vec2 target, const SolveSettings& settings,
+                    const SolveContext& ctx = {}) override;
 
   /// The W-nearest free centre for a circle of radius r > 0, searching outward in doubling radii
   /// until one is found or the whole region is covered (then nullopt proves that no centre in

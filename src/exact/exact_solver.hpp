@@ -44,20 +44,21 @@
 
 #include "core/hazard_index.hpp"
 #include "core/solve_context.hpp"
+#include "core/solver.hpp"
 #include "exact/heading_solver.hpp"
 #include "exact/symmetry.hpp"
-#include "landsite/solve.hpp"
 
 namespace landsite {
 
-class ExactSolver {
+class ExactSolver final : public Solver {
  public:
   /// Both must outlive the solver.
   ExactSolver(const Scenario& scenario, const HazardIndex& index);
 
   /// The certified nearest safe pose to `target` over every heading, F outside the keep-outs
   /// of `ctx`, within the tolerance of `settings` and by the deadline of `ctx`.
-  SolveResult solve(Vec2 target, const SolveSettings& settings, const SolveContext& ctx = {});
+  SolveResult solve(Vec2 target, const SolveSettings& settings,
+                    const SolveContext& ctx = {}) override;
 
   /// Hazard k is base[k] (+) growth: see HeadingSolver::set_hazard_growth.
   void set_hazard_growth(std::vector<ConvexPolygon> base, std::vector<Vec2> growth) {

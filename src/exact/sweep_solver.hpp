@@ -9,15 +9,16 @@
 
 #include "core/hazard_index.hpp"
 #include "core/solve_context.hpp"
+#include "core/solver.hpp"
 #include "exact/heading_solver.hpp"
-#include "landsite/solve.hpp"
 
 namespace landsite {
 
-class SweepSolver {
+class SweepSolver final : public Solver {
  public:
   SweepSolver(const Scenario& scenario, const HazardIndex& index);
-  SolveResult solve(Vec2 target, const SolveSettings& settings, const SolveContext& ctx = {});
+  SolveResult solve(Vec2 target, const SolveSettings& settings,
+                    const SolveContext& ctx = {}) override;
 
  private:
   const Scenario& scenario_;

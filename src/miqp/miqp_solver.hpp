@@ -24,15 +24,15 @@
 
 #include "core/hazard_index.hpp"
 #include "core/solve_context.hpp"
+#include "core/solver.hpp"
 #include "exact/heading_solver.hpp"
-#include "landsite/solve.hpp"
 #include "miqp/branch_and_bound.hpp"
 #include "miqp/formulation.hpp"
 
 namespace landsite {
 
 /// Set up once per scenario (Alg. 1 and the workspaces); solve many targets. Not thread-safe.
-class MiqpSolver {
+class MiqpSolver final : public Solver {
  public:
   /// Both must outlive the solver. Runs Alg. 1 once.
   MiqpSolver(const Scenario& scenario, const HazardIndex& index);
@@ -40,7 +40,8 @@ class MiqpSolver {
   /// Preconditions: settings.method is kFine or kCoarse (anything else gives no_solution).
   /// Keep-outs of `ctx` are more pairs: the point F outside each keep-out polygon
   /// (formulation.hpp keep_out_geometry); the repair honours them too.
-  SolveResult solve(Vec2 target, const SolveSettings& settings, const SolveContext& ctx = {});
+  SolveResult solve(Vec2 target, const SolveSettings& settings,
+                    const SolveContext& ctx = {}) override;
 
   /// The Alg. 2 options that `solve` uses at one reference angle over `position_box`.
   [[nodiscard]] FormulationOptions formulation_options(Vec2 target, const SolveSettings& settings,

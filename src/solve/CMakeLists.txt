@@ -1,5 +1,6 @@
 # Method dispatch over every solver.
-add_library(landsite_solve STATIC planner.cpp local_frame.cpp robust_planning.cpp)
+add_library(landsite_solve STATIC planner.cpp planner_core.cpp solver_factories.cpp local_frame.cpp
+                                  robust_planning.cpp)
 target_include_directories(landsite_solve PUBLIC ${PROJECT_SOURCE_DIR}/include
                                           PRIVATE ${PROJECT_SOURCE_DIR}/src)
 # PRIVATE: the public header (landsite/solve.hpp) includes no solver header, so a user of the

@@ -10,8 +10,9 @@
 // the map's coordinates per axis): to_map() measures it, runs verify on the map's own
 // coordinates and reports any tolerance it had to widen in the record.
 
+#include "landsite/result.hpp"
 #include "landsite/scenario.hpp"
-#include "landsite/solve.hpp"
+#include "landsite/settings.hpp"
 
 namespace landsite {
 

@@ -39,26 +39,29 @@ bool better(const SolveResult& a, const SolveResult& b) {
 
 }  // namespace
 
-Planner* RobustPlanning::cached_planner(const ErrorBounds& bounds) const {
+PlannerCore* RobustPlanning::cached_planner(const ErrorBounds& bounds) const {
   const auto hit = std::find_if(cache_.begin(), cache_.end(),
                                 [&](const auto& entry) { return entry.first == bounds; });
   return hit == cache_.end() ? nullptr : hit->second.get();
 }
 
-Planner& RobustPlanning::planner_for(const ErrorBounds& bounds, Method method) {
-  if (Planner* hit = cached_planner(bounds)) {
+PlannerCore& RobustPlanning::planner_for(const ErrorBounds& bounds, Method method) {
+  if (PlannerCore* hit = cached_planner(bounds)) {
     hit->prepare(method);
     return *hit;
   }
   if (cache_.size() >= kCacheSize) cache_.erase(cache_.begin());
   const auto start = std::chrono::steady_clock::now();
-  cache_.emplace_back(bounds, std::make_unique<Planner>(robust_scenario(original_, bounds)));
   const Dispersion& d = bounds.dispersion;
+  std::optional<HazardGrowth> growth;
   if (d.a > 0.0 && d.b > 0.0) {
     // The grown hazards are the original ones (+) the ellipse polygon (robust_scenario): the
     // interval bound relaxes the original hazards and adds the polygon (certificate.md 8.1).
-    cache_.back().second->set_hazard_growth(original_.hazards, ellipse_polygon(d));
+    growth = HazardGrowth{original_.hazards, ellipse_polygon(d)};
   }
+  cache_.emplace_back(bounds,
+                      std::make_unique<PlannerCore>(robust_scenario(original_, bounds),
+                                                    HazardIndex::Mode::kTree, std::move(growth)));
   cache_.back().second->prepare(method);
   build_cost_ = std::chrono::steady_clock::now() - start;
   return *cache_.back().second;
@@ -75,7 +78,7 @@ SolveResult RobustPlanning::solve(Vec2 target, const SolveSettings& settings) {
 SolveResult RobustPlanning::solve_bounds(Vec2 target, const SolveSettings& settings,
                                          const ErrorBounds& bounds, const Deadline& deadline) {
   const auto start = std::chrono::steady_clock::now();
-  Planner& inner = planner_for(bounds, settings.method);
+  PlannerCore& inner = planner_for(bounds, settings.method);
   SolveSettings inner_settings = without_errors(settings);
   // The inner solve ends early by what the checks below took last time, so that they still end
   // by the deadline (a verify of a map of 3000 hazards costs about 75 microseconds).

@@ -10,7 +10,10 @@
 #include <utility>
 #include <vector>
 
-#include "landsite/solve.hpp"
+#include "landsite/result.hpp"
+#include "landsite/scenario.hpp"
+#include "landsite/settings.hpp"
+#include "solve/planner_core.hpp"
 
 namespace landsite {
 
@@ -29,16 +32,16 @@ class RobustPlanning {
                            const Deadline& deadline);
   SolveResult solve_probability(Vec2 target, const SolveSettings& settings,
                                 const Deadline& deadline);
-  // The planner of the conservative scenario for `bounds`, built (with the method's solver, so
-  // that build_cost_ holds all of it) when it is not cached.
-  Planner& planner_for(const ErrorBounds& bounds, Method method);
-  // The planner of the conservative scenario for `bounds` when it is built already, else null.
-  [[nodiscard]] Planner* cached_planner(const ErrorBounds& bounds) const;
+  // The planner core of the conservative scenario for `bounds`, built (with the method's solver,
+  // so that build_cost_ holds all of it) when it is not cached.
+  PlannerCore& planner_for(const ErrorBounds& bounds, Method method);
+  // The core of the conservative scenario for `bounds` when it is built already, else null.
+  [[nodiscard]] PlannerCore* cached_planner(const ErrorBounds& bounds) const;
 
   const Scenario& original_;
   // Transformed scenarios by error bounds, most recent last; a guaranteed-probability solve
   // visits a handful of splits per target, and the next target visits the same ones.
-  std::vector<std::pair<ErrorBounds, std::unique_ptr<Planner>>> cache_;
+  std::vector<std::pair<ErrorBounds, std::unique_ptr<PlannerCore>>> cache_;
   // What the recent checks of an inner solve's poses against the original map took
   // (updated_reserve).
   std::chrono::steady_clock::duration verify_cost_{};

@@ -16,6 +16,7 @@
 #include "exact/symmetry.hpp"
 #include "landsite/solve.hpp"
 #include "landsite/verify.hpp"
+#include "solve/reference_planner.hpp"
 #include "support/maps.hpp"
 
 namespace landsite {
@@ -275,7 +276,7 @@ TEST(Exact, TimeLimitReturnsTheBestSoFarWithAValidBound) {
 TEST(Exact, IdenticalWithAndWithoutTheSpatialIndex) {
   const Scenario s = random_map(8, 150, 30.0, 0.3, 1.5);
   Planner planner(s);
-  Planner scanning(s, PlannerOptions{.scan_every_hazard = true});
+  Planner scanning = make_scanning_planner(s);
   std::mt19937 rng(8);
   std::uniform_real_distribution<double> coord(0.0, 30.0);
   for (int i = 0; i < 12; ++i) {

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "landsite/landsite.hpp"
+#include "solve/reference_planner.hpp"
 #include "support/alloc_counter.hpp"
 #include "support/maps.hpp"
 
@@ -181,7 +182,7 @@ TEST(Planner, EachMethodAnswersAsIfItRanAlone) {
 TEST(Planner, ScanningEveryHazardGivesTheSameAnswers) {
   const Scenario s = testing::random_map(3, 80, 20.0);
   Planner indexed(s);
-  Planner scanning(s, PlannerOptions{.scan_every_hazard = true});
+  Planner scanning = make_scanning_planner(s);
   for (const MethodInfo& m : kMethods) {
     SolveSettings settings;
     settings.method = m.id;
