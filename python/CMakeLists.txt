@@ -57,7 +57,8 @@ set_target_properties(landsite_python PROPERTIES
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
   CXX_VISIBILITY_PRESET hidden
   VISIBILITY_INLINES_HIDDEN ON)
-target_link_libraries(landsite_python PRIVATE landsite_io landsite_render landsite_solve)
+target_link_libraries(landsite_python PRIVATE landsite_frontend landsite_io landsite_render
+                                              landsite_solve)
 target_link_libraries(landsite_python PRIVATE landsite_raster landsite_generate)
 target_include_directories(landsite_python PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_compile_definitions(landsite_python PRIVATE LANDSITE_VERSION="${PROJECT_VERSION}")
@@ -85,7 +86,8 @@ function(landsite_python_make_pic target)
     endif()
   endforeach()
 endfunction()
-foreach(lib landsite_io landsite_render landsite_solve landsite_raster landsite_generate)
+foreach(lib landsite_frontend landsite_io landsite_render landsite_solve landsite_raster
+            landsite_generate)
   landsite_python_make_pic(${lib})
 endforeach()
 # Symbols of the static libraries stay inside the module: no clash with another extension module

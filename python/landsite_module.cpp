@@ -36,6 +36,7 @@
 
 #include "generate/boulder_field.hpp"
 #include "landsite/expected.hpp"
+#include "landsite/frontend.hpp"
 #include "landsite/geometry.hpp"
 #include "landsite/io.hpp"
 #include "landsite/raster.hpp"
@@ -171,9 +172,9 @@ void def_value(py::class_<C>& cls, const char* name, D C::*member, const char* d
 // extra planners of solve_many(threads=K) are made on first use and kept (they are set up once,
 // like the first), guarded by the same lock.
 struct PyPlanner {
-  explicit PyPlanner(Scenario scenario) : planner(std::move(scenario)) {}
-  Planner planner;
-  std::vector<std::unique_ptr<Planner>> workers;
+  explicit PyPlanner(Scenario s) : scenario(std::move(s)) { planners.at(0); }
+  Scenario scenario;
+  PlannerSet planners{scenario, 1};  // worker 0 is the Python Planner's own, built at once
   std::mutex mutex;
 };
 
@@ -223,44 +224,17 @@ SolvedRow row_of(const SolveResult& r) {
 }
 
 // Solves every target on `threads` planners (the Python Planner's own and threads - 1 kept
-// copies of its scenario), each taking the next unsolved target, so that slow targets do not
-// hold up a fixed share. Runs without the GIL; the caller holds p.mutex.
+// copies of its scenario), each taking the next unsolved target (landsite/frontend.hpp). Runs
+// without the GIL; the caller holds p.mutex.
 std::vector<SolvedRow> solve_all(PyPlanner& p, const std::vector<Vec2>& targets,
                                  const SolveSettings& settings, int threads) {
-  std::vector<SolvedRow> rows(targets.size());
   // No more planners than targets; at least the Python Planner's own.
-  const std::size_t count =
-      std::max<std::size_t>(1, std::min(static_cast<std::size_t>(threads), targets.size()));
-  while (p.workers.size() + 1 < count) {
-    p.workers.push_back(std::make_unique<Planner>(p.planner.scenario()));
-  }
-  std::atomic<std::size_t> next{0};
-  std::vector<std::exception_ptr> failures(count);
-  auto work = [&](Planner& planner, std::size_t worker) {
-    try {
-      for (std::size_t i = next++; i < targets.size(); i = next++) {
-        rows[i] = row_of(planner.solve(targets[i], settings));
-      }
-    } catch (...) {
-      failures[worker] = std::current_exception();
-      next = targets.size();  // the others stop after their current target
-    }
-  };
-  std::vector<std::thread> pool;
-  pool.reserve(count - 1);
-  try {
-    for (std::size_t w = 1; w < count; ++w) {
-      pool.emplace_back(work, std::ref(*p.workers[w - 1]), w);
-    }
-  } catch (...) {  // a thread could not be started: stop the started ones, then report
-    next = targets.size();
-    for (std::thread& t : pool) t.join();
-    throw;
-  }
-  work(p.planner, 0);
-  for (std::thread& t : pool) t.join();
-  for (const std::exception_ptr& failure : failures) {
-    if (failure) std::rethrow_exception(failure);
+  const auto count = static_cast<std::size_t>(threads);
+  p.planners.grow(std::min(count, targets.size()));
+  std::vector<SolvedRow> rows;
+  rows.reserve(targets.size());
+  for (const SolveResult& r : solve_targets(p.planners, targets, settings, count)) {
+    rows.push_back(row_of(r));
   }
   return rows;
 }
@@ -467,7 +441,7 @@ PYBIND11_MODULE(landsite, m) {
   m.def(
       "load_scenario",
       [](const std::filesystem::path& path) {
-        LoadedScenario loaded = value_or_raise(load_scenario(path), path.string());
+        LoadedScenario loaded = value_or_raise(read_scenario(path), path.string());
         warn_all(loaded.warnings, path.string());
         return std::move(loaded.scenario);
       },
@@ -563,6 +537,15 @@ PYBIND11_MODULE(landsite, m) {
       "settings"_a,
       "Raises landsite.Error (code usage) when settings sets an option that settings.method "
       "does not use; Planner.solve() checks the same.");
+  m.def(
+      "apply_option",
+      [](SolveSettings& s, const std::string& key, const std::string& text) {
+        if (auto applied = apply_option(s, key, text); !applied) raise_error(applied.error());
+      },
+      "settings"_a, "key"_a, "text"_a,
+      "Sets the solve option named key (the command-line name without dashes: 'margin', "
+      "'dispersion', ...) from its command-line text ('0.2', '0.1,0.05,30'), as `landsite solve` "
+      "and the server do. Raises landsite.Error (code usage) on an unknown key or a bad value.");
 
   py::class_<Alternative> alternative(m, "Alternative", "One more ranked safe pose.");
   def_copy(alternative, "pose", &Alternative::pose, "Pose2");
@@ -620,7 +603,7 @@ PYBIND11_MODULE(landsite, m) {
            "scenario"_a,
            "Copies and indexes the scenario; raises landsite.Error when validate() fails.")
       .def(
-          "scenario", [](const PyPlanner& p) { return p.planner.scenario(); },
+          "scenario", [](const PyPlanner& p) { return p.scenario; },
           "A copy of the planner's scenario.")
       .def(
           "solve",
@@ -629,7 +612,7 @@ PYBIND11_MODULE(landsite, m) {
             const SolveSettings copy = settings_in;  // copied with the GIL held
             py::gil_scoped_release release;
             const std::lock_guard<std::mutex> lock(p.mutex);
-            return p.planner.solve(target, copy);
+            return solve_record(p.planners.at(0), target, copy);
           },
           "target"_a, "settings"_a = SolveSettings{},
           "The safe pose closest to target by settings.method. The pose (if any) has passed "

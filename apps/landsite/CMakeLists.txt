@@ -17,6 +17,7 @@ add_executable(landsite
 )
 target_include_directories(landsite PRIVATE ${PROJECT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(landsite PRIVATE
+  landsite_frontend
   landsite_io
   landsite_gis
   landsite_render

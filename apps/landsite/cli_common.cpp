@@ -2,13 +2,14 @@
 
 #include <fmt/core.h>
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <filesystem>
 #include <system_error>
 #include <vector>
 
-#include "landsite/gis.hpp"
+#include "landsite/frontend.hpp"
 
 namespace landsite::cli {
 
@@ -60,15 +61,20 @@ void report_usage(std::string_view message) {
   fmt::print(stderr, "landsite: error: {}\n", message);
 }
 
-std::optional<Scenario> load_scenario_or_report(const std::string& path) {
+std::optional<Scenario> load_scenario_or_report(
+    const std::string& path, std::span<const std::filesystem::path> hazard_layers) {
   // Hazards entries {"file": ...} read GIS layers (FORMATS.md "GIS layers").
-  auto loaded = load_scenario_with_gis(path);
+  auto loaded = read_scenario(path);
   if (!loaded) {
     report_error(path, loaded.error());
     return std::nullopt;
   }
   for (const std::string& w : loaded->warnings) {
     fmt::print(stderr, "landsite: warning: {}: {}\n", path, w);
+  }
+  if (auto added = add_hazard_layers(loaded->scenario, hazard_layers); !added) {
+    report_error("", added.error());  // the error names the layer's file
+    return std::nullopt;
   }
   return std::move(loaded->scenario);
 }
@@ -103,18 +109,15 @@ void add_table_option(CLI::App* cmd, const OptionInfo& info, SolveSettings& sett
 
 void add_solver_options(CLI::App* cmd, SolveSettings& settings,
                         std::initializer_list<std::string_view> names) {
-  for (const std::string_view name : names) {
-    const OptionInfo* info = find_solve_option(name);
-    if (info != nullptr) add_table_option(cmd, *info, settings);
+  for (const OptionInfo& info : solve_options()) {
+    if (std::find(names.begin(), names.end(), info.name) != names.end()) {
+      add_table_option(cmd, info, settings);
+    }
   }
 }
 
-void add_solver_options(CLI::App* cmd, SolveSettings& settings, PlannerOptions* planner) {
+void add_solver_options(CLI::App* cmd, SolveSettings& settings) {
   for (const OptionInfo& info : solve_options()) add_table_option(cmd, info, settings);
-  if (planner != nullptr) {
-    cmd->add_flag("--no-index", planner->scan_every_hazard,
-                  "scan every hazard instead of the spatial index (the tests' reference)");
-  }
 }
 
 CLI::Option* add_method_option(CLI::App* cmd, std::string& method) {

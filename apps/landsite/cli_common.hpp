@@ -3,6 +3,7 @@
 // the reason; parsing points and poses; the exit codes of FORMATS.md.
 
 #include <CLI/CLI.hpp>
+#include <filesystem>
 #include <initializer_list>
 #include <optional>
 #include <span>
@@ -26,9 +27,11 @@ void report_error(std::string_view file, const Error& error);
 /// "landsite: error: <message>" on stderr.
 void report_usage(std::string_view message);
 
-/// Loads and validates a scenario, printing its warnings; on failure prints the error and
-/// returns nullopt (the caller exits with kExitBadInput).
-std::optional<Scenario> load_scenario_or_report(const std::string& path);
+/// Loads and validates a scenario and the extra GIS layers of hazards (read_scenario,
+/// landsite/frontend.hpp), printing its warnings; on failure prints the error and returns
+/// nullopt (the caller exits with kExitBadInput).
+std::optional<Scenario> load_scenario_or_report(
+    const std::string& path, std::span<const std::filesystem::path> hazard_layers = {});
 
 /// The path of a bundled example scenario (`paper_map.json`): the installed copy,
 /// <prefix>/share/landsite/examples/NAME found from the executable's own place, else the source
@@ -39,9 +42,8 @@ std::string bundled_example(std::string_view name);
 CLI::Validator non_empty(std::string what);
 
 /// Adds every solve option of the option table (landsite/options.hpp) to `cmd`, storing into
-/// `settings`, and `--no-index` into `planner` when given (both must outlive the app). A bad
-/// value is a usage error naming the option.
-void add_solver_options(CLI::App* cmd, SolveSettings& settings, PlannerOptions* planner = nullptr);
+/// `settings` (which must outlive the app). A bad value is a usage error naming the option.
+void add_solver_options(CLI::App* cmd, SolveSettings& settings);
 /// Only the named rows of the option table (verify's --dispersion and --heading-error).
 void add_solver_options(CLI::App* cmd, SolveSettings& settings,
                         std::initializer_list<std::string_view> names);

@@ -4,16 +4,18 @@
 #include <fmt/core.h>
 
 #include <cmath>
+#include <filesystem>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "cli_common.hpp"
 #include "commands.hpp"
-#include "landsite/gis.hpp"
+#include "landsite/frontend.hpp"
 #include "landsite/io.hpp"
 #include "landsite/render.hpp"
 #include "landsite/solve.hpp"
+#include "solve/reference_planner.hpp"
 
 namespace landsite::cli {
 namespace {
@@ -28,7 +30,7 @@ struct SolveOptions {
   std::vector<std::string> hazard_files;
   bool json = false;
   SolveSettings settings;
-  PlannerOptions planner;
+  bool no_index = false;  // the tests' reference: scan every hazard
 };
 
 // Fills the settings that need checking beyond CLI11's validators; returns false after
@@ -67,24 +69,11 @@ std::optional<std::vector<Vec2>> collect_targets(const SolveOptions& o, const Sc
   return std::nullopt;
 }
 
-// A map whose shapes were decomposed (docs/shapes.md) says how many convex pieces the solver
-// saw: the count that drives solve time.
-void add_shape_counters(SolveResult& r, const Scenario& s) {
-  if (s.hazard_shapes.empty() || s.hazard_shapes.size() == s.hazards.size()) return;
-  r.set_counter("hazard_shapes", static_cast<double>(s.hazard_shapes.size()));
-  r.set_counter("hazard_pieces", static_cast<double>(s.hazards.size()));
-}
-
 int run_solve(SolveOptions& o) {
   if (!finish_settings(o)) return kExitBadInput;
-  auto scenario = load_scenario_or_report(o.scenario_path);
+  const std::vector<std::filesystem::path> layers(o.hazard_files.begin(), o.hazard_files.end());
+  auto scenario = load_scenario_or_report(o.scenario_path, layers);
   if (!scenario) return kExitBadInput;
-  for (const std::string& file : o.hazard_files) {
-    if (auto err = add_gis_hazards(*scenario, file)) {
-      report_error(file, *err);
-      return kExitBadInput;
-    }
-  }
   const auto targets = collect_targets(o, *scenario);
   if (!targets) return kExitBadInput;
   if (!o.svg_path.empty() && targets->size() != 1) {
@@ -95,12 +84,12 @@ int run_solve(SolveOptions& o) {
     report_usage("--geojson writes one landing: use it with a single target");
     return kExitBadInput;
   }
-  Planner planner(*scenario, o.planner);
+  Planner planner =
+      o.no_index ? make_scanning_planner(std::move(*scenario)) : Planner(std::move(*scenario));
   int exit_code = kExitOk;
   std::optional<SolveResult> last;
   for (Vec2 target : *targets) {
-    SolveResult r = planner.solve(target, o.settings);
-    add_shape_counters(r, planner.scenario());
+    SolveResult r = solve_record(planner, target, o.settings);
     if (!r.pose) exit_code = kExitNoPose;
     if (o.json) {
       fmt::print("{}\n", result_to_json(r, planner.scenario()));
@@ -152,7 +141,9 @@ void register_solve(CLI::App& root, int& exit_code) {
                   "add the polygons of a GIS layer (GeoJSON, Shapefile, GeoPackage) as hazards; "
                   "repeatable")
       ->check(non_empty("a file name"));
-  add_solver_options(cmd, o->settings, &o->planner);
+  add_solver_options(cmd, o->settings);
+  cmd->add_flag("--no-index", o->no_index,
+                "scan every hazard instead of the spatial index (the tests' reference)");
   cmd->callback([o, &exit_code] { exit_code = run_solve(*o); });
 }
 

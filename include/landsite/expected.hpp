@@ -2,6 +2,7 @@
 /// \file expected.hpp
 /// Error values returned across the library boundary (the library never throws across its API).
 
+#include <optional>
 #include <string>
 #include <utility>
 #include <variant>
@@ -36,9 +37,10 @@ struct Unexpected {
   return Unexpected{Error{code, std::move(item), std::move(detail)}};
 }
 
-/// Either a value or an `Error`; a minimal stand-in for C++23 `std::expected`.
+/// Either a value or an `Error`; a minimal stand-in for C++23 `std::expected`. Discarding one
+/// is a warning: an error must be looked at.
 template <class T>
-class Expected {
+class [[nodiscard]] Expected {
  public:
   Expected(T value) : state_(std::move(value)) {}         // NOLINT(google-explicit-constructor)
   Expected(Unexpected e) : state_(std::move(e.error)) {}  // NOLINT(google-explicit-constructor)
@@ -60,6 +62,23 @@ class Expected {
 
  private:
   std::variant<T, Error> state_;
+};
+
+/// Success, or an `Error`: what a call that returns nothing else returns.
+template <>
+class [[nodiscard]] Expected<void> {
+ public:
+  Expected() = default;
+  Expected(Unexpected e) : error_(std::move(e.error)) {}  // NOLINT(google-explicit-constructor)
+
+  [[nodiscard]] bool has_value() const noexcept { return !error_.has_value(); }
+  explicit operator bool() const noexcept { return has_value(); }
+
+  /// Preconditions: !has_value().
+  [[nodiscard]] const Error& error() const { return *error_; }
+
+ private:
+  std::optional<Error> error_;
 };
 
 }  // namespace landsite

@@ -522,6 +522,47 @@ class CliRecordTest(unittest.TestCase):
             if r.pose is not None:
                 self.assertTrue(landsite.verify(self.scenario, r.pose))
 
+    def test_every_method_and_option_set_on_decomposed_shapes(self):
+        # The front-end layer builds one record for every way in (docs/design.md "Front
+        # ends"): a map of decomposed shapes, whose records carry hazard_shapes/hazard_pieces.
+        crater = SOURCE_DIR / "examples" / "crater_field.json"
+        scenario = landsite.load_scenario(crater)
+        planner = landsite.Planner(scenario)
+        every = ["exact", "sweep", "circle", "fine", "coarse"]
+        option_sets = [
+            (every, {}),
+            (every, {"margin": "0.2"}),
+            (["exact", "sweep", "circle"], {"margin": "0.1", "alternatives": "2"}),
+            (every, {"dispersion": "0.1,0.05,30", "heading-error": "1"}),
+        ]
+        for methods, options in option_sets:
+            for method in methods:
+                for target in [(12.0, 9.0), (30.5, 21.0)]:
+                    args = ["solve", crater, "--json", "--method", method,
+                            "--target", f"{target[0]!r},{target[1]!r}"]
+                    settings = landsite.SolveSettings(method=landsite.Method.__members__[method])
+                    for key, text in options.items():
+                        args += [f"--{key}", text]
+                        landsite.apply_option(settings, key, text)
+                    code, out, err = run_cli(*args)
+                    self.assertIn(code, (0, 1), msg=err)
+                    mine = json.loads(landsite.result_to_json(planner.solve(target, settings),
+                                                              scenario))
+                    self.assertIn("hazard_shapes", mine)
+                    self.assertEqual(without_time(json.loads(out)), without_time(mine),
+                                     msg=f"{method} {options} at {target}")
+
+    def test_apply_option_refuses_what_the_command_line_refuses(self):
+        settings = landsite.SolveSettings()
+        with self.assertRaises(landsite.Error) as caught:
+            landsite.apply_option(settings, "margn", "0.2")
+        self.assertIn("unknown option", str(caught.exception))
+        with self.assertRaises(landsite.Error) as caught:
+            landsite.apply_option(settings, "margin", "-1")
+        self.assertEqual(caught.exception.item, "--margin")
+        landsite.apply_option(settings, "margin", "0.25")
+        self.assertEqual(settings.margin, 0.25)
+
     def test_known_optimum_through_the_cli(self):
         with tempfile.TemporaryDirectory() as tmp:
             path = pathlib.Path(tmp) / "square.json"

@@ -12,12 +12,12 @@ else()
   set(landsite_cluster_source cluster_single.cpp)
 endif()
 add_library(landsite_campaign STATIC
-  plan.cpp plan_json.cpp option_keys.cpp chunks.cpp store.cpp results.cpp run.cpp
+  plan.cpp plan_json.cpp chunks.cpp store.cpp results.cpp run.cpp
   ${landsite_cluster_source})
 target_include_directories(landsite_campaign PUBLIC ${PROJECT_SOURCE_DIR}/include
                                              PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(landsite_campaign
-  PUBLIC landsite_experiments landsite_generate landsite_solve landsite_io landsite_gis
+  PUBLIC landsite_frontend landsite_experiments landsite_generate landsite_solve landsite_io landsite_gis
          landsite_raster
   PRIVATE fmt::fmt nlohmann_json::nlohmann_json Threads::Threads)
 if(LANDSITE_MPI AND MPI_CXX_FOUND)

@@ -70,15 +70,15 @@ Expected<std::string> ChunkRunner::run(const Chunk& chunk) {
     map_source_ = cell.map_source;
     map_ = chunk.map;
     lander_ = cell.lander;
-    planners_.clear();
-    planners_.resize(std::min<std::size_t>(jobs_, std::max<std::size_t>(chunk.targets, 1)));
+    planners_.emplace(*scenario_,
+                      std::min<std::size_t>(jobs_, std::max<std::size_t>(chunk.targets, 1)));
   }
   std::vector<Vec2> targets;
   targets.reserve(chunk.targets);
   for (std::size_t t = 0; t < chunk.targets; ++t) {
     targets.push_back(trial_target(plan_, cell, chunk.map, chunk.first_target + t));
   }
-  auto grid = experiments::run_trials(planners_, *scenario_, std::move(targets), plan_.methods,
+  auto grid = experiments::run_trials(*planners_, std::move(targets), plan_.methods,
                                       plan_.option_sets[cell.option_set].settings);
   if (!grid) return Unexpected{grid.error()};
   std::string rows;

@@ -12,7 +12,7 @@
 
 #include "campaign/plan.hpp"
 #include "landsite/expected.hpp"
-#include "landsite/solve.hpp"
+#include "landsite/frontend.hpp"
 
 namespace landsite::campaign {
 
@@ -48,8 +48,8 @@ class ChunkRunner {
   const Plan& plan_;
   std::vector<Cell> cells_;
   unsigned jobs_;
-  std::vector<std::optional<Planner>> planners_;
   std::optional<Scenario> scenario_;
+  std::optional<PlannerSet> planners_;  // of scenario_, rebuilt when it changes
   std::size_t map_source_ = 0, map_ = 0, lander_ = 0;
 };
 

@@ -12,8 +12,8 @@
 #include <nlohmann/json.hpp>
 #include <set>
 
-#include "campaign/option_keys.hpp"
 #include "campaign/plan.hpp"
+#include "frontend/json_options.hpp"
 #include "io/json_reader.hpp"
 #include "landsite/gis.hpp"
 #include "landsite/io.hpp"
@@ -437,13 +437,9 @@ OptionSet option_set_of(const Json& o, const std::string& item) {
   for (const auto& [key, value] : o.items()) {
     if (key == "name") continue;
     const std::string ki = join(item, key);
-    const OptionInfo* option = find_solve_option(key);
-    const auto read = json::read_option_text(value, ki, option != nullptr && option->takes_list());
-    if (!read) fail(read.error().code, ki, read.error().detail);
-    const std::string& text = *read;
-    if (auto err = set_solve_option(set.settings, key, text))
-      fail(ErrorCode::kUsage, ki, err->detail);
-    set.given.emplace_back(key, text);
+    auto text = frontend::apply_json_option(set.settings, key, value, ki);
+    if (!text) fail(text.error().code, ki, text.error().detail);
+    set.given.emplace_back(key, std::move(*text));
   }
   return set;
 }

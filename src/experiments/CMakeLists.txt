@@ -7,6 +7,7 @@ target_include_directories(landsite_experiments PUBLIC ${PROJECT_SOURCE_DIR}/inc
                                                 PRIVATE ${PROJECT_SOURCE_DIR}/src)
 find_package(Threads REQUIRED)
 target_link_libraries(landsite_experiments
-  PUBLIC landsite_solve landsite_robust landsite_io landsite_render nlohmann_json::nlohmann_json
+  PUBLIC landsite_frontend landsite_solve landsite_robust landsite_io landsite_render
+         nlohmann_json::nlohmann_json
   PRIVATE PkgConfig::CAIRO fmt::fmt Threads::Threads)
 landsite_configure_target(landsite_experiments)

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "landsite/expected.hpp"
+#include "landsite/frontend.hpp"
 #include "landsite/geometry.hpp"
 #include "landsite/scenario.hpp"
 #include "landsite/solve.hpp"
@@ -68,12 +69,11 @@ Expected<TrialGrid> run_trials(const Scenario& scenario, std::vector<Vec2> targe
                                unsigned jobs, const ProgressFn& progress = {});
 
 /// The same on planners kept by the caller across calls (a campaign solves many chunks of
-/// trials on one map): one thread per slot of `planners`, each using its slot's Planner and
-/// building it from `scenario` first when the slot is empty. The caller empties the slots when
-/// the scenario changes. Fails (kUsage) on no methods or no slots.
-Expected<TrialGrid> run_trials(std::span<std::optional<Planner>> planners, const Scenario& scenario,
-                               std::vector<Vec2> targets, std::span<const Method> methods,
-                               const SolveSettings& settings, const ProgressFn& progress = {});
+/// trials on one map): one thread per planner of the set (landsite/frontend.hpp). Fails (kUsage)
+/// on no methods.
+Expected<TrialGrid> run_trials(PlannerSet& planners, std::vector<Vec2> targets,
+                               std::span<const Method> methods, const SolveSettings& settings,
+                               const ProgressFn& progress = {});
 
 /// "exact,fine" -> methods, in order; fails (kUsage, item = the bad name) on an unknown or
 /// repeated name or an empty list.

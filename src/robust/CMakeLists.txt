@@ -4,6 +4,5 @@
 add_library(landsite_robust STATIC model.cpp probability.cpp assess.cpp)
 target_include_directories(landsite_robust PUBLIC ${PROJECT_SOURCE_DIR}/include
                                            PRIVATE ${PROJECT_SOURCE_DIR}/src)
-find_package(Threads REQUIRED)
-target_link_libraries(landsite_robust PUBLIC landsite_core PRIVATE Threads::Threads)
+target_link_libraries(landsite_robust PUBLIC landsite_core)
 landsite_configure_target(landsite_robust)

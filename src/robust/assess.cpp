@@ -4,10 +4,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <thread>
 #include <vector>
 
 #include "core/hazard_index.hpp"
+#include "core/parallel.hpp"
 #include "landsite/robust.hpp"
 
 namespace landsite {
@@ -103,15 +103,11 @@ Assessment assess(const Scenario& scenario, const Pose2& pose, const ErrorModel&
   std::vector<std::uint64_t> safe(workers, 0);
   // Sample i is a pure function of (seed, i): the chunks only decide who draws it, so the
   // count is the same for every number of threads.
-  const auto run = [&](std::uint64_t w) {
-    const std::uint64_t begin = samples * w / workers;
-    const std::uint64_t end = samples * (w + 1) / workers;
-    safe[w] = count_safe(scenario, index, pose, model, begin, end, seed);
-  };
-  std::vector<std::thread> pool;
-  for (std::uint64_t w = 1; w < workers; ++w) pool.emplace_back(run, w);
-  run(0);
-  for (std::thread& t : pool) t.join();
+  parallel_for(workers, workers, [&](std::size_t /*worker*/, std::size_t chunk) {
+    const std::uint64_t begin = samples * chunk / workers;
+    const std::uint64_t end = samples * (chunk + 1) / workers;
+    safe[chunk] = count_safe(scenario, index, pose, model, begin, end, seed);
+  });
   std::uint64_t total = 0;
   for (const std::uint64_t s : safe) total += s;
   return wilson_interval(total, samples);

@@ -14,8 +14,9 @@ add_custom_command(
   VERBATIM)
 
 add_library(landsite_server STATIC request.cpp service.cpp http_server.cpp ${landsite_web_cpp})
-target_include_directories(landsite_server PUBLIC ${PROJECT_SOURCE_DIR}/include ${PROJECT_SOURCE_DIR}/src)
+target_include_directories(landsite_server PUBLIC ${PROJECT_SOURCE_DIR}/include
+                                           PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(landsite_server
-  PUBLIC landsite_io landsite_solve
+  PUBLIC landsite_frontend landsite_io landsite_solve
   PRIVATE landsite_generate PkgConfig::HTTPLIB nlohmann_json::nlohmann_json fmt::fmt)
 landsite_configure_target(landsite_server)

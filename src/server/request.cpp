@@ -1,6 +1,6 @@
-// Request bodies of the server (FORMATS.md "Server API"). Solve options are looked up by their
-// command-line names in one table and parsed from text, so that a request and the command line
-// accept the same values.
+// Request bodies of the server (FORMATS.md "Server API"). Solve options go through the front
+// end's JSON form of the option table (frontend/json_options.hpp), so that a request and the
+// command line accept the same values.
 
 #include "server/request.hpp"
 
@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "frontend/json_options.hpp"
 #include "io/json_reader.hpp"
 #include "landsite/options.hpp"
 
@@ -99,18 +100,10 @@ Expected<SolveRequest> parse_solve_request(std::string_view body, const SolveSet
                                       json::printable(value.get<std::string>()), method_names()));
       }
       request.settings.method = *method;
-    } else if (const OptionInfo* option = find_solve_option(key)) {
-      // A list option's value name is comma-separated ("A,B[,ANGLE_DEG]").
-      auto text = json::read_option_text(value, key, option->takes_list());
-      if (!text) return Unexpected{text.error()};
-      if (auto error = option->set(request.settings, *text)) {
-        error->item = key;
-        // The option layer quotes the value as given: cut it for the reply.
-        error->detail = json::printable(error->detail, json::kMaxReason);
-        return Unexpected{std::move(*error)};
-      }
-    } else {
-      return usage(quoted_key(key), "unknown field");
+    } else if (auto applied =
+                   frontend::apply_json_option(request.settings, key, value, quoted_key(key));
+               !applied) {
+      return Unexpected{applied.error()};
     }
   }
   // The option layer: an option the method does not use is refused, as on the command line.

@@ -12,7 +12,9 @@
 #include <utility>
 #include <vector>
 
+#include "frontend/planner_pool.hpp"
 #include "generate/boulder_field.hpp"
+#include "landsite/frontend.hpp"
 #include "landsite/io.hpp"
 #include "landsite/verify.hpp"
 #include "server/request.hpp"
@@ -20,36 +22,6 @@
 
 namespace landsite::server {
 namespace {
-
-// Planners of one scenario, lent to one request at a time (a Planner is not thread-safe). The
-// pool grows to the number of requests that ran at once, at most the server's worker threads,
-// so each worker ends up with its own Planner; they go with the scenario they were built for.
-class PlannerPool {
- public:
-  explicit PlannerPool(const Scenario& scenario) : scenario_(scenario) {}
-
-  std::unique_ptr<Planner> acquire() {
-    {
-      std::lock_guard lock(mutex_);
-      if (!idle_.empty()) {
-        auto planner = std::move(idle_.back());
-        idle_.pop_back();
-        return planner;
-      }
-    }
-    return std::make_unique<Planner>(scenario_);  // set up outside the lock: it indexes
-  }
-
-  void release(std::unique_ptr<Planner> planner) {
-    std::lock_guard lock(mutex_);
-    idle_.push_back(std::move(planner));
-  }
-
- private:
-  const Scenario& scenario_;
-  std::mutex mutex_;
-  std::vector<std::unique_ptr<Planner>> idle_;
-};
 
 Reply json_reply(std::string body) { return Reply{200, kJsonType, std::move(body)}; }
 
@@ -62,7 +34,7 @@ struct Service::State {
 
   Scenario scenario;
   std::string json;  // GET /api/scenario, written once
-  mutable PlannerPool planners{scenario};
+  mutable frontend::PlannerPool planners{scenario};
 };
 
 Reply error_reply(int status, std::string_view message) {
@@ -122,7 +94,7 @@ Reply Service::solve(std::string_view body) {
     return bad_request(Error{ErrorCode::kUsage, "target", "missing, and the scenario has none"});
   }
   std::unique_ptr<Planner> planner = state->planners.acquire();
-  const SolveResult result = planner->solve(*target, request->settings);
+  const SolveResult result = solve_record(*planner, *target, request->settings);
   state->planners.release(std::move(planner));
   std::string record = result_to_json(result, state->scenario);
   if (record.empty()) return error_reply(500, "out of memory writing the record");

@@ -166,26 +166,24 @@ TEST(ExperimentsRunTrials, KeptPlannersGiveTheResultsOfFreshOnes) {
   const SolveSettings settings;
   const auto first = uniform_targets(s.region, 6, 8);
   const auto second = uniform_targets(s.region, 6, 9);
-  std::vector<std::optional<Planner>> planners(3);
-  const auto a = run_trials(planners, s, first, methods, settings);
+  PlannerSet planners(s, 3);
+  const auto a = run_trials(planners, first, methods, settings);
   ASSERT_TRUE(a);
   // Built on a thread's first trial (a thread may find every trial taken: then none).
-  EXPECT_TRUE(planners[0].has_value() || planners[1].has_value() || planners[2].has_value());
-  const auto b = run_trials(planners, s, second, methods, settings);  // the same planners again
+  EXPECT_GE(planners.built(), 1U);
+  const auto b = run_trials(planners, second, methods, settings);  // the same planners again
   const auto fresh = run_trials(s, second, methods, settings, 1);
   ASSERT_TRUE(b && fresh);
   for (std::size_t i = 0; i < second.size(); ++i) {
     for (std::size_t k = 0; k < methods.size(); ++k) expect_same(b->at(i, k), fresh->at(i, k), i);
   }
   // A slot whose thread gets no trial builds no Planner.
-  std::vector<std::optional<Planner>> many(4);
-  const auto one = run_trials(many, s, uniform_targets(s.region, 1, 1), methods, settings);
+  PlannerSet many(s, 4);
+  const auto one = run_trials(many, uniform_targets(s.region, 1, 1), methods, settings);
   ASSERT_TRUE(one);
-  std::size_t built = 0;
-  for (const auto& p : many) built += p.has_value() ? 1 : 0;
-  EXPECT_EQ(built, 1U);
-  std::vector<std::optional<Planner>> none;
-  EXPECT_FALSE(run_trials(none, s, first, methods, settings));
+  EXPECT_EQ(many.built(), 1U);
+  const std::vector<Method> no_methods;
+  EXPECT_FALSE(run_trials(planners, first, no_methods, settings));
 }
 
 TEST(ExperimentsRunTrials, ReportsProgressUpToTheTotal) {

@@ -123,7 +123,7 @@ TEST_F(ServiceTest, BadSolveRequestsAre400WithAMessageNamingTheField) {
   } cases[] = {
       {"{", "malformed JSON"},
       {"[1, 2]", "expected a JSON object, got array"},
-      {R"({"target": [1, 2], "colour": "red"})", "colour: unknown field"},
+      {R"({"target": [1, 2], "colour": "red"})", "colour: unknown option"},
       {R"({"target": "4,12"})", "target: expected an array of 2 numbers"},
       {R"({"target": [4, "12"]})", "target[1]: expected a number, got string"},
       {R"({"target": [4, 1e999]})", "not a finite number: number overflow parsing '1e999'"},
@@ -167,7 +167,7 @@ TEST_F(ServiceTest, AMessageQuotesAtMostAShortPieceOfTheBody) {
   }
   // A key of control bytes is escaped, not copied.
   const Reply r = post("/api/solve", "{\"\\u0001x\": 1}");
-  EXPECT_NE(error_of(r).find("\\x01x: unknown field"), std::string::npos) << r.body;
+  EXPECT_NE(error_of(r).find("\\x01x: unknown option"), std::string::npos) << r.body;
 }
 
 TEST_F(ServiceTest, DeeplyNestedBodyIsAnErrorNotACrash) {
@@ -252,6 +252,9 @@ TEST_F(ServiceTest, AReplacedScenarioIsNeverSeenHalfReplaced) {
   const std::string doc_a = service.handle("GET", "/api/scenario", "").body;
   Scenario open = scenario;
   open.hazards.resize(open.hazards.size() / 2);
+  // The shapes the pieces came from go with them (a record counts shapes and pieces).
+  open.hazard_shapes.resize(open.hazards.size());
+  open.hazard_shape_of.resize(open.hazards.size());
   Service other(open, ServiceOptions{5.0});
   const std::string doc_b = other.handle("GET", "/api/scenario", "").body;
   const std::string request = R"({"target": [4, 12.5], "alternatives": 1})";

@@ -71,7 +71,7 @@ class ApiTest(unittest.TestCase):
             ("/api/solve", "{", "malformed JSON"),
             ("/api/solve", "", "malformed JSON"),
             ("/api/solve", "[1]", "expected a JSON object"),
-            ("/api/solve", '{"target": [1, 2], "speed": 3}', "speed: unknown field"),
+            ("/api/solve", '{"target": [1, 2], "speed": 3}', "speed: unknown option"),
             ("/api/solve", '{"target": "1,2"}', "target: expected an array of 2 numbers"),
             ("/api/solve", '{"target": [1, 2], "margin": "wide"}', "margin: 'wide' is not"),
             ("/api/solve", '{"target": [1, 2], "alternatives": true}', "alternatives:"),
