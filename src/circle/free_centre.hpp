@@ -79,12 +79,6 @@ class CentreWorkspace {
   bool timed_out = false;  ///< the last query stopped at its deadline
 };
 
-/// W-distance from `target` to a box (0 inside).
-double weighted_distance_to_box(Vec2 weights, Vec2 target, const Box2& box) noexcept;
-
-/// The W-closest point of segment [a, b] to `target`.
-Vec2 weighted_projection(Vec2 weights, Vec2 a, Vec2 b, Vec2 target) noexcept;
-
 /// r minus the signed distance from p to the hazard: > 0 when the disc about p overlaps it.
 double disc_penetration(const ConvexPolygon& hazard, Vec2 p, double r) noexcept;
 

@@ -94,12 +94,6 @@ inline constexpr std::size_t kBinarySearchVertices = 32;
 /// W-distance from p to the query's target (the point L, or the segment when q.sweep != 0).
 double target_distance(const FreePointQuery& q, Vec2 p) noexcept;
 
-/// W-distance from `target` to a box (0 inside).
-double weighted_distance_to_box(Vec2 weights, Vec2 target, const Box2& box) noexcept;
-
-/// The W-closest point of segment [a, b] to `target`.
-Vec2 weighted_projection(Vec2 weights, Vec2 a, Vec2 b, Vec2 target) noexcept;
-
 /// True when p lies deeper than `depth` inside obstacle i (behind every edge by more).
 bool deeper_than(const ObstacleSet& obstacles, std::size_t i, Vec2 p, double depth) noexcept;
 

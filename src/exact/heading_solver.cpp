@@ -5,6 +5,7 @@
 #include <optional>
 
 #include "exact/polygon_offset.hpp"
+#include "geometry/weighted.hpp"
 
 namespace landsite {
 

@@ -14,6 +14,7 @@
 
 #include "exact/free_point.hpp"
 #include "exact/obstacle_set.hpp"
+#include "geometry/weighted.hpp"
 #include "landsite/geometry.hpp"
 #include "landsite/scenario.hpp"
 
