@@ -4,7 +4,6 @@
 #include <cmath>
 
 #include "core/result.hpp"
-#include "exact/polygon_offset.hpp"
 
 namespace landsite {
 namespace {

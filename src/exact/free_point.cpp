@@ -4,7 +4,7 @@
 #include <cmath>
 #include <limits>
 
-#include "exact/polygon_offset.hpp"
+#include "geometry/polygon_offset.hpp"
 #include "geometry/weighted.hpp"
 #include "landsite/scenario.hpp"
 

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <optional>
 
-#include "exact/polygon_offset.hpp"
+#include "geometry/polygon_offset.hpp"
 #include "geometry/weighted.hpp"
 
 namespace landsite {

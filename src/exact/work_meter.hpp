@@ -14,10 +14,13 @@
 #include <cstdint>
 
 #include "core/solve_context.hpp"
+#include "geometry/work_budget.hpp"
 
 namespace landsite {
 
-class WorkMeter {
+// The geometry kernels that run long (the erosion by clipping) charge it as their WorkBudget;
+// final, so that the solver's own calls are not virtual.
+class WorkMeter final : public WorkBudget {
  public:
   using Clock = std::chrono::steady_clock;
   static constexpr std::int64_t kWorkPerClockRead = 4096;
@@ -37,7 +40,7 @@ class WorkMeter {
   /// more (which then must end by the deadline at the measured pace). True once the deadline
   /// has passed, or would pass during that step, and from then on: the loop stops, and what it
   /// was computing proves nothing.
-  bool charge(std::int64_t units) noexcept {
+  bool charge(std::int64_t units) noexcept override {
     if (expired_) return true;
     const std::int64_t done = work_;
     work_ += units;

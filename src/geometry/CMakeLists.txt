@@ -1,5 +1,5 @@
 add_library(landsite_geometry STATIC polygon.cpp kernels.cpp shape_check.cpp decompose.cpp
-                                      flat_vertices.cpp weighted.cpp)
+                                      flat_vertices.cpp weighted.cpp polygon_offset.cpp)
 target_include_directories(landsite_geometry PUBLIC ${PROJECT_SOURCE_DIR}/include
                                              PRIVATE ${PROJECT_SOURCE_DIR}/src)
 # GEOS (LGPL-2.1) triangulates polygons with holes for the convex decomposition.

@@ -7,11 +7,12 @@
 #include <optional>
 
 #include "circle/circle_solver.hpp"
+#include "core/grown_scenario.hpp"
 #include "core/hazard_index.hpp"
 #include "core/solve_context.hpp"
 #include "exact/exact_solver.hpp"
-#include "exact/polygon_offset.hpp"
 #include "exact/sweep_solver.hpp"
+#include "geometry/polygon_offset.hpp"
 #include "landsite/options.hpp"
 #include "landsite/solve.hpp"
 #include "miqp/miqp_solver.hpp"
@@ -192,7 +193,7 @@ SolveResult Planner::Impl::solve(Vec2 target, const SolveSettings& settings) {
       // the hazards themselves and adds it (docs/certificate.md section 8.1, "Relaxing grown
       // hazards"), so both are given the same polygon.
       const std::vector<Vec2> growth =
-          margin_polygon(settings.margin, margin_pad(scenario, settings.margin));
+          margin_polygon(settings.margin, margin_pad(scenario.hazards, settings.margin));
       grown = std::make_unique<Planner>(grow_hazards_by(scenario, growth), options);
       grown->set_hazard_growth(scenario.hazards, growth);
       grown_margin = settings.margin;

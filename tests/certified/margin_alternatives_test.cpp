@@ -8,9 +8,10 @@
 #include <random>
 #include <vector>
 
+#include "core/grown_scenario.hpp"
 #include "core/hazard_index.hpp"
 #include "exact/heading_solver.hpp"
-#include "exact/polygon_offset.hpp"
+#include "geometry/polygon_offset.hpp"
 #include "landsite/solve.hpp"
 #include "landsite/verify.hpp"
 #include "support/maps.hpp"

@@ -1,4 +1,4 @@
-#include "exact/polygon_offset.hpp"
+#include "geometry/polygon_offset.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -50,15 +50,15 @@ namespace {
 template <class Shift>
 std::size_t erode_by_clipping(std::span<const Vec2> verts, std::span<const Vec2> normals,
                               Shift shift, double merge_tol, std::span<Vec2> out,
-                              std::span<Vec2> scratch, WorkMeter* meter = nullptr) noexcept {
+                              std::span<Vec2> scratch, WorkBudget* budget = nullptr) noexcept {
   const std::size_t n = verts.size();
   std::span<Vec2> cur = scratch;
   std::span<Vec2> next = out;
   std::copy(verts.begin(), verts.end(), cur.begin());
   std::size_t k = n;
   for (std::size_t i = 0; i < n && k >= 3; ++i) {
-    // One pass over the k vertices (work_meter.hpp): n passes make the clipping quadratic.
-    if (meter != nullptr && meter->charge(static_cast<std::int64_t>(k))) return 0;
+    // One pass over the k vertices (work_budget.hpp): n passes make the clipping quadratic.
+    if (budget != nullptr && budget->charge(static_cast<std::int64_t>(k))) return 0;
     k = clip(cur.first(k), normals[i], dot(normals[i], verts[i]) - shift(i), next);
     std::swap(cur, next);
   }
@@ -94,7 +94,7 @@ bool edges_intact(std::span<const Vec2> verts, std::span<const Vec2> out,
 
 std::size_t erode_convex(std::span<const Vec2> verts, std::span<const Vec2> normals, double d,
                          double merge_tol, std::span<Vec2> out, std::span<Vec2> scratch,
-                         WorkMeter* meter) noexcept {
+                         WorkBudget* budget) noexcept {
   const std::size_t n = verts.size();
   // Fast path, O(n): move every vertex to the crossing of its two edge lines shifted by d,
   // v_i - d (n_{i-1} + n_i) / (1 + n_{i-1} . n_i) (it satisfies n_{i-1} . x = c_{i-1} - d and
@@ -107,7 +107,7 @@ std::size_t erode_convex(std::span<const Vec2> verts, std::span<const Vec2> norm
   }
   if (edges_intact(verts, out.first(n), merge_tol)) return n;
   return erode_by_clipping(
-      verts, normals, [d](std::size_t) { return d; }, merge_tol, out, scratch, meter);
+      verts, normals, [d](std::size_t) { return d; }, merge_tol, out, scratch, budget);
 }
 
 std::size_t erode_convex_by(std::span<const Vec2> verts, std::span<const Vec2> normals,
@@ -164,9 +164,9 @@ std::vector<Vec2> margin_polygon(double margin, double pad) {
   return g;
 }
 
-double margin_pad(const Scenario& scenario, double margin) {
+double margin_pad(std::span<const ConvexPolygon> polygons, double margin) {
   double pad = 0.0;
-  for (const ConvexPolygon& h : scenario.hazards) pad = std::max(pad, rounding_pad(h, margin));
+  for (const ConvexPolygon& h : polygons) pad = std::max(pad, rounding_pad(h, margin));
   return pad;
 }
 
@@ -184,17 +184,6 @@ ConvexPolygon grow_polygon_by(const ConvexPolygon& polygon, std::span<const Vec2
 ConvexPolygon grow_polygon(const ConvexPolygon& polygon, double margin) {
   if (!(margin > 0.0)) return polygon;
   return grow_polygon_by(polygon, margin_polygon(margin, rounding_pad(polygon, margin)));
-}
-
-Scenario grow_hazards_by(const Scenario& scenario, std::span<const Vec2> growth) {
-  Scenario out = scenario;
-  for (ConvexPolygon& h : out.hazards) h = grow_polygon_by(h, growth);
-  return out;
-}
-
-Scenario grow_hazards(const Scenario& scenario, double margin) {
-  if (!(margin > 0.0)) return scenario;
-  return grow_hazards_by(scenario, margin_polygon(margin, margin_pad(scenario, margin)));
 }
 
 }  // namespace landsite

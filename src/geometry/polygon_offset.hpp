@@ -8,9 +8,8 @@
 #include <span>
 #include <vector>
 
-#include "exact/work_meter.hpp"
+#include "geometry/work_budget.hpp"
 #include "landsite/geometry.hpp"
-#include "landsite/scenario.hpp"
 
 namespace landsite {
 
@@ -26,12 +25,12 @@ inline constexpr double kMarginArcStep = 2.0 * kPi / 24.0;
 /// predecessor are dropped, which only shrinks the result (the hull of fewer points).
 /// `out` and `scratch` must each hold 2 * verts.size() points. Returns the number of CCW
 /// vertices written to `out`, or 0 when the erosion is empty or has (near) zero area. With a
-/// `meter`, the clipping (quadratic: 35-60 ms for a polygon of 10,000 vertices whose short
-/// edges vanish) charges each pass's vertices and stops at the meter's deadline, returning 0
-/// (which then proves nothing: meter->expired() tells).
+/// `budget`, the clipping (quadratic: 35-60 ms for a polygon of 10,000 vertices whose short
+/// edges vanish) charges each pass's vertices and stops once a charge says so, returning 0
+/// (which then proves nothing: the caller's budget tells).
 std::size_t erode_convex(std::span<const Vec2> verts, std::span<const Vec2> normals, double d,
                          double merge_tol, std::span<Vec2> out, std::span<Vec2> scratch,
-                         WorkMeter* meter = nullptr) noexcept;
+                         WorkBudget* budget = nullptr) noexcept;
 
 /// Inward offset of the CCW convex polygon `verts` (outward unit `normals`) by a shift per edge:
 /// { x : normals[i] . (x - verts[i]) <= -shifts[i] for every edge i }, shifts >= 0. With the
@@ -52,9 +51,9 @@ std::size_t convex_hull_into(std::span<Vec2> pts, std::span<Vec2> out) noexcept;
 /// within (margin + pad) / cos(kMarginArcStep / 2) of the origin. Vertices only, CCW.
 std::vector<Vec2> margin_polygon(double margin, double pad);
 
-/// The outward pad of grow_hazards: 1e-11 of the largest hazard coordinate (or of the margin),
-/// above the rounding of the grown polygons' vertex sums.
-double margin_pad(const Scenario& scenario, double margin);
+/// The outward pad of grow_hazards (core/grown_scenario.hpp): 1e-11 of the largest coordinate of
+/// the polygons (or of the margin), above the rounding of the grown polygons' vertex sums.
+double margin_pad(std::span<const ConvexPolygon> polygons, double margin);
 
 /// A convex polygon that holds polygon (+) growth (growth: a convex CCW vertex list about the
 /// origin): sum_with_points, which holds the exact sum.
@@ -65,15 +64,5 @@ ConvexPolygon grow_polygon_by(const ConvexPolygon& polygon, std::span<const Vec2
 /// coordinate: polygon (+) margin_polygon(margin, pad). margin <= 0 returns the polygon
 /// unchanged.
 ConvexPolygon grow_polygon(const ConvexPolygon& polygon, double margin);
-
-/// The scenario with every hazard replaced by grow_polygon_by(hazard, growth); region, lander,
-/// target and weights unchanged.
-Scenario grow_hazards_by(const Scenario& scenario, std::span<const Vec2> growth);
-
-/// The scenario with every hazard grown by `margin`: hazard (+) margin_polygon(margin,
-/// margin_pad(scenario, margin)), the same polygon for every hazard (so that the exact solver's
-/// bound can relax the hazards themselves, docs/certificate.md section 8.1); region, lander,
-/// target and weights unchanged.
-Scenario grow_hazards(const Scenario& scenario, double margin);
 
 }  // namespace landsite
