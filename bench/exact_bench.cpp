@@ -199,9 +199,9 @@ void BM_ExactIntervalKernels(benchmark::State& state) {
   const Vec2 target = *s.target;
   const double half_width = std::ldexp(kPi / 4.0, -static_cast<int>(state.range(0)));
   // Checked: the bound never exceeds the exact answer at the middle heading.
-  solver.prepare(1.3, target, 1.0);
-  const auto exact = solver.prepared_solve(1.0);
-  const auto bound = solver.prepared_bound(half_width, 1.0);
+  PreparedHeading prepared = solver.prepare(1.3, target, 1.0);
+  const auto exact = prepared.solve(1.0);
+  const auto bound = prepared.bound(half_width, 1.0);
   if (!exact || !bound || bound->distance > exact->distance) {
     state.SkipWithError("the interval bound is above the exact answer");
     return;
@@ -209,9 +209,9 @@ void BM_ExactIntervalKernels(benchmark::State& state) {
   double theta = 1.3;
   for (auto _ : state) {
     theta += 1e-3;  // a fresh heading each time, as in the search
-    solver.prepare(theta, target, 1.0);
-    benchmark::DoNotOptimize(solver.prepared_solve(1.0));
-    benchmark::DoNotOptimize(solver.prepared_bound(half_width, 1.0));
+    PreparedHeading at_theta = solver.prepare(theta, target, 1.0);
+    benchmark::DoNotOptimize(at_theta.solve(1.0));
+    benchmark::DoNotOptimize(at_theta.bound(half_width, 1.0));
   }
   state.SetLabel("half-width pi/4 / 2^" + std::to_string(state.range(0)));
 }

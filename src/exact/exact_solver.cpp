@@ -119,7 +119,8 @@ bool ExactSolver::evaluate(const Node& node, double parent_lower, Vec2 target, O
   const bool covers = reach >= cover_;
   const double limit = covers ? cover_ : reach;
   // Both bounds from the same obstacles, built once for points closer than the limit.
-  heading_.prepare(node.theta_m, target, std::min(out.best.offset, limit));
+  PreparedHeading prepared =
+      heading_.prepare(node.theta_m, target, std::min(out.best.offset, limit));
   if (heading_.stopped()) return leave_open(parent_lower);
   const double bound_limit = std::max(0.0, std::min(cut(), limit));
   // A relaxed bound as a lower bound with its flag: none below the limit makes the limit itself
@@ -132,12 +133,12 @@ bool ExactSolver::evaluate(const Node& node, double parent_lower, Vec2 target, O
     cut_short = bound_limit < cut();
     return bound_limit;
   };
-  const auto b = heading_.prepared_bound(node.half_width, bound_limit);
+  const auto b = prepared.bound(node.half_width, bound_limit);
   if (heading_.stopped()) return leave_open(parent_lower);
   // The parent's bound holds for the child as well.
   double lower = std::max(as_lower(b, truncated), parent_lower);
   if (lower >= cut()) return discard(lower);
-  const auto found = heading_.prepared_solve(std::min(out.best.offset, limit));
+  const auto found = prepared.solve(std::min(out.best.offset, limit));
   if (heading_.stopped()) return leave_open(lower);
   improve(found, node.theta_m, out);
   if (lower >= cut()) return discard(lower);
@@ -145,9 +146,9 @@ bool ExactSolver::evaluate(const Node& node, double parent_lower, Vec2 target, O
   // contacts second order in the half-width (docs/certificate.md section 3, "Kind 3"); the
   // larger of two valid bounds is valid. Only narrow intervals take it (kNarrowHalfWidth).
   if (b && b->distance > 0.0 && node.half_width <= kNarrowHalfWidth) {
-    if (const auto centre = heading_.contact_centre(b->p)) {
+    if (const auto centre = prepared.contact_centre(b->p)) {
       bool cut_short = false;
-      const auto bound_about = heading_.prepared_bound_about(*centre, node.half_width, bound_limit);
+      const auto bound_about = prepared.bound_about(*centre, node.half_width, bound_limit);
       if (heading_.stopped()) return leave_open(lower);
       const double about = as_lower(bound_about, cut_short);
       if (about > lower) {

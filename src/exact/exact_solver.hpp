@@ -6,12 +6,12 @@
 //   subject to  no lander piece h, placed at (F, theta), overlaps a hazard k
 //
 // Branch and bound on heading intervals I = [theta_m - w, theta_m + w]:
-//   U(I) = the exact nearest safe F at theta_m (HeadingSolver::prepared_solve): an upper bound
+//   U(I) = the exact nearest safe F at theta_m (PreparedHeading::solve): an upper bound
 //          on the optimum and, when it improves, the incumbent `best`;
 //   B(I) = the nearest F outside every C_hk(theta_m) eroded by r_h 2 sin(w / 2)
-//          (HeadingSolver::prepared_bound, with the tighter per-vertex and per-edge sets of
+//          (PreparedHeading::bound, with the tighter per-vertex and per-edge sets of
 //          docs/certificate.md section 3), and the larger of that and the same bound with the
-//          turn taken about the two contacts' instantaneous centre (prepared_bound_about, kind 3):
+//          turn taken about the two contacts' instantaneous centre (bound_about, kind 3):
 //          no pose with theta in I is closer (the proof is in docs/certificate.md).
 // Best first on B: the interval with the lowest bound is split in two halves until
 // best - min B <= tolerance x D_sr (status optimal, `bound` = min B), or every interval is

@@ -105,9 +105,10 @@ TEST(IntervalBound, RelaxedObstaclesLieInsideTheExactOnesAtEveryHeadingOfTheInte
     const Vec2 target = *s.target;
     for (const double w : {0.4, 0.1, 0.01, 1e-4}) {
       const double theta_m = -kPi + 2.0 * kPi * unit(rng);
-      relaxed.interval_bound(theta_m, w, target, 3.0);
-      relaxed.relax_prepared(w, {0.0, 0.0});  // all of them, not only those the bound needed
-      const ObstacleSet& r = relaxed.bound_obstacles();
+      PreparedHeading prepared = relaxed.prepare(theta_m, target, 3.0);
+      prepared.bound(w, 3.0);
+      prepared.relax_all(w, {0.0, 0.0});  // all of them, not only those the bound needed
+      const ObstacleSet& r = prepared.bound_obstacles();
       ASSERT_GT(r.size(), 0u);
       for (int j = 0; j < 8; ++j) {
         const double theta = theta_m + w * (2.0 * unit(rng) - 1.0);

@@ -34,12 +34,12 @@ FreePointQuery solver_query(const Scenario& s, Vec2 target, double limit) {
   return q;
 }
 
-// The bound about F from all relaxed obstacles of the last prepare().
-std::optional<FreePoint> bound_from_every_obstacle(HeadingSolver& solver, const Scenario& s,
+// The bound about F from all relaxed obstacles of the prepared heading.
+std::optional<FreePoint> bound_from_every_obstacle(PreparedHeading& prepared, const Scenario& s,
                                                    Vec2 target, double half_width, double limit) {
-  solver.relax_prepared(half_width, {0.0, 0.0});
+  prepared.relax_all(half_width, {0.0, 0.0});
   FreePointWorkspace ws;
-  return nearest_free_point(solver.bound_obstacles(), solver_query(s, target, limit), ws);
+  return nearest_free_point(prepared.bound_obstacles(), solver_query(s, target, limit), ws);
 }
 
 void expect_same_bound(const Scenario& s, HeadingSolver& solver, unsigned seed, int& compared) {
@@ -50,9 +50,9 @@ void expect_same_bound(const Scenario& s, HeadingSolver& solver, unsigned seed, 
     const double theta_m = -kPi + 2.0 * kPi * unit(rng);
     const double w = std::pow(10.0, -4.0 * unit(rng));
     const double limit = 0.5 + 3.0 * unit(rng);
-    solver.prepare(theta_m, target, limit);
-    const auto lazy = solver.prepared_bound(w, limit);
-    const auto full = bound_from_every_obstacle(solver, s, target, w, limit);
+    PreparedHeading prepared = solver.prepare(theta_m, target, limit);
+    const auto lazy = prepared.bound(w, limit);
+    const auto full = bound_from_every_obstacle(prepared, s, target, w, limit);
     const std::string where = "seed " + std::to_string(seed) + " case " + std::to_string(i);
     ASSERT_EQ(lazy.has_value(), full.has_value()) << where;
     if (!lazy) continue;
@@ -72,9 +72,9 @@ void expect_same_exact_answer(const Scenario& s, HeadingSolver& solver, unsigned
     const Vec2 target{10.0 * unit(rng), 10.0 * unit(rng)};
     const double theta = -kPi + 2.0 * kPi * unit(rng);
     const double limit = 0.5 + 3.0 * unit(rng);
-    solver.prepare(theta, target, limit);
-    const auto lazy = solver.prepared_solve(limit);
-    const std::size_t built = solver.obstacles().size();
+    PreparedHeading prepared = solver.prepare(theta, target, limit);
+    const auto lazy = prepared.solve(limit);
+    const std::size_t built = prepared.obstacles().size();
     ObstacleSet all;
     solver.build_obstacles(theta, solver.reach_box(target, limit), target, limit, all);
     const FreePointQuery q = solver_query(s, target, limit);

@@ -78,10 +78,10 @@ TEST(TurningCentre, RelaxedObstaclesHoldAtEveryHeadingAboutAnyCentre) {
       // A random centre, and F itself (kinds 1, 2 and 2b alone).
       const Vec2 random_centre{6.0 * unit(rng) - 3.0, 6.0 * unit(rng) - 3.0};
       for (const Vec2 c : {random_centre, Vec2{0.0, 0.0}}) {
-        solver.prepare(theta_m, *s.target, 3.0);
-        solver.prepared_bound_about(c, w, 3.0);
-        solver.relax_prepared(w, c);  // all of them, not only those the bound needed
-        const ObstacleSet& r = solver.bound_obstacles();
+        PreparedHeading prepared = solver.prepare(theta_m, *s.target, 3.0);
+        prepared.bound_about(c, w, 3.0);
+        prepared.relax_all(w, c);  // all of them, not only those the bound needed
+        const ObstacleSet& r = prepared.bound_obstacles();
         ASSERT_GT(r.size(), 0u);
         for (int j = 0; j < 12; ++j) {
           expect_every_vertex_blocked(s, r, theta_m, w * (2.0 * unit(rng) - 1.0), c,
@@ -112,10 +112,10 @@ TEST(TurningCentre, RoundPiecesRelaxedObstaclesHoldAtEveryHeading) {
     std::uniform_real_distribution<double> unit(0.0, 1.0);
     for (const double w : {0.3, 0.05, 1e-3, 1e-5}) {
       const double theta_m = -kPi + 2.0 * kPi * unit(rng);
-      solver.prepare(theta_m, *s.target, 3.0);
-      solver.prepared_bound_about({0.0, 0.0}, w, 3.0);
-      solver.relax_prepared(w, {0.0, 0.0});
-      const ObstacleSet& r = solver.bound_obstacles();
+      PreparedHeading prepared = solver.prepare(theta_m, *s.target, 3.0);
+      prepared.bound_about({0.0, 0.0}, w, 3.0);
+      prepared.relax_all(w, {0.0, 0.0});
+      const ObstacleSet& r = prepared.bound_obstacles();
       ASSERT_GT(r.size(), 0u);
       for (int j = 0; j < 12; ++j) {
         const double delta = j == 0 ? w : (j == 1 ? -w : w * (2.0 * unit(rng) - 1.0));
@@ -150,10 +150,10 @@ TEST(TurningCentre, GrownHazardsRelaxedAsBasePlusGrowthHoldAtEveryHeading) {
       const double theta_m = -kPi + 2.0 * kPi * unit(rng);
       const Vec2 random_centre{6.0 * unit(rng) - 3.0, 6.0 * unit(rng) - 3.0};
       for (const Vec2 c : {random_centre, Vec2{0.0, 0.0}}) {
-        solver.prepare(theta_m, *s.target, 3.0);
-        const auto b = solver.prepared_bound_about(c, w, 3.0);
-        solver.relax_prepared(w, c);
-        const ObstacleSet& r = solver.bound_obstacles();
+        PreparedHeading prepared = solver.prepare(theta_m, *s.target, 3.0);
+        const auto b = prepared.bound_about(c, w, 3.0);
+        prepared.relax_all(w, c);
+        const ObstacleSet& r = prepared.bound_obstacles();
         // About a far centre a wide interval can erode every obstacle away; about F, never.
         if (c.x == 0.0 && c.y == 0.0) {
           ASSERT_GT(r.size(), 0u) << "seed " << seed << " w " << w;
@@ -199,16 +199,16 @@ TEST(TurningCentre, BoundAboutAnyCentreIsNeverAboveTheExactAnswerInTheInterval) 
     const double theta_m = -kPi + 2.0 * kPi * unit(rng);
     const double w = std::pow(10.0, -4.0 * unit(rng));
     const double limit = 2.0 * s.d_sr();
-    solver.prepare(theta_m, target, limit);
-    const auto plain = solver.prepared_bound(w, limit);
+    PreparedHeading prepared = solver.prepare(theta_m, target, limit);
+    const auto plain = prepared.bound(w, limit);
     Vec2 c{4.0 * unit(rng) - 2.0, 4.0 * unit(rng) - 2.0};
     if (plain) {
-      if (const auto contact = solver.contact_centre(plain->p)) {
+      if (const auto contact = prepared.contact_centre(plain->p)) {
         c = *contact;
         ++contact_centres;
       }
     }
-    const auto b = solver.prepared_bound_about(c, w, limit);
+    const auto b = prepared.bound_about(c, w, limit);
     for (int j = 0; j < 8; ++j) {
       const double theta = theta_m + w * (2.0 * unit(rng) - 1.0);
       const auto f = exact.solve(theta, target);
