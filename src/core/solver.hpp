@@ -20,7 +20,7 @@ namespace landsite {
 /// grown map of a margin, or the conservative map of error bounds. The exact method's interval
 /// bound relaxes the base hazards and adds the shape (docs/certificate.md section 8.1,
 /// "Relaxing grown hazards"); the other methods do not need it.
-struct HazardGrowth {
+struct GrownHazards {
   std::vector<ConvexPolygon> base;
   std::vector<Vec2> shape;
 };
@@ -29,7 +29,7 @@ struct HazardGrowth {
 struct SolverInputs {
   const Scenario& scenario;
   const HazardIndex& index;
-  const HazardGrowth* growth = nullptr;  ///< set when the scenario's hazards are grown
+  const GrownHazards* growth = nullptr;  ///< set when the scenario's hazards are grown
 };
 
 class Solver {

@@ -7,7 +7,8 @@
 #include <algorithm>
 #include <chrono>
 
-#include "exact/polygon_offset.hpp"
+#include "core/grown_scenario.hpp"
+#include "geometry/polygon_offset.hpp"
 #include "solve/solver_factories.hpp"
 
 namespace landsite {
@@ -25,7 +26,7 @@ KeepOut keep_out_about(Vec2 centre, double radius) {
 
 // The growth moved to the local frame as the map's hazards were (local_frame.hpp); its shape is
 // about the origin and does not move.
-std::optional<HazardGrowth> growth_to_local(std::optional<HazardGrowth> growth,
+std::optional<GrownHazards> growth_to_local(std::optional<GrownHazards> growth,
                                             const LocalFrame& frame) {
   if (growth) {
     for (ConvexPolygon& h : growth->base) h = frame.to_local(h);
@@ -35,7 +36,7 @@ std::optional<HazardGrowth> growth_to_local(std::optional<HazardGrowth> growth,
 
 }  // namespace
 
-PlannerCore::PlannerCore(Scenario map, HazardIndex::Mode mode, std::optional<HazardGrowth> growth)
+PlannerCore::PlannerCore(Scenario map, HazardIndex::Mode mode, std::optional<GrownHazards> growth)
     : map_(std::move(map)),
       frame_(map_),
       scenario_(frame_.to_local(map_)),
@@ -104,10 +105,10 @@ PlannerCore& PlannerCore::grown_core(double margin) {
     // Every grown hazard holds the hazard (+) one polygon: the exact method's bound relaxes
     // the hazards themselves and adds it (docs/certificate.md section 8.1, "Relaxing grown
     // hazards"), so both are given the same polygon.
-    std::vector<Vec2> growth = margin_polygon(margin, margin_pad(scenario_, margin));
+    std::vector<Vec2> growth = margin_polygon(margin, margin_pad(scenario_.hazards, margin));
     Scenario grown = grow_hazards_by(scenario_, growth);
     grown_ = std::make_unique<PlannerCore>(std::move(grown), mode_,
-                                           HazardGrowth{scenario_.hazards, std::move(growth)});
+                                           GrownHazards{scenario_.hazards, std::move(growth)});
     grown_margin_ = margin;
   }
   return *grown_;

@@ -23,10 +23,10 @@ namespace landsite {
 
 class PlannerCore {
  public:
-  /// `growth`, when the map's hazards are grown ones, in map coordinates (HazardGrowth).
+  /// `growth`, when the map's hazards are grown ones, in map coordinates (GrownHazards).
   /// Preconditions: validate(map) holds.
   explicit PlannerCore(Scenario map, HazardIndex::Mode mode = HazardIndex::Mode::kTree,
-                       std::optional<HazardGrowth> growth = std::nullopt);
+                       std::optional<GrownHazards> growth = std::nullopt);
   PlannerCore(const PlannerCore&) = delete;
   PlannerCore& operator=(const PlannerCore&) = delete;
 
@@ -68,7 +68,7 @@ class PlannerCore {
   Scenario scenario_;  // the map in the local frame
   HazardIndex::Mode mode_;
   HazardIndex index_;
-  std::optional<HazardGrowth> growth_;  // in the local frame
+  std::optional<GrownHazards> growth_;  // in the local frame
   std::array<std::unique_ptr<Solver>, kMethodCount> solvers_;
   std::unique_ptr<PlannerCore> grown_;
   double grown_margin_ = 0.0;

@@ -53,11 +53,11 @@ PlannerCore& RobustPlanning::planner_for(const ErrorBounds& bounds, Method metho
   if (cache_.size() >= kCacheSize) cache_.erase(cache_.begin());
   const auto start = std::chrono::steady_clock::now();
   const Dispersion& d = bounds.dispersion;
-  std::optional<HazardGrowth> growth;
+  std::optional<GrownHazards> growth;
   if (d.a > 0.0 && d.b > 0.0) {
     // The grown hazards are the original ones (+) the ellipse polygon (robust_scenario): the
     // interval bound relaxes the original hazards and adds the polygon (certificate.md 8.1).
-    growth = HazardGrowth{original_.hazards, ellipse_polygon(d)};
+    growth = GrownHazards{original_.hazards, ellipse_polygon(d)};
   }
   cache_.emplace_back(bounds,
                       std::make_unique<PlannerCore>(robust_scenario(original_, bounds),
