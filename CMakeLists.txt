@@ -37,6 +37,8 @@ landsite_check_layer(landsite_io FORBIDS ${landsite_solver_targets})
 landsite_check_layer(landsite_render FORBIDS ${landsite_solver_targets})
 # install() rules and the CMake package (docs/install.md).
 include(LandsiteInstall)
+# Each layer includes only the private headers of the layers it links (docs/design.md "Layers").
+include(LandsiteLayers)
 if(LANDSITE_FUZZ)
   include(LandsiteFuzz)
 endif()

@@ -20,7 +20,7 @@ SAN_BUILD ?= build-sanitize
 SAN_CTEST_FLAGS ?= -E '^(python_landsite|python_pip_install|install_consumer)$$'
 
 
-.PHONY: all deps configure build run test bench format check-format clean fuzz-build fuzz test-sanitize
+.PHONY: all deps configure build run test bench format check-format check-doc-paths clean fuzz-build fuzz test-sanitize
 
 all: build
 
@@ -38,6 +38,7 @@ run: build
 
 test: build fuzz-build
 	./scripts/check-format
+	./scripts/check-doc-paths
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
 	FUZZ_SEED=1 ./scripts/run-fuzzers $(FUZZ_BUILD) $(FUZZ_SMOKE_SECONDS)
 
@@ -63,6 +64,9 @@ format:
 
 check-format:
 	./scripts/check-format
+
+check-doc-paths:
+	./scripts/check-doc-paths
 
 clean:
 	rm -rf $(BUILD) $(FUZZ_BUILD) $(SAN_BUILD)

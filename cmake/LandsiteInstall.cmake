@@ -13,7 +13,10 @@ include(CMakePackageConfigHelpers)
 # The public library: what include/landsite/ declares is defined in these targets and in every
 # landsite_ library they link, found by walking the link graph so that a layer added later is
 # installed without a change here.
-set(landsite_public_roots landsite_io landsite_render landsite_solve)
+# Every public header's library: files, pictures, the Planner, the front end (which reads GIS
+# layers) and the terrain chain with its rasters.
+set(landsite_public_roots landsite_frontend landsite_io landsite_render landsite_solve
+                          landsite_raster)
 
 # landsite_link_closure(<out> <targets>...): <targets> and the landsite_ libraries they reach,
 # each before every library it links (the order a static link line needs).
@@ -109,7 +112,7 @@ install(FILES ${PROJECT_BINARY_DIR}/landsite-config.cmake
         DESTINATION ${landsite_cmake_dir})
 
 # pkg-config: the static libraries in link order, then the shared libraries they need ({fmt},
-# cairo; Eigen, Boost and nlohmann_json are header-only and used inside the libraries only).
+# cairo, GEOS, GDAL; Eigen, Boost and nlohmann_json are header-only and used inside the libraries only).
 # The prefix is found from the .pc file's own place (${pcfiledir}), so the tree can be
 # installed under any --prefix.
 set(landsite_pc_dir ${CMAKE_INSTALL_LIBDIR}/pkgconfig)

@@ -64,9 +64,6 @@ VerifyReport verify_robust(const Scenario& robust, const Pose2& pose);
 
 // ---- probabilities (docs/certificate.md "A guaranteed probability") ----------------------
 
-/// Phi^-1(p), p in (0, 1): Acklam's rational approximation refined by one Halley step on
-/// erfc (relative error near 1e-15).
-double normal_quantile(double p) noexcept;
 /// P(|d| <= bound) for d ~ N(0, sigma^2); 1 when sigma = 0.
 double heading_probability(double sigma, double bound) noexcept;
 
@@ -93,9 +90,6 @@ struct Assessment {
   double ci_low = 0.0;
   double ci_high = 1.0;
 };
-/// The 95 % Wilson score interval of `safe` successes in `samples` trials.
-Assessment wilson_interval(std::uint64_t safe, std::uint64_t samples) noexcept;
-
 /// One sampled touchdown error of sample `index`: a pure function of (seed, index) (counter-
 /// based), so an estimate does not depend on how samples are split over threads.
 Pose2 sample_error(const ErrorModel& model, std::uint64_t seed, std::uint64_t index) noexcept;

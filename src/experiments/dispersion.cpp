@@ -13,6 +13,7 @@
 #include "experiments/summary_json.hpp"
 #include "experiments/trials_csv.hpp"
 #include "landsite/io.hpp"
+#include "robust/probability.hpp"
 
 namespace landsite::experiments {
 namespace {

@@ -5,6 +5,7 @@
 #include "experiments/report_markdown.hpp"
 #include "experiments/summary.hpp"
 #include "landsite/verify.hpp"
+#include "robust/probability.hpp"
 
 namespace landsite::experiments {
 

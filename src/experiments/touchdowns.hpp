@@ -11,6 +11,7 @@
 #include "experiments/trials.hpp"
 #include "landsite/robust.hpp"
 #include "landsite/scenario.hpp"
+#include "robust/probability.hpp"
 
 namespace landsite::experiments {
 

@@ -9,6 +9,7 @@
 #include "core/hazard_index.hpp"
 #include "core/parallel.hpp"
 #include "landsite/robust.hpp"
+#include "robust/probability.hpp"
 
 namespace landsite {
 namespace {

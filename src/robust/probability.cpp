@@ -1,6 +1,8 @@
 // Quantiles that turn a required probability into error bounds (docs/certificate.md "A
 // guaranteed probability"), the Wilson interval, and the counter-based error sampler.
 
+#include "robust/probability.hpp"
+
 #include <cmath>
 
 #include "landsite/robust.hpp"

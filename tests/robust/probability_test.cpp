@@ -2,6 +2,8 @@
 // values, assess against a closed form (a half-plane hazard) and against plain counting with
 // verify, and its independence of the thread count.
 
+#include "robust/probability.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
