@@ -74,7 +74,7 @@ void BM_LoadGeoPackage100k(benchmark::State& state) {
   std::size_t pieces = 0;
   for (auto _ : state) {
     Scenario s;
-    if (add_gis_hazards(s, gpkg)) state.SkipWithError("load failed");
+    if (!add_gis_hazards(s, gpkg)) state.SkipWithError("load failed");
     pieces = s.hazards.size();
     benchmark::DoNotOptimize(pieces);
   }

@@ -420,7 +420,7 @@ PYBIND11_MODULE(landsite, m) {
   m.def(
       "validate",
       [](const Scenario& s) {
-        if (const auto error = validate(s)) raise_error(*error);
+        if (const auto valid = validate(s); !valid) raise_error(valid.error());
       },
       "scenario"_a,
       "Checks a scenario assembled in code (region min < max, weights > 0, a lander); raises "
@@ -532,7 +532,7 @@ PYBIND11_MODULE(landsite, m) {
   m.def(
       "check_settings",
       [](const SolveSettings& s) {
-        if (auto err = check_settings(s)) raise_error(*err);
+        if (auto checked = check_settings(s); !checked) raise_error(checked.error());
       },
       "settings"_a,
       "Raises landsite.Error (code usage) when settings sets an option that settings.method "
@@ -595,7 +595,7 @@ PYBIND11_MODULE(landsite, m) {
                         "threads run one at a time, so use one Planner per thread to run in "
                         "parallel.")
       .def(py::init([](const Scenario& s) {
-             if (const auto error = validate(s)) raise_error(*error);
+             if (const auto valid = validate(s); !valid) raise_error(valid.error());
              Scenario copy = s;  // with the GIL held: the Python object may change afterwards
              py::gil_scoped_release release;
              return std::make_unique<PyPlanner>(std::move(copy));
@@ -608,7 +608,7 @@ PYBIND11_MODULE(landsite, m) {
       .def(
           "solve",
           [](PyPlanner& p, Vec2 target, const SolveSettings& settings_in) {
-            if (auto err = check_settings(settings_in)) raise_error(*err);
+            if (auto checked = check_settings(settings_in); !checked) raise_error(checked.error());
             const SolveSettings copy = settings_in;  // copied with the GIL held
             py::gil_scoped_release release;
             const std::lock_guard<std::mutex> lock(p.mutex);
@@ -623,7 +623,7 @@ PYBIND11_MODULE(landsite, m) {
           [](PyPlanner& p, const py::object& targets, const SolveSettings& settings_in,
              int threads) {
             if (threads < 1) throw py::value_error("solve_many: threads must be at least 1");
-            if (auto err = check_settings(settings_in)) raise_error(*err);
+            if (auto checked = check_settings(settings_in); !checked) raise_error(checked.error());
             if (settings_in.alternatives > 0) {
               throw py::value_error(
                   "solve_many: alternatives are not returned as columns; use solve() for them");

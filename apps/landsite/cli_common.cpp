@@ -93,13 +93,15 @@ void add_table_option(CLI::App* cmd, const OptionInfo& info, SolveSettings& sett
   const OptionInfo* option = &info;
   if (info.is_flag()) {
     cmd->add_flag_callback(
-        flag, [option, &settings] { option->set(settings, "true"); }, std::string(info.help));
+        flag, [option, &settings] { (void)option->set(settings, "true"); }, std::string(info.help));
     return;
   }
   cmd->add_option_function<std::string>(
          flag,
          [option, &settings](const std::string& value) {
-           if (auto err = option->set(settings, value)) throw CLI::ValidationError(err->message());
+           if (auto set = option->set(settings, value); !set) {
+             throw CLI::ValidationError(set.error().message());
+           }
          },
          std::string(info.help))
       ->type_name(std::string(info.value_name));
@@ -140,16 +142,16 @@ bool finish_solver_options(std::string_view name, SolveSettings& settings) {
     return false;
   }
   settings.method = *method;
-  if (auto err = check_settings(settings)) {
-    report_usage(err->message());
+  if (auto checked = check_settings(settings); !checked) {
+    report_usage(checked.error().message());
     return false;
   }
   return true;
 }
 
 bool finish_solver_options(std::span<const Method> methods, const SolveSettings& settings) {
-  if (auto err = check_settings_for_any(settings, methods)) {
-    report_usage(err->message());
+  if (auto checked = check_settings_for_any(settings, methods); !checked) {
+    report_usage(checked.error().message());
     return false;
   }
   return true;

@@ -27,7 +27,7 @@ Expected<LoadedScenario> load_scenario_with_gis(const std::filesystem::path& pat
 
 /// Appends the polygons of a GIS layer to the scenario's hazards as decomposed shapes
 /// (`landsite solve --hazards FILE`). Errors name the feature; the caller names the file.
-std::optional<Error> add_gis_hazards(Scenario& scenario, const std::filesystem::path& path,
-                                     const std::string& layer = {});
+Expected<void> add_gis_hazards(Scenario& scenario, const std::filesystem::path& path,
+                               const std::string& layer = {});
 
 }  // namespace landsite

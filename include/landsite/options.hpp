@@ -25,7 +25,7 @@ struct OptionInfo {
   std::string_view help;        ///< one line
   /// Parses `text` (for a flag: "true" or "false") into `settings`; an error names the
   /// option (item "--name") and says what was expected.
-  std::optional<Error> (*set)(SolveSettings& settings, std::string_view text);
+  Expected<void> (*set)(SolveSettings& settings, std::string_view text);
 
   [[nodiscard]] bool is_flag() const noexcept { return value_name.empty(); }
   /// A list of numbers ("A,B[,ANGLE_DEG]"): a request or plan may give it as a JSON array.
@@ -44,14 +44,14 @@ OptionSet options_set(const SolveSettings& settings) noexcept;
 
 /// A usage error naming the method and the option when `settings` sets an option that
 /// settings.method does not honour (method table), or when values contradict each other.
-std::optional<Error> check_settings(const SolveSettings& settings);
+Expected<void> check_settings(const SolveSettings& settings);
 
 /// `settings` without the options that `method` does not honour, for harnesses that run one
 /// set of options through several methods (each option must be honoured by one of them:
 /// check_settings_for_any).
 SolveSettings settings_for(const SolveSettings& settings, Method method);
 /// A usage error when an option set in `settings` is honoured by none of `methods`.
-std::optional<Error> check_settings_for_any(const SolveSettings& settings,
-                                            std::span<const Method> methods);
+Expected<void> check_settings_for_any(const SolveSettings& settings,
+                                      std::span<const Method> methods);
 
 }  // namespace landsite

@@ -59,6 +59,6 @@ double weighted_offset(Vec2 weights, Vec2 f, Vec2 l) noexcept;
 /// Validates a scenario assembled in code (the loader calls it too): region, weights, lander
 /// non-empty, the piece-to-shape maps (empty, or one entry per piece naming a kept shape).
 /// Returns the first violation, or nothing.
-std::optional<Error> validate(const Scenario& s);
+Expected<void> validate(const Scenario& s);
 
 }  // namespace landsite

@@ -87,7 +87,7 @@ struct Detection {
 /// Checks the settings against the grid: thresholds positive and finite, slope below 90
 /// degrees, the window at least two cells (a plane needs three cells across) and no larger than
 /// the map. kUsage errors name the setting ("max_slope", "max_roughness", "window").
-std::optional<Error> check_detection(const GridGeometry& grid, const DetectionSettings& settings);
+Expected<void> check_detection(const GridGeometry& grid, const DetectionSettings& settings);
 
 /// Flags every cell whose window's least-squares plane is too steep or whose height departs
 /// from that plane too far, and every nodata cell. O(1) per cell whatever the window

@@ -77,7 +77,7 @@ Expected<Scenario> cell_scenario(const Plan& plan, const Cell& cell, std::size_t
     scenario.lander_shapes.clear();
     scenario.lander_shape_of.clear();
   }
-  if (auto err = validate(scenario)) return Unexpected{*err};
+  if (auto valid = validate(scenario); !valid) return Unexpected{valid.error()};
   return scenario;
 }
 

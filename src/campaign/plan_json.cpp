@@ -511,8 +511,9 @@ Plan plan_of(const Json& j, const fs::path& base, std::optional<std::size_t> tar
     plan.option_sets.push_back(option_set_of(sets[i], item));
     // The option layer's rules, as on the command line: each option used by one of the
     // plan's methods, and no combination that means nothing (docs/FORMATS.md "Solve options").
-    if (auto err = check_settings_for_any(plan.option_sets.back().settings, plan.methods)) {
-      fail(ErrorCode::kUsage, item, err->message());
+    if (auto checked = check_settings_for_any(plan.option_sets.back().settings, plan.methods);
+        !checked) {
+      fail(ErrorCode::kUsage, item, checked.error().message());
     }
   }
   check_unique_names(plan.option_sets, "option_sets");

@@ -12,8 +12,8 @@ namespace {
 
 std::string flag_name(std::string_view name) { return "--" + std::string(name); }
 
-Error usage(std::string_view name, std::string detail) {
-  return Error{ErrorCode::kUsage, flag_name(name), std::move(detail)};
+Unexpected usage(std::string_view name, std::string detail) {
+  return make_error(ErrorCode::kUsage, flag_name(name), std::move(detail));
 }
 
 // A finite number, the whole text (leading '+' and surrounding spaces allowed).
@@ -24,7 +24,7 @@ std::optional<double> parse_number(std::string_view text) {
   double v = 0.0;
   const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
   if (text.empty() || ec != std::errc() || end != text.data() + text.size() || !std::isfinite(v)) {
-    return std::nullopt;
+    return {};
   }
   return v;
 }
@@ -32,8 +32,7 @@ std::optional<double> parse_number(std::string_view text) {
 enum class Range { kPositive, kNonNegative, kAny, kUnit };
 
 // Parses a number within `range` or says why not.
-std::optional<Error> read_number(std::string_view name, std::string_view text, Range range,
-                                 double& out) {
+Expected<void> read_number(std::string_view name, std::string_view text, Range range, double& out) {
   const auto v = parse_number(text);
   if (!v) return usage(name, "'" + std::string(text) + "' is not a finite number");
   switch (range) {
@@ -52,11 +51,10 @@ std::optional<Error> read_number(std::string_view name, std::string_view text, R
       break;
   }
   out = *v;
-  return std::nullopt;
+  return {};
 }
 
-std::optional<Error> read_int(std::string_view name, std::string_view text, int lo, int hi,
-                              int& out) {
+Expected<void> read_int(std::string_view name, std::string_view text, int lo, int hi, int& out) {
   const auto v = parse_number(text);
   if (!v || *v != std::floor(*v)) {
     return usage(name, "'" + std::string(text) + "' is not a whole number");
@@ -66,10 +64,10 @@ std::optional<Error> read_int(std::string_view name, std::string_view text, int 
                            "], not " + std::string(text));
   }
   out = static_cast<int>(*v);
-  return std::nullopt;
+  return {};
 }
 
-std::optional<Error> read_flag(std::string_view name, std::string_view text, bool& out) {
+Expected<void> read_flag(std::string_view name, std::string_view text, bool& out) {
   if (text == "true" || text == "1") {
     out = true;
   } else if (text == "false" || text == "0") {
@@ -77,93 +75,92 @@ std::optional<Error> read_flag(std::string_view name, std::string_view text, boo
   } else {
     return usage(name, "'" + std::string(text) + "' is not true or false");
   }
-  return std::nullopt;
+  return {};
 }
 
 // One of two words, stored as the second one's truth.
-std::optional<Error> read_choice(std::string_view name, std::string_view text, std::string_view no,
-                                 std::string_view yes, bool& out) {
+Expected<void> read_choice(std::string_view name, std::string_view text, std::string_view no,
+                           std::string_view yes, bool& out) {
   if (text != no && text != yes) {
     return usage(
         name, "'" + std::string(text) + "' is not " + std::string(no) + " or " + std::string(yes));
   }
   out = text == yes;
-  return std::nullopt;
+  return {};
 }
 
 // Stores `value` once the parse succeeded. By reference: the parse that writes it is another
 // argument of the same call, and argument evaluation order is unspecified.
 template <class T>
-std::optional<Error> into_optional(std::optional<Error> err, const T& value,
-                                   std::optional<T>& out) {
-  if (!err) out = value;
-  return err;
+Expected<void> into_optional(Expected<void> parsed, const T& value, std::optional<T>& out) {
+  if (parsed) out = value;
+  return parsed;
 }
 
 // Each setter parses one option; the table below names them.
-std::optional<Error> set_headings(SolveSettings& s, std::string_view t) {
+Expected<void> set_headings(SolveSettings& s, std::string_view t) {
   int v = 0;
   return into_optional(read_int("headings", t, 1, 1000000, v), v, s.headings);
 }
-std::optional<Error> set_time_limit(SolveSettings& s, std::string_view t) {
+Expected<void> set_time_limit(SolveSettings& s, std::string_view t) {
   double v = 0.0;
   return into_optional(read_number("time-limit", t, Range::kPositive, v), v, s.time_limit_s);
 }
-std::optional<Error> set_tolerance(SolveSettings& s, std::string_view t) {
+Expected<void> set_tolerance(SolveSettings& s, std::string_view t) {
   double v = 0.0;
   return into_optional(read_number("tolerance", t, Range::kPositive, v), v, s.tolerance);
 }
-std::optional<Error> set_margin(SolveSettings& s, std::string_view t) {
+Expected<void> set_margin(SolveSettings& s, std::string_view t) {
   return read_number("margin", t, Range::kNonNegative, s.margin);
 }
-std::optional<Error> set_footprint_radius(SolveSettings& s, std::string_view t) {
+Expected<void> set_footprint_radius(SolveSettings& s, std::string_view t) {
   double v = 0.0;
   return into_optional(read_number("footprint-radius", t, Range::kPositive, v), v,
                        s.footprint_radius);
 }
-std::optional<Error> set_alternatives(SolveSettings& s, std::string_view t) {
+Expected<void> set_alternatives(SolveSettings& s, std::string_view t) {
   return read_int("alternatives", t, 0, 1000, s.alternatives);
 }
-std::optional<Error> set_separation(SolveSettings& s, std::string_view t) {
+Expected<void> set_separation(SolveSettings& s, std::string_view t) {
   double v = 0.0;
   return into_optional(read_number("separation", t, Range::kNonNegative, v), v, s.separation);
 }
-std::optional<Error> set_reference_angles(SolveSettings& s, std::string_view t) {
+Expected<void> set_reference_angles(SolveSettings& s, std::string_view t) {
   return read_int("reference-angles", t, 1, 3600, s.miqp_settings().reference_angles);
 }
-std::optional<Error> set_reference_angle(SolveSettings& s, std::string_view t) {
+Expected<void> set_reference_angle(SolveSettings& s, std::string_view t) {
   double v = 0.0;
   MiqpSettings& m = s.miqp_settings();
   return into_optional(read_number("reference-angle", t, Range::kAny, v), v, m.reference_angle_deg);
 }
-std::optional<Error> set_iteration_factor(SolveSettings& s, std::string_view t) {
+Expected<void> set_iteration_factor(SolveSettings& s, std::string_view t) {
   return read_number("iteration-factor", t, Range::kPositive, s.miqp_settings().iteration_factor);
 }
-std::optional<Error> set_zeta(SolveSettings& s, std::string_view t) {
+Expected<void> set_zeta(SolveSettings& s, std::string_view t) {
   return read_number("zeta", t, Range::kUnit, s.miqp_settings().zeta);
 }
-std::optional<Error> set_tau(SolveSettings& s, std::string_view t) {
+Expected<void> set_tau(SolveSettings& s, std::string_view t) {
   return read_number("tau", t, Range::kPositive, s.miqp_settings().tau);
 }
-std::optional<Error> set_big_m(SolveSettings& s, std::string_view t) {
+Expected<void> set_big_m(SolveSettings& s, std::string_view t) {
   double v = 0.0;
   MiqpSettings& m = s.miqp_settings();
   return into_optional(read_number("big-m", t, Range::kPositive, v), v, m.big_m);
 }
-std::optional<Error> set_axes(SolveSettings& s, std::string_view t) {
+Expected<void> set_axes(SolveSettings& s, std::string_view t) {
   return read_choice("axes", t, "paper", "complete", s.miqp_settings().complete_axes);
 }
-std::optional<Error> set_prune(SolveSettings& s, std::string_view t) {
+Expected<void> set_prune(SolveSettings& s, std::string_view t) {
   return read_flag("prune", t, s.miqp_settings().prune);
 }
-std::optional<Error> set_constraint_form(SolveSettings& s, std::string_view t) {
+Expected<void> set_constraint_form(SolveSettings& s, std::string_view t) {
   return read_choice("constraint-form", t, "paper", "vertex", s.miqp_settings().vertex_form);
 }
 
 // A comma-separated list of between `lo` and `hi` finite numbers, or why not (`shape` names
 // the expected form, "A,B[,ANGLE_DEG]").
-std::optional<Error> read_list(std::string_view name, std::string_view text, std::size_t lo,
-                               std::size_t hi, std::string_view shape, std::vector<double>& out) {
+Expected<void> read_list(std::string_view name, std::string_view text, std::size_t lo,
+                         std::size_t hi, std::string_view shape, std::vector<double>& out) {
   out.clear();
   for (std::string_view rest = text;;) {
     const std::size_t comma = rest.find(',');
@@ -171,7 +168,7 @@ std::optional<Error> read_list(std::string_view name, std::string_view text, std
     if (!v) break;
     out.push_back(*v);
     if (comma == std::string_view::npos) {
-      if (out.size() >= lo && out.size() <= hi) return std::nullopt;
+      if (out.size() >= lo && out.size() <= hi) return {};
       break;
     }
     rest.remove_prefix(comma + 1);
@@ -183,54 +180,54 @@ constexpr double kRadPerDeg = kPi / 180.0;
 
 // The landing-error setters fill one part of the bounds or the model and check the whole
 // (landsite/touchdown_errors.hpp) as it stands.
-std::optional<Error> store_bounds(std::string_view name, const ErrorBounds& b, SolveSettings& s) {
+Expected<void> store_bounds(std::string_view name, const ErrorBounds& b, SolveSettings& s) {
   if (auto why = check_bounds(b)) return usage(name, *why);
   s.error_bounds = b;
-  return std::nullopt;
+  return {};
 }
-std::optional<Error> store_model(std::string_view name, const ErrorModel& m, SolveSettings& s) {
+Expected<void> store_model(std::string_view name, const ErrorModel& m, SolveSettings& s) {
   if (auto why = check_model(m)) return usage(name, *why);
   s.error_model = m;
-  return std::nullopt;
+  return {};
 }
-std::optional<Error> set_dispersion(SolveSettings& s, std::string_view t) {
+Expected<void> set_dispersion(SolveSettings& s, std::string_view t) {
   std::vector<double> v;
-  if (auto err = read_list("dispersion", t, 2, 3, "A,B or A,B,ANGLE_DEG", v)) return err;
+  if (auto err = read_list("dispersion", t, 2, 3, "A,B or A,B,ANGLE_DEG", v); !err) return err;
   ErrorBounds b = s.error_bounds.value_or(ErrorBounds{});
   b.dispersion = {v[0], v[1], v.size() == 3 ? v[2] * kRadPerDeg : 0.0};
   return store_bounds("dispersion", b, s);
 }
-std::optional<Error> set_heading_error(SolveSettings& s, std::string_view t) {
+Expected<void> set_heading_error(SolveSettings& s, std::string_view t) {
   double deg = 0.0;
-  if (auto err = read_number("heading-error", t, Range::kAny, deg)) return err;
+  if (auto err = read_number("heading-error", t, Range::kAny, deg); !err) return err;
   ErrorBounds b = s.error_bounds.value_or(ErrorBounds{});
   b.heading_error_rad = deg * kRadPerDeg;
   return store_bounds("heading-error", b, s);
 }
-std::optional<Error> set_sigma(SolveSettings& s, std::string_view t) {
+Expected<void> set_sigma(SolveSettings& s, std::string_view t) {
   std::vector<double> v;
-  if (auto err = read_list("sigma", t, 2, 3, "SX,SY or SX,SY,RHO", v)) return err;
+  if (auto err = read_list("sigma", t, 2, 3, "SX,SY or SX,SY,RHO", v); !err) return err;
   ErrorModel m = s.error_model.value_or(ErrorModel{});
   m.sx = v[0];
   m.sy = v[1];
   m.rho = v.size() == 3 ? v[2] : 0.0;
   return store_model("sigma", m, s);
 }
-std::optional<Error> set_sigma_heading(SolveSettings& s, std::string_view t) {
+Expected<void> set_sigma_heading(SolveSettings& s, std::string_view t) {
   double deg = 0.0;
-  if (auto err = read_number("sigma-heading", t, Range::kAny, deg)) return err;
+  if (auto err = read_number("sigma-heading", t, Range::kAny, deg); !err) return err;
   ErrorModel m = s.error_model.value_or(ErrorModel{});
   m.sigma_heading_rad = deg * kRadPerDeg;
   return store_model("sigma-heading", m, s);
 }
-std::optional<Error> set_min_safe_probability(SolveSettings& s, std::string_view t) {
+Expected<void> set_min_safe_probability(SolveSettings& s, std::string_view t) {
   double p = 0.0;
-  if (auto err = read_number("min-safe-probability", t, Range::kAny, p)) return err;
+  if (auto err = read_number("min-safe-probability", t, Range::kAny, p); !err) return err;
   if (!(p > 0.0 && p < 1.0)) {
     return usage("min-safe-probability", "must lie in (0, 1), not " + std::string(t));
   }
   s.min_safe_probability = p;
-  return std::nullopt;
+  return {};
 }
 
 constexpr OptionInfo kOptions[] = {
@@ -328,7 +325,7 @@ constexpr SolveOption kEveryOption[] = {SolveOption::kHeadings,        SolveOpti
 // Landing errors (docs/certificate.md section 8): bounds, or a model with the probability it
 // must guarantee, which chooses the bounds itself. A model without a probability has nothing
 // to do in a solve (the commands that sample touchdowns take it out of the settings first).
-std::optional<Error> check_landing_errors(const SolveSettings& s) {
+Expected<void> check_landing_errors(const SolveSettings& s) {
   if (s.min_safe_probability && !s.error_model) {
     return usage("min-safe-probability", "needs the error model --sigma and/or --sigma-heading");
   }
@@ -339,11 +336,11 @@ std::optional<Error> check_landing_errors(const SolveSettings& s) {
   if (s.error_model && !s.min_safe_probability) {
     return usage("sigma", "--sigma/--sigma-heading in a solve need --min-safe-probability");
   }
-  return std::nullopt;
+  return {};
 }
 
 // The values that contradict each other or the physics, whatever the method.
-std::optional<Error> check_values(const SolveSettings& s) {
+Expected<void> check_values(const SolveSettings& s) {
   if (s.time_limit_s && !(*s.time_limit_s > 0.0)) {
     return usage("time-limit", "must be positive");
   }
@@ -367,33 +364,32 @@ std::optional<SolveOption> first_unhonoured(const SolveSettings& s, OptionSet ho
   for (SolveOption o : kEveryOption) {
     if (given.contains(o) && !honoured.contains(o)) return o;
   }
-  return std::nullopt;
+  return {};
 }
 
-Error not_used(SolveOption o, std::string detail) {
-  return Error{ErrorCode::kUsage, "--" + std::string(option_label(o)), std::move(detail)};
+Unexpected not_used(SolveOption o, std::string detail) {
+  return make_error(ErrorCode::kUsage, "--" + std::string(option_label(o)), std::move(detail));
 }
 
 }  // namespace
 
-std::optional<Error> check_settings(const SolveSettings& s) {
-  if (auto err = check_values(s)) return err;
+Expected<void> check_settings(const SolveSettings& s) {
+  if (auto err = check_values(s); !err) return err;
   const MethodInfo& m = method_info(s.method);
   if (auto o = first_unhonoured(s, m.options)) {
     return not_used(*o, "method " + std::string(m.name) + " does not use it");
   }
-  return std::nullopt;
+  return {};
 }
 
-std::optional<Error> check_settings_for_any(const SolveSettings& s,
-                                            std::span<const Method> methods) {
-  if (auto err = check_values(s)) return err;
+Expected<void> check_settings_for_any(const SolveSettings& s, std::span<const Method> methods) {
+  if (auto err = check_values(s); !err) return err;
   OptionSet honoured;
   for (Method m : methods) honoured = honoured | method_info(m).options;
   if (auto o = first_unhonoured(s, honoured)) {
     return not_used(*o, "none of the methods asked for uses it");
   }
-  return std::nullopt;
+  return {};
 }
 
 SolveSettings settings_for(const SolveSettings& settings, Method method) {

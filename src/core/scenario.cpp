@@ -23,19 +23,20 @@ double weighted_offset(Vec2 weights, Vec2 f, Vec2 l) noexcept {
   return std::sqrt(weights.x * d.x * d.x + weights.y * d.y * d.y);
 }
 
-std::optional<Error> validate(const Scenario& s) {
+Expected<void> validate(const Scenario& s) {
   const auto finite = [](Vec2 v) { return std::isfinite(v.x) && std::isfinite(v.y); };
   if (!finite(s.region.min) || !finite(s.region.max)) {
-    return Error{ErrorCode::kInvalid, "region", "bounds must be finite numbers"};
+    return Unexpected{Error{ErrorCode::kInvalid, "region", "bounds must be finite numbers"}};
   }
   if (!(s.region.min.x < s.region.max.x) || !(s.region.min.y < s.region.max.y)) {
-    return Error{ErrorCode::kInvalid, "region", "min must be smaller than max in both axes"};
+    return Unexpected{
+        Error{ErrorCode::kInvalid, "region", "min must be smaller than max in both axes"}};
   }
   if (s.lander.empty()) {
-    return Error{ErrorCode::kInvalid, "lander", "needs at least one polygon"};
+    return Unexpected{Error{ErrorCode::kInvalid, "lander", "needs at least one polygon"}};
   }
   if (!finite(s.weights) || !(s.weights.x > 0.0) || !(s.weights.y > 0.0)) {
-    return Error{ErrorCode::kInvalid, "weights", "both weights must be finite and > 0"};
+    return Unexpected{Error{ErrorCode::kInvalid, "weights", "both weights must be finite and > 0"}};
   }
   const auto bad_map = [](const std::vector<std::size_t>& map, std::size_t pieces,
                           std::size_t shapes) {
@@ -44,15 +45,17 @@ std::optional<Error> validate(const Scenario& s) {
     return std::any_of(map.begin(), map.end(), [shapes](std::size_t k) { return k >= shapes; });
   };
   if (bad_map(s.hazard_shape_of, s.hazards.size(), s.hazard_shapes.size())) {
-    return Error{ErrorCode::kInvalid, "hazards", "every piece must map to one kept shape"};
+    return Unexpected{
+        Error{ErrorCode::kInvalid, "hazards", "every piece must map to one kept shape"}};
   }
   if (bad_map(s.lander_shape_of, s.lander.size(), s.lander_shapes.size())) {
-    return Error{ErrorCode::kInvalid, "lander", "every piece must map to one kept shape"};
+    return Unexpected{
+        Error{ErrorCode::kInvalid, "lander", "every piece must map to one kept shape"}};
   }
   if (s.target && !finite(*s.target)) {
-    return Error{ErrorCode::kInvalid, "target", "must be two finite numbers"};
+    return Unexpected{Error{ErrorCode::kInvalid, "target", "must be two finite numbers"}};
   }
-  return std::nullopt;
+  return {};
 }
 
 }  // namespace landsite

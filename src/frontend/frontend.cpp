@@ -51,7 +51,7 @@ Expected<LoadedScenario> read_scenario(const std::filesystem::path& path) {
 Expected<void> add_hazard_layers(Scenario& scenario,
                                  std::span<const std::filesystem::path> layers) {
   for (const std::filesystem::path& layer : layers) {
-    if (auto err = add_gis_hazards(scenario, layer)) return in_file(layer, *err);
+    if (auto added = add_gis_hazards(scenario, layer); !added) return in_file(layer, added.error());
   }
   return {};
 }
@@ -59,8 +59,7 @@ Expected<void> add_hazard_layers(Scenario& scenario,
 Expected<void> apply_option(SolveSettings& settings, std::string_view key, std::string_view text) {
   const OptionInfo* option = find_solve_option(key);
   if (option == nullptr) return unknown_option("--" + std::string(key));
-  if (auto err = option->set(settings, text)) return Unexpected{std::move(*err)};
-  return {};
+  return option->set(settings, text);
 }
 
 namespace frontend {
@@ -73,9 +72,10 @@ Expected<std::string> apply_json_option(SolveSettings& settings, std::string_vie
   // A list option's value name is comma-separated ("A,B[,ANGLE_DEG]"), and its JSON an array.
   auto text = json::read_option_text(value, item, option->takes_list());
   if (!text) return Unexpected{text.error()};
-  if (auto err = option->set(settings, *text)) {
+  if (auto set = option->set(settings, *text); !set) {
     // The option layer quotes the value as given: cut it, it may come from any bytes.
-    return make_error(err->code, item, json::printable(err->detail, json::kMaxReason));
+    return make_error(set.error().code, item,
+                      json::printable(set.error().detail, json::kMaxReason));
   }
   return text;
 }

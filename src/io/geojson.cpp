@@ -252,9 +252,8 @@ Expected<LoadedScenario> parse_scenario_geojson(std::string_view text, const Loa
       for (std::size_t k = 0; k < shapes->size(); ++k) {
         const std::string where =
             shapes->size() == 1 ? geometry_item : fmt::format("{}[{}]", geometry_item, k);
-        if (std::optional<Error> e =
-                add_shape(std::move((*shapes)[k]), where, false, options, list)) {
-          return Unexpected{std::move(*e)};
+        if (auto added = add_shape(std::move((*shapes)[k]), where, false, options, list); !added) {
+          return Unexpected{added.error()};
         }
       }
     }
@@ -268,7 +267,7 @@ Expected<LoadedScenario> parse_scenario_geojson(std::string_view text, const Loa
     s.lander = std::move(lander.pieces);
     s.lander_shapes = std::move(lander.shapes);
     s.lander_shape_of = std::move(lander.shape_of);
-    if (std::optional<Error> e = validate(s)) return Unexpected{std::move(*e)};
+    if (auto valid = validate(s); !valid) return Unexpected{valid.error()};
     return out;
   } catch (const std::exception& e) {
     return make_error(ErrorCode::kParse, "", std::string("cannot be read: ") + e.what());

@@ -131,10 +131,10 @@ Expected<LoadedScenario> load_scenario_with_gis(const std::filesystem::path& pat
   return load_scenario(path, options);
 }
 
-std::optional<Error> add_gis_hazards(Scenario& scenario, const std::filesystem::path& path,
-                                     const std::string& layer) {
+Expected<void> add_gis_hazards(Scenario& scenario, const std::filesystem::path& path,
+                               const std::string& layer) {
   Expected<std::vector<LayerShape>> shapes = read_gis_layer(path, layer);
-  if (!shapes) return shapes.error();
+  if (!shapes) return Unexpected{shapes.error()};
   ShapeList list;
   list.pieces = std::move(scenario.hazards);
   list.shapes = std::move(scenario.hazard_shapes);
@@ -147,15 +147,15 @@ std::optional<Error> add_gis_hazards(Scenario& scenario, const std::filesystem::
       list.shape_of.push_back(i);
     }
   }
-  std::optional<Error> error;
+  Expected<void> added;
   for (LayerShape& s : *shapes) {
-    error = add_shape(std::move(s.shape), s.feature, false, LoadOptions{}, list);
-    if (error) break;
+    added = add_shape(std::move(s.shape), s.feature, false, LoadOptions{}, list);
+    if (!added) break;
   }
   scenario.hazards = std::move(list.pieces);
   scenario.hazard_shapes = std::move(list.shapes);
   scenario.hazard_shape_of = std::move(list.shape_of);
-  return error;
+  return added;
 }
 
 }  // namespace landsite

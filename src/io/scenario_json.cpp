@@ -50,72 +50,68 @@ Expected<std::vector<Vec2>> read_ring(const Json& j, const std::string& item) {
 
 // {"file": PATH, "layer": NAME}: every polygon of a GIS layer (FORMATS.md "GIS layers"), the
 // path relative to the scenario's folder; each feature's errors name the entry and the feature.
-std::optional<Error> read_layer_entry(const Json& j, const std::string& item,
-                                      const LoadOptions& options, ShapeList& list,
-                                      std::vector<std::string>& warnings) {
+Expected<void> read_layer_entry(const Json& j, const std::string& item, const LoadOptions& options,
+                                ShapeList& list, std::vector<std::string>& warnings) {
   json::warn_unknown(j, {"file", "layer"}, item, warnings);
   Expected<std::string> file = json::read_string(j["file"], json::member_path(item, "file"));
-  if (!file) return file.error();
+  if (!file) return Unexpected{file.error()};
   std::string layer;
   if (const auto it = j.find("layer"); it != j.end()) {
     Expected<std::string> name = json::read_string(*it, json::member_path(item, "layer"));
-    if (!name) return name.error();
+    if (!name) return Unexpected{name.error()};
     layer = std::move(*name);
   }
   if (!options.read_layer) {
     return invalid(item,
                    "GIS layers are read by the GIS library (landsite/gis.hpp), which this "
-                   "loader was not given")
-        .error;
+                   "loader was not given");
   }
   const std::filesystem::path path = options.base_dir / std::filesystem::path(*file);
   Expected<std::vector<LayerShape>> shapes = options.read_layer(path, layer);
   if (!shapes) {
-    return Error{shapes.error().code, fmt::format("{} ({})", item, json::printable(path.string())),
-                 shapes.error().message()};
+    return Unexpected{Error{shapes.error().code,
+                            fmt::format("{} ({})", item, json::printable(path.string())),
+                            shapes.error().message()}};
   }
   for (LayerShape& s : *shapes) {
     const std::string where = fmt::format("{} ({} {})", item, json::printable(*file), s.feature);
-    if (std::optional<Error> e = add_shape(std::move(s.shape), where, false, options, list)) {
-      return e;
+    if (auto added = add_shape(std::move(s.shape), where, false, options, list); !added) {
+      return added;
     }
   }
-  return std::nullopt;
+  return {};
 }
 
 // A polygon: a bare vertex list, or {"outer": ring, "holes": [ring, ...]} (FORMATS.md
 // "Scenario file", docs/shapes.md); appended to `list` as its convex pieces.
-std::optional<Error> read_shape(const Json& j, const std::string& item, const LoadOptions& options,
-                                ShapeList& list, std::vector<std::string>& warnings) {
+Expected<void> read_shape(const Json& j, const std::string& item, const LoadOptions& options,
+                          ShapeList& list, std::vector<std::string>& warnings) {
   if (j.is_array()) {
     Expected<std::vector<Vec2>> outer = read_ring(j, item);
-    if (!outer) return outer.error();
+    if (!outer) return Unexpected{outer.error()};
     return add_shape(Shape{std::move(*outer), {}}, item, /*plain=*/true, options, list);
   }
   if (!j.is_object()) {
-    return invalid(item, "must be a list of [x, y] vertices or {\"outer\": ..., \"holes\": ...}, " +
-                             got(j))
-        .error;
+    return invalid(
+        item, "must be a list of [x, y] vertices or {\"outer\": ..., \"holes\": ...}, " + got(j));
   }
   if (j.contains("file")) return read_layer_entry(j, item, options, list, warnings);
   json::warn_unknown(j, {"outer", "holes"}, item, warnings);
   const auto outer_it = j.find("outer");
   if (outer_it == j.end()) {
     return invalid(json::member_path(item, "outer"),
-                   "missing (required: a list of [x, y] vertices)")
-        .error;
+                   "missing (required: a list of [x, y] vertices)");
   }
   Shape shape;
   Expected<std::vector<Vec2>> outer = read_ring(*outer_it, json::member_path(item, "outer"));
-  if (!outer) return outer.error();
+  if (!outer) return Unexpected{outer.error()};
   shape.outer = std::move(*outer);
   if (const auto holes = j.find("holes"); holes != j.end()) {
     const std::string holes_item = json::member_path(item, "holes");
-    if (!holes->is_array())
-      return invalid(holes_item, "must be a list of rings, " + got(*holes)).error;
+    if (!holes->is_array()) return invalid(holes_item, "must be a list of rings, " + got(*holes));
     for (std::size_t k = 0; k < holes->size(); ++k) {
       Expected<std::vector<Vec2>> hole = read_ring((*holes)[k], json::element_path(holes_item, k));
-      if (!hole) return hole.error();
+      if (!hole) return Unexpected{hole.error()};
       shape.holes.push_back(std::move(*hole));
     }
   }
@@ -128,9 +124,8 @@ Expected<ShapeList> read_shape_list(const Json& j, const std::string& item,
   if (!j.is_array()) return invalid(item, "must be a list of polygons, " + got(j));
   ShapeList list;
   for (std::size_t i = 0; i < j.size(); ++i) {
-    if (std::optional<Error> e =
-            read_shape(j[i], json::element_path(item, i), options, list, warnings)) {
-      return Unexpected{std::move(*e)};
+    if (auto read = read_shape(j[i], json::element_path(item, i), options, list, warnings); !read) {
+      return Unexpected{read.error()};
     }
   }
   return list;
@@ -218,7 +213,7 @@ Expected<LoadedScenario> from_dom(const Json& root, const LoadOptions& options) 
     s.weights = *w;
   }
 
-  if (std::optional<Error> e = validate(s)) return Unexpected{std::move(*e)};
+  if (auto valid = validate(s); !valid) return Unexpected{valid.error()};
   return out;
 }
 

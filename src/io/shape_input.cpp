@@ -40,14 +40,14 @@ std::string ring_item(const std::string& item, bool plain, const std::string& ri
 
 }  // namespace
 
-std::optional<Error> add_shape(Shape shape, const std::string& item, bool plain,
-                               const LoadOptions& options, ShapeList& list) {
+Expected<void> add_shape(Shape shape, const std::string& item, bool plain,
+                         const LoadOptions& options, ShapeList& list) {
   std::size_t vertices = shape.outer.size();
   for (const std::vector<Vec2>& hole : shape.holes) vertices += hole.size();
   if (vertices > kMaxShapeVertices) {
-    return Error{
+    return Unexpected{Error{
         ErrorCode::kInvalid, item,
-        fmt::format("has {} vertices; at most {} are accepted", vertices, kMaxShapeVertices)};
+        fmt::format("has {} vertices; at most {} are accepted", vertices, kMaxShapeVertices)}};
   }
   std::vector<ConvexPolygon> pieces;
   bool convex_done = false;
@@ -60,17 +60,18 @@ std::optional<Error> add_shape(Shape shape, const std::string& item, bool plain,
       pieces.push_back(std::move(*poly));
       convex_done = true;
     } else if (!options.decompose_nonconvex || poly.error().detail.rfind("is not convex", 0) != 0) {
-      return Error{ErrorCode::kInvalid, item, poly.error().detail};
+      return Unexpected{Error{ErrorCode::kInvalid, item, poly.error().detail}};
     }
   } else if (!options.decompose_nonconvex) {
-    return Error{ErrorCode::kInvalid, item,
-                 "must be a convex polygon without holes (decomposition is switched off)"};
+    return Unexpected{
+        Error{ErrorCode::kInvalid, item,
+              "must be a convex polygon without holes (decomposition is switched off)"}};
   }
   if (!convex_done) {
     Expected<std::vector<ConvexPolygon>> decomposed = decompose(shape);
     if (!decomposed) {
-      return Error{ErrorCode::kInvalid, ring_item(item, plain, decomposed.error().item),
-                   decomposed.error().detail};
+      return Unexpected{Error{ErrorCode::kInvalid, ring_item(item, plain, decomposed.error().item),
+                              decomposed.error().detail}};
     }
     pieces = std::move(*decomposed);
   }
@@ -80,7 +81,7 @@ std::optional<Error> add_shape(Shape shape, const std::string& item, bool plain,
     list.shape_of.push_back(index);
   }
   list.shapes.push_back(std::move(shape));
-  return std::nullopt;
+  return {};
 }
 
 }  // namespace landsite

@@ -27,7 +27,7 @@ struct ShapeList {
 /// Validates `shape` and appends its convex pieces and the shape itself to `list`. `item` names
 /// it in errors (`hazards[3]`); `plain` says the shape was given as a bare vertex list, so that
 /// an error of its outer ring is named `hazards[3]` rather than `hazards[3].outer`.
-std::optional<Error> add_shape(Shape shape, const std::string& item, bool plain,
-                               const LoadOptions& options, ShapeList& list);
+Expected<void> add_shape(Shape shape, const std::string& item, bool plain,
+                         const LoadOptions& options, ShapeList& list);
 
 }  // namespace landsite

@@ -93,7 +93,7 @@ Expected<TerrainOutput> run_terrain(const TerrainJob& job, const StageProgress& 
     DetectionSettings s = job.detection;
     if (!(s.window > 0.0)) s.window = 2.0 * radius;
     rep.window = s.window;
-    if (auto err = check_detection(g, s)) return Unexpected{*err};
+    if (auto checked = check_detection(g, s); !checked) return Unexpected{checked.error()};
     auto d = detect_hazards(out.input, s, stage("detect"));
     if (!d) return Unexpected{d.error()};
     out.decision = std::move(d->mask);

@@ -107,7 +107,7 @@ Expected<SolveRequest> parse_solve_request(std::string_view body, const SolveSet
     }
   }
   // The option layer: an option the method does not use is refused, as on the command line.
-  if (auto err = check_settings(request.settings)) return Unexpected{std::move(*err)};
+  if (auto checked = check_settings(request.settings); !checked) return Unexpected{checked.error()};
   return request;
 }
 

@@ -149,9 +149,9 @@ Verdict judge(const Moments& m, std::int64_t x, std::int64_t y, double h, double
 
 }  // namespace
 
-std::optional<Error> check_detection(const GridGeometry& g, const DetectionSettings& s) {
+Expected<void> check_detection(const GridGeometry& g, const DetectionSettings& s) {
   const auto usage = [](const char* item, std::string detail) {
-    return Error{ErrorCode::kUsage, item, std::move(detail)};
+    return Unexpected{Error{ErrorCode::kUsage, item, std::move(detail)}};
   };
   if (!(s.max_slope_deg > 0.0 && s.max_slope_deg < 90.0)) {
     return usage("max_slope",
@@ -174,13 +174,13 @@ std::optional<Error> check_detection(const GridGeometry& g, const DetectionSetti
     return usage("window", fmt::format("{} is larger than the map ({} x {})", s.window,
                                        g.width * g.dx, g.height * std::abs(g.dy)));
   }
-  return std::nullopt;
+  return {};
 }
 
 Expected<Detection> detect_hazards(const ElevationGrid& dem, const DetectionSettings& settings,
                                    const Progress& progress) {
   const GridGeometry& g = dem.geometry;
-  if (auto err = check_detection(g, settings)) return Unexpected{*err};
+  if (auto checked = check_detection(g, settings); !checked) return Unexpected{checked.error()};
   const WindowCells w = window_cells(g, settings.window);
   const double tan_limit = std::tan(settings.max_slope_deg * kDegToRad);
   const double z_ref = reference_height(dem.heights);

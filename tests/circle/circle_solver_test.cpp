@@ -512,7 +512,7 @@ Scenario load_example(const std::string& name) {
   s.hazards = polygons(j["hazards"]);
   if (j.contains("target")) s.target = vec(j["target"]);
   if (j.contains("weights")) s.weights = vec(j["weights"]);
-  EXPECT_FALSE(validate(s).has_value());
+  EXPECT_TRUE(validate(s).has_value());
   return s;
 }
 

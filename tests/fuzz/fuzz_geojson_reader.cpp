@@ -67,7 +67,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     return 0;
   }
   const Scenario& s = loaded->scenario;
-  FUZZ_CHECK(!validate(s).has_value());
+  FUZZ_CHECK(validate(s).has_value());
   for (const std::string& w : loaded->warnings) FUZZ_CHECK(w.size() <= 1000);
   fuzz::check_round_trip(s);
   return 0;

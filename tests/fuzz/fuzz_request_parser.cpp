@@ -57,7 +57,7 @@ void check_solve_request(std::string_view body) {
     check_refusal(request.error());
     return;
   }
-  FUZZ_CHECK(!check_settings(request->settings).has_value());
+  FUZZ_CHECK(check_settings(request->settings).has_value());
   if (request->target) {
     FUZZ_CHECK(std::isfinite(request->target->x) && std::isfinite(request->target->y));
   }

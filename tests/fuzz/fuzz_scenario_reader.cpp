@@ -38,7 +38,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     return 0;
   }
   const Scenario& s = loaded->scenario;
-  FUZZ_CHECK(!validate(s).has_value());
+  FUZZ_CHECK(validate(s).has_value());
   for (const ConvexPolygon& p : s.lander) fuzz::check_polygon(p);
   for (const ConvexPolygon& p : s.hazards) fuzz::check_polygon(p);
   return 0;

@@ -119,6 +119,8 @@ bool documented(Method m, Status st) {
       return st == Status::kFeasible || st == Status::kNoSolution;
     case Method::kCircle:
       return st == Status::kOptimal || st == Status::kInfeasible || st == Status::kNoSolution;
+    case Method::kCount:  // not a method
+      return false;
   }
   return false;
 }
@@ -149,7 +151,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   using namespace landsite;
   FuzzedDataProvider in(data, size);
   Scenario s = fuzz::random_map(in);
-  if (validate(s)) return 0;  // no lander piece survived: not a scenario
+  if (!validate(s)) return 0;  // no lander piece survived: not a scenario
   const Vec2 target{in.ConsumeFloatingPointInRange(0.0, fuzz::kSide),
                     in.ConsumeFloatingPointInRange(0.0, fuzz::kSide)};
   constexpr Method kSolved[] = {Method::kExact, Method::kSweep, Method::kFine, Method::kCoarse,

@@ -144,10 +144,11 @@ TEST_F(GisTest, InvalidPolygonNamesTheFeatureAndTheRing) {
     "coordinates": [[[0, 0], [9, 0], [9, 9], [0, 9], [0, 0]], [[8, 1], [12, 1], [12, 2], [8, 1]]]}}]})");
   Scenario s;
   s.region = {{0, 0}, {20, 20}};
-  const std::optional<Error> e = add_gis_hazards(s, dir_ / "bad.geojson");
-  ASSERT_TRUE(e);
-  EXPECT_EQ(e->item, "feature 4.holes[0]");
-  EXPECT_NE(e->detail.find("crosses the outer ring"), std::string::npos) << e->detail;
+  const Expected<void> added = add_gis_hazards(s, dir_ / "bad.geojson");
+  ASSERT_FALSE(added);
+  EXPECT_EQ(added.error().item, "feature 4.holes[0]");
+  EXPECT_NE(added.error().detail.find("crosses the outer ring"), std::string::npos)
+      << added.error().detail;
 }
 
 }  // namespace

@@ -110,7 +110,7 @@ TEST(ScenarioJson, BundledExamplesLoad) {
     EXPECT_TRUE(r->warnings.empty()) << file;
     EXPECT_FALSE(r->scenario.hazards.empty()) << file;
     EXPECT_FALSE(r->scenario.lander.empty()) << file;
-    EXPECT_FALSE(validate(r->scenario).has_value()) << file;
+    EXPECT_TRUE(validate(r->scenario).has_value()) << file;
   }
   // paper_map: the paper's four-legged lander (body and four feet) on a 20 x 20 map.
   const Scenario s = load_scenario(source_dir() / "examples/paper_map.json")->scenario;

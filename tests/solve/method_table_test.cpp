@@ -70,16 +70,16 @@ TEST(OptionTable, NamesAreUniqueAndFoundByName) {
 
 TEST(OptionTable, ParsesValuesAsTheCommandLineDoes) {
   SolveSettings s;
-  EXPECT_FALSE(find_solve_option("time-limit")->set(s, "0.25"));
+  EXPECT_TRUE(find_solve_option("time-limit")->set(s, "0.25"));
   EXPECT_EQ(s.time_limit_s, 0.25);
-  EXPECT_FALSE(find_solve_option("headings")->set(s, "72"));
+  EXPECT_TRUE(find_solve_option("headings")->set(s, "72"));
   EXPECT_EQ(s.headings, 72);
-  EXPECT_FALSE(find_solve_option("axes")->set(s, "complete"));
+  EXPECT_TRUE(find_solve_option("axes")->set(s, "complete"));
   ASSERT_TRUE(s.miqp.has_value());
   EXPECT_TRUE(s.miqp->complete_axes);
-  EXPECT_FALSE(find_solve_option("prune")->set(s, "true"));
+  EXPECT_TRUE(find_solve_option("prune")->set(s, "true"));
   EXPECT_TRUE(s.miqp->prune);
-  EXPECT_FALSE(find_solve_option("margin")->set(s, "0.1"));
+  EXPECT_TRUE(find_solve_option("margin")->set(s, "0.1"));
   EXPECT_EQ(s.margin, 0.1);
 }
 
@@ -95,10 +95,10 @@ TEST(OptionTable, BadValuesNameTheOption) {
              {"axes", "diagonal"},      {"constraint-form", "row"}, {"prune", "maybe"},
              {"footprint-radius", "0"}, {"separation", "-2"}};
   for (const auto& b : bad) {
-    const auto err = find_solve_option(b.name)->set(s, b.value);
-    ASSERT_TRUE(err.has_value()) << b.name << " " << b.value;
-    EXPECT_EQ(err->code, ErrorCode::kUsage);
-    EXPECT_EQ(err->item, std::string("--") + b.name);
+    const auto set = find_solve_option(b.name)->set(s, b.value);
+    ASSERT_FALSE(set.has_value()) << b.name << " " << b.value;
+    EXPECT_EQ(set.error().code, ErrorCode::kUsage);
+    EXPECT_EQ(set.error().item, std::string("--") + b.name);
   }
   // Nothing was stored by a refused value.
   EXPECT_EQ(options_set(s).contains(SolveOption::kTimeLimit), false);
@@ -118,12 +118,12 @@ TEST(CheckSettings, AnOptionTheMethodIgnoresIsAUsageErrorNamingBoth) {
   for (const Case& c : refused) {
     SolveSettings s;
     s.method = c.method;
-    ASSERT_FALSE(find_solve_option(c.option)->set(s, c.value));
-    const auto err = check_settings(s);
-    ASSERT_TRUE(err.has_value()) << c.option;
-    EXPECT_EQ(err->code, ErrorCode::kUsage);
-    EXPECT_NE(err->detail.find(std::string(to_string(c.method))), std::string::npos)
-        << err->message();
+    ASSERT_TRUE(find_solve_option(c.option)->set(s, c.value));
+    const auto checked = check_settings(s);
+    ASSERT_FALSE(checked.has_value()) << c.option;
+    EXPECT_EQ(checked.error().code, ErrorCode::kUsage);
+    EXPECT_NE(checked.error().detail.find(std::string(to_string(c.method))), std::string::npos)
+        << checked.error().message();
   }
   // Each method accepts the options of its own row.
   for (const MethodInfo& m : kMethods) {
@@ -139,15 +139,15 @@ TEST(CheckSettings, AnOptionTheMethodIgnoresIsAUsageErrorNamingBoth) {
                                                                                    : "1";
       ASSERT_FALSE(o.set(s, value)) << o.name;
       if (o.name == "separation") s.alternatives = 1;
-      EXPECT_FALSE(check_settings(s).has_value()) << m.name << " --" << o.name;
+      EXPECT_TRUE(check_settings(s)) << m.name << " --" << o.name;
     }
   }
 }
 
 TEST(OptionTable, LandingErrorOptions) {
   SolveSettings s;
-  EXPECT_FALSE(find_solve_option("dispersion")->set(s, "0.3,0.2,30"));
-  EXPECT_FALSE(find_solve_option("heading-error")->set(s, "4"));
+  EXPECT_TRUE(find_solve_option("dispersion")->set(s, "0.3,0.2,30"));
+  EXPECT_TRUE(find_solve_option("heading-error")->set(s, "4"));
   ASSERT_TRUE(s.error_bounds.has_value());
   EXPECT_EQ(s.error_bounds->dispersion.a, 0.3);
   EXPECT_EQ(s.error_bounds->dispersion.b, 0.2);
@@ -156,7 +156,7 @@ TEST(OptionTable, LandingErrorOptions) {
   // Every method honours them (the Planner solves the conservative scenario for all).
   for (const MethodInfo& m : kMethods) {
     s.method = m.id;
-    EXPECT_FALSE(check_settings(s).has_value()) << m.name;
+    EXPECT_TRUE(check_settings(s)) << m.name;
   }
   const struct {
     const char* name;
@@ -170,30 +170,30 @@ TEST(OptionTable, LandingErrorOptions) {
              {"min-safe-probability", "0"}, {"min-safe-probability", "nan"}};
   for (const auto& b : bad) {
     SolveSettings t;
-    const auto err = find_solve_option(b.name)->set(t, b.value);
-    ASSERT_TRUE(err.has_value()) << b.name << " " << b.value;
-    EXPECT_EQ(err->item, std::string("--") + b.name);
+    const auto set = find_solve_option(b.name)->set(t, b.value);
+    ASSERT_FALSE(set.has_value()) << b.name << " " << b.value;
+    EXPECT_EQ(set.error().item, std::string("--") + b.name);
     EXPECT_EQ(options_set(t).contains(SolveOption::kLandingErrors), false) << b.name;
   }
   // A model needs the probability it must guarantee, which excludes explicit bounds.
   SolveSettings m;
-  ASSERT_FALSE(find_solve_option("sigma")->set(m, "0.1,0.1"));
-  EXPECT_TRUE(check_settings(m).has_value());
-  ASSERT_FALSE(find_solve_option("min-safe-probability")->set(m, "0.99"));
+  ASSERT_TRUE(find_solve_option("sigma")->set(m, "0.1,0.1"));
   EXPECT_FALSE(check_settings(m).has_value());
-  ASSERT_FALSE(find_solve_option("heading-error")->set(m, "2"));
-  EXPECT_TRUE(check_settings(m).has_value());
+  ASSERT_TRUE(find_solve_option("min-safe-probability")->set(m, "0.99"));
+  EXPECT_TRUE(check_settings(m));
+  ASSERT_TRUE(find_solve_option("heading-error")->set(m, "2"));
+  EXPECT_FALSE(check_settings(m).has_value());
   SolveSettings p;
-  ASSERT_FALSE(find_solve_option("min-safe-probability")->set(p, "0.9"));
-  EXPECT_TRUE(check_settings(p).has_value());
+  ASSERT_TRUE(find_solve_option("min-safe-probability")->set(p, "0.9"));
+  EXPECT_FALSE(check_settings(p).has_value());
 }
 
 TEST(CheckSettings, SeparationWithoutAlternativesIsRefused) {
   SolveSettings s;
   s.separation = 2.0;
-  EXPECT_TRUE(check_settings(s).has_value());
-  s.alternatives = 2;
   EXPECT_FALSE(check_settings(s).has_value());
+  s.alternatives = 2;
+  EXPECT_TRUE(check_settings(s));
 }
 
 TEST(CheckSettings, SeveralMethodsNeedOneThatUsesEachOption) {
@@ -201,8 +201,8 @@ TEST(CheckSettings, SeveralMethodsNeedOneThatUsesEachOption) {
   s.headings = 36;
   const Method with_sweep[] = {Method::kExact, Method::kSweep};
   const Method without[] = {Method::kExact, Method::kCircle};
-  EXPECT_FALSE(check_settings_for_any(s, with_sweep).has_value());
-  EXPECT_TRUE(check_settings_for_any(s, without).has_value());
+  EXPECT_TRUE(check_settings_for_any(s, with_sweep));
+  EXPECT_FALSE(check_settings_for_any(s, without).has_value());
   // settings_for hands each method only what it honours.
   EXPECT_FALSE(settings_for(s, Method::kExact).headings.has_value());
   EXPECT_EQ(settings_for(s, Method::kSweep).headings, 36);

@@ -239,13 +239,13 @@ TEST(Detect, AgreesWithADirectLeastSquaresFitOnRoughTerrain) {
 TEST(Detect, RefusesSettingsThatMakeNoSense) {
   const GridGeometry g = grid(20, 10, 1.0);
   const auto refused = [&](DetectionSettings s, const char* item) {
-    const auto err = check_detection(g, s);
-    ASSERT_TRUE(err.has_value()) << item;
-    EXPECT_EQ(err->item, item);
-    EXPECT_EQ(err->code, ErrorCode::kUsage);
+    const auto checked = check_detection(g, s);
+    ASSERT_FALSE(checked.has_value()) << item;
+    EXPECT_EQ(checked.error().item, item);
+    EXPECT_EQ(checked.error().code, ErrorCode::kUsage);
   };
   DetectionSettings ok = defaults(3.0);
-  EXPECT_FALSE(check_detection(g, ok).has_value());
+  EXPECT_TRUE(check_detection(g, ok).has_value());
   for (const double v : {-1.0, 0.0, 90.0, 120.0, kNaN}) {
     DetectionSettings s = ok;
     s.max_slope_deg = v;
@@ -263,7 +263,7 @@ TEST(Detect, RefusesSettingsThatMakeNoSense) {
   }
   DetectionSettings whole = ok;
   whole.window = 10.0;  // exactly the map's short side
-  EXPECT_FALSE(check_detection(g, whole).has_value());
+  EXPECT_TRUE(check_detection(g, whole).has_value());
   EXPECT_FALSE(detect_hazards(sample(g, [](Vec2) { return 0.0; }), DetectionSettings{}));
 }
 
