@@ -1,15 +1,21 @@
 # One GoogleTest binary per layer, registered with CTest by gtest_discover_tests.
 
 # What the suites share (tests/support/): the allocation counter (its object file replaces the
-# global operator new only in binaries that call allocation_count) and the scenario builders.
-add_library(landsite_test_support STATIC support/alloc_counter.cpp)
+# global operator new only in binaries that call allocation_count), files (slurp, a temporary
+# folder per test, the repository root and the bundled examples), the runner of the `landsite`
+# executable, and the scenario builders.
+add_library(landsite_test_support STATIC support/alloc_counter.cpp support/files.cpp
+                                         support/process.cpp)
 target_include_directories(landsite_test_support PUBLIC ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(landsite_test_support PUBLIC GTest::gtest landsite_io)
 # The exit code of a sanitizer report (cmake/LandsiteOptions.cmake), for every suite that runs
-# the executable through tests/cli/process.cpp.
+# the executable through support/process.hpp.
 target_compile_definitions(landsite_test_support PUBLIC
                            LANDSITE_SOURCE_ROOT="${PROJECT_SOURCE_DIR}"
                            LANDSITE_SANITIZER_EXIT_CODE=${LANDSITE_SANITIZER_EXIT_CODE})
+# The executable that landsite_exe() names; built before any suite, since they all link this.
+target_compile_definitions(landsite_test_support PRIVATE LANDSITE_EXE="$<TARGET_FILE:landsite>")
+add_dependencies(landsite_test_support landsite)
 landsite_configure_target(landsite_test_support)
 
 function(landsite_add_test name)

@@ -23,7 +23,7 @@
 #include <vector>
 
 #include "campaign/tables.hpp"
-#include "cli/process.hpp"
+#include "support/process.hpp"
 
 extern char** environ;
 
@@ -51,21 +51,7 @@ const char* kSmallPlan = R"({
 
 class CampaignCli : public ::testing::Test {
  protected:
-  void SetUp() override {
-    root_ = fs::temp_directory_path() /
-            ("landsite_campaign_cli_" + std::to_string(::getpid()) + "_" +
-             ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(root_);
-    fs::create_directories(root_);
-    plan_ = write("plan.json", kSmallPlan);
-  }
-  void TearDown() override { fs::remove_all(root_); }
-
-  fs::path write(const std::string& name, const std::string& text) {
-    const fs::path p = root_ / name;
-    std::ofstream(p) << text;
-    return p;
-  }
+  void SetUp() override { plan_ = tmp_.write("plan.json", kSmallPlan); }
 
   // The reference: the small plan run in one go.
   std::string reference_table() {
@@ -114,7 +100,8 @@ class CampaignCli : public ::testing::Test {
     }
   }
 
-  fs::path root_;
+  landsite::testing::TempDir tmp_;
+  const fs::path root_ = tmp_.path();
   fs::path plan_;
 };
 
@@ -161,7 +148,7 @@ TEST_F(CampaignCli, WritesEveryOutput) {
 }
 
 TEST_F(CampaignCli, RobustOptionSetsFillTheRobustColumns) {
-  const fs::path plan = write("robust.json", R"({
+  const fs::path plan = tmp_.write("robust.json", R"({
     "name": "robust",
     "maps": [{"name": "field", "generate": {"region": [0, 0, 20, 20], "count": 20, "r_max": 1.0},
               "seeds": [1, 1]}],
@@ -252,7 +239,7 @@ TEST_F(CampaignCli, ResumeRefusesAnotherPlansFolder) {
             0);
   std::string other = kSmallPlan;
   other.replace(other.find("\"seed\": 3"), 9, "\"seed\": 4");
-  const fs::path other_plan = write("other.json", other);
+  const fs::path other_plan = tmp_.write("other.json", other);
   const ProcessResult r =
       run_landsite({"campaign", other_plan.string(), "--out", out.string(), "--resume"});
   EXPECT_EQ(r.exit_code, 2);
@@ -299,7 +286,7 @@ TEST_F(CampaignCli, BadPlansExit2NamingTheItemBeforeAnyWork) {
     const std::size_t at = text.find(c.from);
     ASSERT_NE(at, std::string::npos) << c.from;
     text.replace(at, c.from.size(), c.to);
-    const fs::path plan = write("bad.json", text);
+    const fs::path plan = tmp_.write("bad.json", text);
     const fs::path out = root_ / "bad_out";
     const ProcessResult r = run_landsite({"campaign", plan.string(), "--out", out.string()});
     EXPECT_EQ(r.exit_code, 2) << c.item << "\n" << r.err;
@@ -308,10 +295,10 @@ TEST_F(CampaignCli, BadPlansExit2NamingTheItemBeforeAnyWork) {
     EXPECT_FALSE(fs::exists(out)) << c.item;
   }
   // Not JSON, a missing plan, no --out.
-  EXPECT_EQ(
-      run_landsite({"campaign", write("junk.json", "{").string(), "--out", (root_ / "o").string()})
-          .exit_code,
-      2);
+  EXPECT_EQ(run_landsite({"campaign", tmp_.write("junk.json", "{").string(), "--out",
+                          (root_ / "o").string()})
+                .exit_code,
+            2);
   EXPECT_EQ(
       run_landsite({"campaign", (root_ / "none.json").string(), "--out", (root_ / "o").string()})
           .exit_code,

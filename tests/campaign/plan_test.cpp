@@ -15,19 +15,17 @@
 #include "campaign/chunks.hpp"
 #include "campaign/results.hpp"
 #include "experiments/summary.hpp"
+#include "support/files.hpp"
 
 namespace landsite::campaign {
 namespace {
 
 namespace fs = std::filesystem;
 
+// The plans of every test in one folder, removed when the binary ends.
 fs::path write_plan(const std::string& name, const std::string& text) {
-  const fs::path dir =
-      fs::temp_directory_path() / ("landsite_plan_test_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
-  const fs::path p = dir / name;
-  std::ofstream(p) << text;
-  return p;
+  static const testing::TempDir dir("plan_test");
+  return dir.write(name, text);
 }
 
 const char* kPlan = R"({
@@ -189,10 +187,7 @@ TEST(Plan, CellScenarioHasTheCellsLander) {
 // A scenario file's lander comes with the shapes its pieces were cut from; a cell's own lander
 // replaces both, whatever its number of pieces.
 TEST(Plan, CellLanderReplacesAScenarioFilesLanderShapes) {
-  std::ifstream in(fs::path(LANDSITE_SOURCE_ROOT) / "examples" / "paper_map.json");
-  std::stringstream map;
-  map << in.rdbuf();
-  write_plan("paper_map.json", map.str());
+  write_plan("paper_map.json", testing::slurp(testing::example_path("paper_map.json")));
   const auto plan = read_plan(write_plan("box_plan.json", R"({"maps": [
       {"name": "paper", "scenario": "paper_map.json"}],
     "landers": [{"name": "own", "from": "map"},

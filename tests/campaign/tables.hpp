@@ -1,23 +1,15 @@
 #pragma once
-// Reading a campaign's output in tests: a file's bytes, and the trials table without its timing
+// Reading a campaign's output in tests: the trials table without its timing
 // column (time_ms), the only one allowed to differ between runs (docs/campaigns.md).
 
 #include <filesystem>
-#include <fstream>
 #include <sstream>
 #include <string>
 #include <vector>
 
-#include "cli/process.hpp"
+#include "support/process.hpp"
 
 namespace landsite::testing {
-
-inline std::string slurp(const std::filesystem::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 /// The comma-separated fields of a row (a trailing comma gives an empty last field).
 inline std::vector<std::string> fields_of(const std::string& line) {

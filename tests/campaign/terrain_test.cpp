@@ -20,15 +20,16 @@
 #include "campaign/plan.hpp"
 #include "campaign/results.hpp"
 #include "campaign/tables.hpp"
-#include "cli/process.hpp"
 #include "landsite/io.hpp"
 #include "landsite/raster.hpp"
 #include "landsite/verify.hpp"
+#include "support/process.hpp"
 
 namespace landsite::campaign {
 namespace {
 
 namespace fs = std::filesystem;
+using testing::example_path;
 using testing::fields_of;
 using testing::lines_of;
 using testing::ProcessResult;
@@ -55,22 +56,7 @@ ElevationGrid boulder_dem(double height) {
 
 class TerrainPlan : public ::testing::Test {
  protected:
-  void SetUp() override {
-    root_ = fs::temp_directory_path() /
-            ("landsite_campaign_terrain_" + std::to_string(::getpid()) + "_" +
-             ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(root_);
-    fs::create_directories(root_);
-    ASSERT_FALSE(write_dem_geotiff(root_ / "dem.tif", boulder_dem(1.0)));
-  }
-  void TearDown() override { fs::remove_all(root_); }
-
-  fs::path write(const std::string& name, const std::string& text) {
-    const fs::path p = root_ / name;
-    std::ofstream(p) << text;
-    return p;
-  }
-
+  void SetUp() override { ASSERT_FALSE(write_dem_geotiff(root_ / "dem.tif", boulder_dem(1.0))); }
   // ogr2ogr OUT IN [args]: a file made by GDAL itself.
   void ogr2ogr(const fs::path& out, const fs::path& in, const std::string& args) {
     const std::string cmd = std::string(LANDSITE_OGR2OGR) + " -q -overwrite " + args + " '" +
@@ -78,12 +64,9 @@ class TerrainPlan : public ::testing::Test {
     ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
   }
 
-  fs::path root_;
+  testing::TempDir tmp_;
+  const fs::path root_ = tmp_.path();
 };
-
-std::string example(const char* name) {
-  return (fs::path(LANDSITE_SOURCE_ROOT) / "examples" / name).string();
-}
 
 // Two maps (the bundled DEM with the default options, the boulder DEM with options of every
 // kind), the map's own lander, two option sets.
@@ -98,10 +81,10 @@ std::string two_map_plan(const std::string& small_entry, const std::string& dem_
 }
 
 TEST_F(TerrainPlan, TerrainMapsEqualLandsiteTerrainOutputAndEveryPoseIsVerified) {
-  const std::string small = example("terrain_small.tif");
+  const std::string small = example_path("terrain_small.tif");
   const fs::path plan =
-      write("plan.json", two_map_plan(R"("terrain": {"input": ")" + small + R"("})",
-                                      R"("terrain": {"input": "dem.tif", "max-slope": 12,
+      tmp_.write("plan.json", two_map_plan(R"("terrain": {"input": ")" + small + R"("})",
+                                           R"("terrain": {"input": "dem.tif", "max-slope": 12,
                                    "max-roughness": 0.3, "window": 2, "margin": 0.05,
                                    "simplify": 0.1})"));
   const ProcessResult run =
@@ -116,8 +99,8 @@ TEST_F(TerrainPlan, TerrainMapsEqualLandsiteTerrainOutputAndEveryPoseIsVerified)
                     "0.3", "--window", "2", "--margin", "0.05", "--simplify", "0.1"});
   ASSERT_EQ(t.exit_code, 0) << t.err;
   const fs::path by_file =
-      write("plan_by_file.json",
-            two_map_plan(R"("scenario": "small.json")", R"("scenario": "boulders.json")"));
+      tmp_.write("plan_by_file.json",
+                 two_map_plan(R"("scenario": "small.json")", R"("scenario": "boulders.json")"));
   const ProcessResult reference =
       run_landsite({"campaign", by_file.string(), "--out", (root_ / "ref").string(), "--quiet"});
   ASSERT_EQ(reference.exit_code, 0) << reference.err;
@@ -151,8 +134,8 @@ TEST_F(TerrainPlan, TerrainMapsEqualLandsiteTerrainOutputAndEveryPoseIsVerified)
 }
 
 TEST_F(TerrainPlan, BadTerrainEntriesExit2NamingTheItemBeforeAnyWork) {
-  write("junk.tif", "not a raster");
-  write("wide.json", R"({"lander": [[[-3, -3], [3, -3], [3, 3], [-3, 3]]]})");
+  tmp_.write("junk.tif", "not a raster");
+  tmp_.write("wide.json", R"({"lander": [[[-3, -3], [3, -3], [3, 3], [-3, 3]]]})");
   const std::string good = R"("terrain": {"input": "dem.tif"})";
   struct Case {
     std::string entry, item;
@@ -179,7 +162,7 @@ TEST_F(TerrainPlan, BadTerrainEntriesExit2NamingTheItemBeforeAnyWork) {
       {good + R"(, "scenario": "x.json")", "maps[0]: needs exactly one of"},
   };
   for (const Case& c : cases) {
-    const fs::path plan = write("bad.json", R"({"maps": [{"name": "m", )" + c.entry + R"(}],
+    const fs::path plan = tmp_.write("bad.json", R"({"maps": [{"name": "m", )" + c.entry + R"(}],
       "landers": [{"name": "own", "from": "map"}], "methods": ["circle"],
       "option_sets": [{"name": "plain"}], "targets": {"per_map": 2, "seed": 1}})");
     const fs::path out = root_ / "bad_out";
@@ -190,7 +173,7 @@ TEST_F(TerrainPlan, BadTerrainEntriesExit2NamingTheItemBeforeAnyWork) {
     EXPECT_FALSE(fs::exists(out)) << c.item;
   }
   // A cell's lander larger than the one the raster was vectorised for could stand beyond it.
-  const fs::path plan = write("wide_plan.json", R"({"maps": [{"name": "m", )" + good + R"(}],
+  const fs::path plan = tmp_.write("wide_plan.json", R"({"maps": [{"name": "m", )" + good + R"(}],
       "landers": [{"name": "wide", "pieces": [[[-3, -3], [3, -3], [3, 3], [-3, 3]]]}],
       "methods": ["circle"],
       "option_sets": [{"name": "plain"}], "targets": {"per_map": 2, "seed": 1}})");
@@ -198,7 +181,7 @@ TEST_F(TerrainPlan, BadTerrainEntriesExit2NamingTheItemBeforeAnyWork) {
   EXPECT_EQ(r.exit_code, 2) << r.err;
   EXPECT_NE(r.err.find("maps[0].terrain.lander: landers[0] ('wide')"), std::string::npos) << r.err;
   // Named there, the same lander is accepted (and the window follows it).
-  write("wide_ok.json", R"({"maps": [{"name": "m", "terrain": {"input": "dem.tif",
+  tmp_.write("wide_ok.json", R"({"maps": [{"name": "m", "terrain": {"input": "dem.tif",
       "lander": "wide.json"}}],
       "landers": [{"name": "wide", "pieces": [[[-3, -3], [3, -3], [3, 3], [-3, 3]]]}],
       "methods": ["circle"], "option_sets": [{"name": "plain"}],
@@ -212,7 +195,7 @@ TEST_F(TerrainPlan, BadTerrainEntriesExit2NamingTheItemBeforeAnyWork) {
 // The raster is read once, with the plan: every cell of the entry, whatever its lander, is made
 // from the scenario kept in the plan, even with the raster gone.
 TEST_F(TerrainPlan, RasterIsVectorisedOnceWhenThePlanIsRead) {
-  write("plan.json", R"({"maps": [{"name": "m", "terrain": {"input": "dem.tif"}}],
+  tmp_.write("plan.json", R"({"maps": [{"name": "m", "terrain": {"input": "dem.tif"}}],
       "landers": [{"name": "own", "from": "map"},
                   {"name": "box", "pieces": [[[-0.5, -0.5], [0.5, -0.5], [0.5, 0.5], [-0.5, 0.5]]]}],
       "methods": ["circle"], "option_sets": [{"name": "a"}, {"name": "b", "margin": 0.1}],
@@ -237,8 +220,7 @@ TEST_F(TerrainPlan, RasterIsVectorisedOnceWhenThePlanIsRead) {
 // plane at every cell whatever the limit, so a cell steeper than 15 degrees is steeper than 10
 // and 8: the hazard cells of a higher limit are a subset, their count never larger.
 TEST(TerrainExample, ReadsAndItsHazardsShrinkAsTheSlopeLimitGrows) {
-  const auto plan =
-      read_plan(fs::path(LANDSITE_SOURCE_ROOT) / "examples" / "campaign_terrain.json");
+  const auto plan = read_plan(example_path("campaign_terrain.json"));
   ASSERT_TRUE(plan) << plan.error().message();
   ASSERT_EQ(plan->maps.size(), 3U);
   for (const MapSource& m : plan->maps) ASSERT_TRUE(m.terrain) << m.name;
@@ -261,28 +243,28 @@ std::string hash_of(const fs::path& plan) {
 }
 
 TEST_F(TerrainPlan, HashCoversTheRasterItsSidecarsAndItsOptions) {
-  const fs::path plan = write("plan.json", one_map_plan(R"("terrain": {"input": "dem.tif"})"));
+  const fs::path plan = tmp_.write("plan.json", one_map_plan(R"("terrain": {"input": "dem.tif"})"));
   const std::string before = hash_of(plan);
   EXPECT_EQ(hash_of(plan), before);
   // Other options: another plan.
-  write("plan2.json", one_map_plan(R"("terrain": {"input": "dem.tif", "max-slope": 11})"));
+  tmp_.write("plan2.json", one_map_plan(R"("terrain": {"input": "dem.tif", "max-slope": 11})"));
   EXPECT_NE(hash_of(root_ / "plan2.json"), before);
   // Other heights in the same file name: another plan.
   ASSERT_FALSE(write_dem_geotiff(root_ / "dem.tif", boulder_dem(1.5)));
   const std::string changed = hash_of(plan);
   EXPECT_NE(changed, before);
   // A sidecar GDAL reads with the raster (its .aux.xml): another plan.
-  write("dem.tif.aux.xml",
-        "<PAMDataset><Metadata><MDI key=\"NOTE\">a</MDI></Metadata></PAMDataset>\n");
+  tmp_.write("dem.tif.aux.xml",
+             "<PAMDataset><Metadata><MDI key=\"NOTE\">a</MDI></Metadata></PAMDataset>\n");
   const std::string with_aux = hash_of(plan);
   EXPECT_NE(with_aux, changed);
-  write("dem.tif.aux.xml",
-        "<PAMDataset><Metadata><MDI key=\"NOTE\">b</MDI></Metadata></PAMDataset>\n");
+  tmp_.write("dem.tif.aux.xml",
+             "<PAMDataset><Metadata><MDI key=\"NOTE\">b</MDI></Metadata></PAMDataset>\n");
   EXPECT_NE(hash_of(plan), with_aux);
 }
 
 TEST_F(TerrainPlan, ResumeRefusesAFolderMadeBeforeTheRasterChanged) {
-  const fs::path plan = write("plan.json", one_map_plan(R"("terrain": {"input": "dem.tif"})"));
+  const fs::path plan = tmp_.write("plan.json", one_map_plan(R"("terrain": {"input": "dem.tif"})"));
   const fs::path out = root_ / "out";
   ASSERT_EQ(run_landsite({"campaign", plan.string(), "--out", out.string(), "--quiet"}).exit_code,
             0);
@@ -301,9 +283,9 @@ class ShapefilePlan : public TerrainPlan {
  protected:
   // rocks.shp (+ .shx, .dbf, .prj) from one square with attribute `label`, CRS `srs`.
   void make_shapefile(const std::string& label, const std::string& srs) {
-    write("rocks.geojson", R"({"type": "FeatureCollection", "features": [
+    tmp_.write("rocks.geojson", R"({"type": "FeatureCollection", "features": [
       {"type": "Feature", "properties": {"label": ")" +
-                               label + R"("},
+                                    label + R"("},
        "geometry": {"type": "Polygon", "coordinates": [[[4, 4], [6, 4], [6, 6], [4, 6], [4, 4]]]}}]})");
     for (const char* ext : {".shp", ".shx", ".dbf", ".prj", ".DBF", ".PRJ"}) {
       fs::remove(root_ / (std::string("rocks") + ext));
@@ -311,10 +293,10 @@ class ShapefilePlan : public TerrainPlan {
     ogr2ogr(root_ / "rocks.shp", root_ / "rocks.geojson", "-f 'ESRI Shapefile' -a_srs " + srs);
   }
   fs::path plan() {
-    write("map.json", R"({"region": {"min": [0, 0], "max": [20, 20]},
+    tmp_.write("map.json", R"({"region": {"min": [0, 0], "max": [20, 20]},
       "lander": [[[-0.5, -0.5], [0.5, -0.5], [0.5, 0.5], [-0.5, 0.5]]],
       "hazards": [{"file": "rocks.shp"}]})");
-    return write("plan.json", one_map_plan(R"("scenario": "map.json")"));
+    return tmp_.write("plan.json", one_map_plan(R"("scenario": "map.json")"));
   }
 };
 
@@ -338,10 +320,10 @@ TEST_F(ShapefilePlan, HashCoversEverySidecar) {
   // A code page file, when present.
   make_shapefile("a", "EPSG:32633");
   EXPECT_EQ(hash_of(p), base);
-  write("rocks.cpg", "UTF-8");
+  tmp_.write("rocks.cpg", "UTF-8");
   const std::string with_cpg = hash_of(p);
   EXPECT_NE(with_cpg, base);
-  write("rocks.cpg", "LATIN1");
+  tmp_.write("rocks.cpg", "LATIN1");
   EXPECT_NE(hash_of(p), with_cpg);
   fs::remove(root_ / "rocks.cpg");
   // The index: a .shx that says something else about the same .shp (the record's length).
@@ -350,7 +332,7 @@ TEST_F(ShapefilePlan, HashCoversEverySidecar) {
   const std::string base_again = hash_of(p);
   EXPECT_EQ(base_again, base);
   shx.push_back('\0');  // a trailing byte: the header's length still says one record
-  write("rocks.shx", shx);
+  tmp_.write("rocks.shx", shx);
   EXPECT_NE(hash_of(p), base);
 }
 

@@ -14,16 +14,12 @@
 #include "landsite/io.hpp"
 #include "landsite/solve.hpp"
 #include "landsite/verify.hpp"
+#include "support/maps.hpp"
 
 namespace landsite {
 namespace {
 
-Scenario paper_map() {
-  const char* dir = std::getenv("LANDSITE_SOURCE_DIR");
-  auto loaded = load_scenario(std::string(dir ? dir : ".") + "/examples/paper_map.json");
-  EXPECT_TRUE(loaded.has_value());
-  return std::move(loaded->scenario);
-}
+using testing::load_example;
 
 // The map as a user far from the origin has it: every coordinate moved by `shift` and rounded
 // to the nearest double there.
@@ -55,7 +51,7 @@ class FarFromOrigin : public ::testing::TestWithParam<double> {};
 
 TEST_P(FarFromOrigin, MovedMapHasTheMovedOptimum) {
   const double shift = GetParam();
-  const Scenario base = paper_map();
+  const Scenario base = load_example("paper_map");
   const Scenario far = moved(base, shift);
   Planner near_planner(base);
   Planner far_planner(far);
@@ -101,7 +97,7 @@ INSTANTIATE_TEST_SUITE_P(Shifts, FarFromOrigin, ::testing::Values(1e8, -1e8, 1e9
 // verify alone (the CLI's `verify` command): the same pose gives the same answer at the origin
 // and at 1e9, to far better than its tolerance.
 TEST(FarFromOrigin, VerifyMeasuresTheSameClearanceFarAway) {
-  const Scenario base = paper_map();
+  const Scenario base = load_example("paper_map");
   Planner planner(base);
   const SolveResult ref = planner.solve(*base.target, SolveSettings{});
   ASSERT_TRUE(ref.pose.has_value());

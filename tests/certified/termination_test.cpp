@@ -13,16 +13,12 @@
 #include "landsite/io.hpp"
 #include "landsite/solve.hpp"
 #include "landsite/verify.hpp"
+#include "support/maps.hpp"
 
 namespace landsite {
 namespace {
 
-Scenario example(const std::string& name) {
-  const char* dir = std::getenv("LANDSITE_SOURCE_DIR");
-  auto loaded = load_scenario(std::string(dir ? dir : ".") + "/examples/" + name + ".json");
-  EXPECT_TRUE(loaded.has_value());
-  return std::move(loaded->scenario);
-}
+using testing::load_example;
 
 ConvexPolygon regular_polygon(Vec2 centre, double radius, int sides) {
   std::vector<Vec2> pts;
@@ -65,7 +61,7 @@ SolveResult expect_certified_and_unbeaten(Planner& planner, int headings) {
 // The grid map plus a hazard equal to the region, a triangular lander whose F is a vertex: a
 // pose exists only with F on the region's boundary and the triangle outside it.
 Scenario covered_grid() {
-  Scenario s = example("grid_map");
+  Scenario s = load_example("grid_map");
   s.hazards.push_back(
       *ConvexPolygon::from_points(std::vector<Vec2>{{0, 0}, {10, 0}, {10, 10}, {0, 10}}));
   s.lander = {*ConvexPolygon::from_points(std::vector<Vec2>{{0, 0}, {0.5, 0}, {0, 0.5}})};
@@ -100,7 +96,7 @@ TEST(Termination, HazardCoveringTheRegionWithATinyMargin) {
 
 // The sweep over a 10,000-vertex hazard completes every heading.
 TEST(Termination, SweepOverATenThousandVertexHazard) {
-  Scenario s = example("paper_map");
+  Scenario s = load_example("paper_map");
   s.hazards.push_back(regular_polygon({5.945, 7.852}, 0.614, 10000));
   Planner planner(s);
   SolveSettings sweep = with_limit(Method::kSweep);
@@ -113,7 +109,7 @@ TEST(Termination, SweepOverATenThousandVertexHazard) {
 // The certified search over the same map ends with a proof (82 intervals, about 2 s of CPU:
 // docs/scale.md "Large polygons"), its pose through verify and never beaten by a sweep.
 TEST(Termination, ExactOverATenThousandVertexHazardIsCertified) {
-  Scenario s = example("paper_map");
+  Scenario s = load_example("paper_map");
   s.hazards.push_back(regular_polygon({5.945, 7.852}, 0.614, 10000));
   Planner planner(s);
   expect_certified_and_unbeaten(planner, 8);
@@ -124,7 +120,7 @@ TEST(Termination, ExactOverATenThousandVertexHazardIsCertified) {
 // the support function's Lipschitz constant (docs/certificate.md section 3) is second order for
 // such a round piece, so the proof takes a few intervals, not hundreds.
 TEST(Termination, ExactWithATwoThousandVertexLanderIsCertified) {
-  Scenario s = example("grid_map");
+  Scenario s = load_example("grid_map");
   s.lander = {regular_polygon({0.0, 0.0}, 0.9, 2000)};
   Planner planner(s);
   const SolveResult r = expect_certified_and_unbeaten(planner, 36);
@@ -133,7 +129,7 @@ TEST(Termination, ExactWithATwoThousandVertexLanderIsCertified) {
 
 // The same lander stretched into an ellipse: order 2 only, but still a round piece for the bound.
 TEST(Termination, ExactWithATwoThousandVertexEllipseIsCertified) {
-  Scenario s = example("grid_map");
+  Scenario s = load_example("grid_map");
   std::vector<Vec2> pts;
   for (int i = 0; i < 2000; ++i) {
     const double a = 2.0 * kPi * i / 2000;

@@ -3,40 +3,21 @@
 // every rejected input must pass (FORMATS.md "Exit codes").
 
 #include <gtest/gtest.h>
-#include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
-#include <fstream>
 #include <string>
 #include <vector>
 
-#include "cli/process.hpp"
+#include "support/process.hpp"
 
 namespace landsite::testing {
 
 class CliTest : public ::testing::Test {
  protected:
-  void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    std::string name = std::string(info->test_suite_name()) + "_" + info->name();
-    for (char& c : name) {
-      if (c == '/') c = '_';
-    }
-    dir_ = std::filesystem::temp_directory_path() /
-           ("landsite_cli_" + name + "_" + std::to_string(::getpid()));
-    std::filesystem::remove_all(dir_);
-    std::filesystem::create_directories(dir_);
-  }
-  void TearDown() override {
-    std::error_code ec;
-    std::filesystem::remove_all(dir_, ec);
-  }
-
   /// Writes `text` byte for byte into the temporary folder; returns the full path.
   std::string put(const std::string& name, const std::string& text) const {
-    const std::filesystem::path p = dir_ / name;
-    std::ofstream(p, std::ios::binary) << text;
-    return p.string();
+    return tmp_.write(name, text).string();
   }
   [[nodiscard]] std::string path(const std::string& name) const { return (dir_ / name).string(); }
   [[nodiscard]] std::vector<std::string> entries() const {
@@ -48,7 +29,8 @@ class CliTest : public ::testing::Test {
     return names;
   }
 
-  std::filesystem::path dir_;
+  TempDir tmp_;
+  const std::filesystem::path dir_ = tmp_.path();
 };
 
 /// Exit code 2, nothing on stdout, exactly one line on stderr of the form

@@ -23,8 +23,6 @@ namespace {
 
 using Json = nlohmann::ordered_json;
 
-std::string example(const char* name) { return (source_dir() / "examples" / name).string(); }
-
 Scenario load(const std::string& file) {
   Expected<LoadedScenario> r = load_scenario(file);
   EXPECT_TRUE(r.has_value()) << file << ": " << (r ? "" : r.error().message());
@@ -105,7 +103,7 @@ TEST_F(CliTest, SolveWithNoArgumentSolvesTheBundledExample) {
   EXPECT_TRUE(entries().empty()) << "solve without --svg wrote a file";
 
   // The same answer as naming the example explicitly.
-  const ProcessResult named = run_landsite({"solve", example("paper_map.json"), "--json"});
+  const ProcessResult named = run_landsite({"solve", example_path("paper_map.json"), "--json"});
   const ProcessResult bundled = run_landsite({"solve", "--json"});
   ASSERT_EQ(named.exit_code, 0);
   ASSERT_EQ(bundled.exit_code, 0);
@@ -116,7 +114,7 @@ TEST_F(CliTest, SolveWithNoArgumentSolvesTheBundledExample) {
 }
 
 TEST_F(CliTest, SolveJsonPrintsOneRecordWhosePosePassesVerify) {
-  const std::string file = example("paper_map.json");
+  const std::string file = example_path("paper_map.json");
   const ProcessResult r = run_landsite({"solve", file, "--json"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(r.err, "");
@@ -134,7 +132,7 @@ TEST_F(CliTest, SolveJsonPrintsOneRecordWhosePosePassesVerify) {
 }
 
 TEST_F(CliTest, SolveOnTheGridExampleWithATargetOverride) {
-  const std::string file = example("grid_map.json");
+  const std::string file = example_path("grid_map.json");
   const ProcessResult r = run_landsite({"solve", file, "--target", "3.25,4.5", "--json"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const Json j = Json::parse(r.out);
@@ -144,7 +142,7 @@ TEST_F(CliTest, SolveOnTheGridExampleWithATargetOverride) {
 }
 
 TEST_F(CliTest, SolveTargetsPrintsJsonLinesInFileOrder) {
-  const std::string file = example("paper_map.json");
+  const std::string file = example_path("paper_map.json");
   const std::vector<Vec2> targets{{6.0, 8.5}, {3.0, 3.0}, {15.5, 10.5}, {10, 10}, {0.5, 19.5}};
   std::string csv = "# targets, in an order the solver must keep\n";
   for (std::size_t i = 0; i < targets.size(); ++i) {
@@ -208,7 +206,7 @@ TEST_F(CliTest, SolveWarnsAboutUnknownKeysAndStillSolves) {
 // ---- verify -------------------------------------------------------------------------------
 
 TEST_F(CliTest, VerifySafeAndOverlappingPoses) {
-  const std::string file = example("paper_map.json");
+  const std::string file = example_path("paper_map.json");
   // (3, 3) is deep inside hazards[0] of paper_map.
   const ProcessResult bad = run_landsite({"verify", file, "--pose", "3,3,0", "--json"});
   EXPECT_EQ(bad.exit_code, 1) << bad.err;
@@ -254,7 +252,7 @@ TEST_F(CliTest, VerifyTouchingIsSafe) {
 // ---- render -------------------------------------------------------------------------------
 
 TEST_F(CliTest, RenderSvgIsWellFormedXml) {
-  const std::string file = example("paper_map.json");
+  const std::string file = example_path("paper_map.json");
   const ProcessResult r = run_landsite(
       {"render", file, "--pose", "6.2,8.46,1.3875", "--target", "6,8.5", "-o", "x.svg"}, dir_);
   ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -266,7 +264,7 @@ TEST_F(CliTest, RenderSvgIsWellFormedXml) {
 }
 
 TEST_F(CliTest, RenderPngDecodes) {
-  const std::string file = example("paper_map.json");
+  const std::string file = example_path("paper_map.json");
   const ProcessResult r = run_landsite({"render", file, "-o", "x.png"}, dir_);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(entries(), std::vector<std::string>{"x.png"});
@@ -279,7 +277,7 @@ TEST_F(CliTest, RenderPngDecodes) {
 
 TEST_F(CliTest, SolveSvgDrawsTheLanding) {
   const ProcessResult r =
-      run_landsite({"solve", example("paper_map.json"), "--svg", path("landing.svg")});
+      run_landsite({"solve", example_path("paper_map.json"), "--svg", path("landing.svg")});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   std::ifstream in(path("landing.svg"));
   boost::property_tree::ptree tree;

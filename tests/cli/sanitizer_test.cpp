@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "cli/process.hpp"
+#include "support/process.hpp"
 
 namespace landsite::testing {
 namespace {

@@ -5,7 +5,6 @@
 // verify and whose offsets are ordered in P as the document says.
 
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
@@ -18,23 +17,14 @@
 #include <string>
 #include <vector>
 
-#include "cli/process.hpp"
 #include "landsite/io.hpp"
 #include "landsite/verify.hpp"
+#include "support/process.hpp"
 
 namespace landsite::testing {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string paper() { return (source_dir() / "examples" / "paper_map.json").string(); }
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 // A CSV without quoting (landsite writes none): the header's names and each row's fields.
 struct Csv {
@@ -81,7 +71,7 @@ Csv read_csv(const fs::path& p) {
 }
 
 Scenario paper_scenario() {
-  auto loaded = load_scenario(paper());
+  auto loaded = load_scenario(example_path("paper_map.json"));
   EXPECT_TRUE(loaded.has_value());
   return loaded->scenario;
 }
@@ -98,30 +88,23 @@ std::pair<double, double> wilson(double k, double n) {
 
 class DispersionCli : public ::testing::Test {
  protected:
-  void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::temp_directory_path() /
-           ("landsite_dispersion_" + std::string(info->name()) + "_" + std::to_string(::getpid()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override {
-    std::error_code ec;
-    fs::remove_all(dir_, ec);
-  }
   [[nodiscard]] fs::path out(const std::string& name) const { return dir_ / name; }
 
   // montecarlo on the paper map with exact and circle.
   ProcessResult montecarlo(const fs::path& folder, std::vector<std::string> extra,
                            const std::string& trials = "24") {
-    std::vector<std::string> args = {"montecarlo", paper(),         "--trials", trials,
-                                     "--methods",  "exact,circle",  "--seed",   "7",
-                                     "--out",      folder.string(), "--quiet"};
+    std::vector<std::string> args = {"montecarlo", example_path("paper_map.json"),
+                                     "--trials",   trials,
+                                     "--methods",  "exact,circle",
+                                     "--seed",     "7",
+                                     "--out",      folder.string(),
+                                     "--quiet"};
     args.insert(args.end(), extra.begin(), extra.end());
     return run_landsite(args);
   }
 
-  fs::path dir_;
+  TempDir tmp_;
+  const fs::path dir_ = tmp_.path();
 };
 
 TEST_F(DispersionCli, MontecarloSigmaFractionsAgreeWithTheCsvAndWithVerify) {
@@ -325,15 +308,16 @@ TEST_F(DispersionCli, BadErrorModelsExitTwoAndWriteNothing) {
   const fs::path folder = out("bad");
   for (const std::string sigma : {"-0.1,0.1", "0.1,-1", "0.1,0.1,1", "0.1,0.1,-1", "0.1,0.1,1.5",
                                   "nan,0.1", "0.1", "a,b", "0.1,0.1,0,4"}) {
-    const ProcessResult r = run_landsite({"montecarlo", paper(), "--trials", "2", "--methods",
-                                          "circle", "--sigma", sigma, "--out", folder.string()});
+    const ProcessResult r =
+        run_landsite({"montecarlo", example_path("paper_map.json"), "--trials", "2", "--methods",
+                      "circle", "--sigma", sigma, "--out", folder.string()});
     expect_rejected_and_nothing_written(r, folder, "montecarlo --sigma " + sigma);
     EXPECT_NE(r.err.find("--sigma"), std::string::npos) << r.err;
   }
   for (const std::string heading : {"-1", "180", "nan"}) {
     const ProcessResult r =
-        run_landsite({"montecarlo", paper(), "--trials", "2", "--methods", "circle",
-                      "--sigma-heading", heading, "--out", folder.string()});
+        run_landsite({"montecarlo", example_path("paper_map.json"), "--trials", "2", "--methods",
+                      "circle", "--sigma-heading", heading, "--out", folder.string()});
     expect_rejected_and_nothing_written(r, folder, "montecarlo --sigma-heading " + heading);
   }
   const std::vector<std::vector<std::string>> dispersion = {
@@ -349,7 +333,7 @@ TEST_F(DispersionCli, BadErrorModelsExitTwoAndWriteNothing) {
       {"--methods", "exact,nope"},
   };
   for (const auto& extra : dispersion) {
-    std::vector<std::string> args = {"experiment", "dispersion", paper(),
+    std::vector<std::string> args = {"experiment", "dispersion", example_path("paper_map.json"),
                                      "--quick",    "--out",      folder.string()};
     args.insert(args.end(), extra.begin(), extra.end());
     expect_rejected_and_nothing_written(run_landsite(args), folder,

@@ -4,6 +4,3 @@ landsite_add_test(experiments_tests summary_test.cpp trials_test.cpp output_test
                                     dispersion_test.cpp)
 target_link_libraries(experiments_tests PRIVATE landsite_experiments landsite_io landsite_solve
                                                 nlohmann_json::nlohmann_json)
-target_compile_definitions(experiments_tests PRIVATE LANDSITE_CLI="$<TARGET_FILE:landsite>")
-# cli_test.cpp runs the executable: build it first.
-add_dependencies(experiments_tests landsite)

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "support/maps.hpp"
+#include "support/process.hpp"
 
 extern char** environ;
 
@@ -29,26 +30,11 @@ struct Outcome {
   std::string err;
 };
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-using landsite::testing::source_dir;
+using landsite::testing::example_path;
+using landsite::testing::slurp;
 
 class ExperimentsCli : public ::testing::Test {
  protected:
-  void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    root_ = fs::temp_directory_path() /
-            ("landsite-cli-" + std::to_string(::getpid()) + "-" + info->name());
-    fs::remove_all(root_);
-    fs::create_directories(root_);
-  }
-  void TearDown() override { fs::remove_all(root_); }
-
   // Runs landsite with `args`; stdout and stderr go to files (not a terminal, so no progress
   // bar), stdin is /dev/null.
   Outcome landsite(std::vector<std::string> args) {
@@ -59,13 +45,14 @@ class ExperimentsCli : public ::testing::Test {
     posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
     posix_spawn_file_actions_addopen(&actions, 1, out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     posix_spawn_file_actions_addopen(&actions, 2, err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    args.insert(args.begin(), LANDSITE_CLI);
+    const std::string exe = landsite::testing::landsite_exe();
+    args.insert(args.begin(), exe);
     std::vector<char*> argv;
     for (std::string& a : args) argv.push_back(a.data());
     argv.push_back(nullptr);
     pid_t pid = 0;
     Outcome r;
-    if (::posix_spawn(&pid, LANDSITE_CLI, &actions, nullptr, argv.data(), environ) == 0) {
+    if (::posix_spawn(&pid, exe.c_str(), &actions, nullptr, argv.data(), environ) == 0) {
       int status = 0;
       while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
       }
@@ -87,8 +74,9 @@ class ExperimentsCli : public ::testing::Test {
     return n;
   }
 
-  std::string map() const { return (source_dir() / "examples" / "paper_map.json").string(); }
-  fs::path root_;
+  std::string map() const { return example_path("paper_map.json"); }
+  landsite::testing::TempDir tmp_;
+  const fs::path root_ = tmp_.path();
 };
 
 TEST_F(ExperimentsCli, BadMontecarloArgumentsExitTwoAndWriteNothing) {

@@ -25,25 +25,11 @@ namespace {
 namespace fs = std::filesystem;
 
 using testing::load_paper_map;
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using testing::slurp;
 
 // A fresh folder per test, removed afterwards.
 class ExperimentsFolder : public ::testing::Test {
  protected:
-  void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    root_ = fs::temp_directory_path() /
-            ("landsite-exp-" + std::to_string(::getpid()) + "-" + info->name());
-    fs::remove_all(root_);
-    fs::create_directories(root_);
-  }
-  void TearDown() override { fs::remove_all(root_); }
   // Every name in root_ (to see that no temporary folder was left behind).
   std::vector<std::string> names() const {
     std::vector<std::string> out;
@@ -51,7 +37,8 @@ class ExperimentsFolder : public ::testing::Test {
     std::sort(out.begin(), out.end());
     return out;
   }
-  fs::path root_;
+  testing::TempDir tmp_;
+  const fs::path root_ = tmp_.path();
 };
 
 TEST(ExperimentsBins, NiceWidthsFromZero) {
@@ -287,9 +274,8 @@ TEST(ExperimentsMachine, NamesCpuCoresAndCompiler) {
 }
 
 TEST(ExperimentsPlots, IntervalPlotWritesAPngAndChecksItsSeries) {
-  const fs::path dir =
-      fs::temp_directory_path() / ("landsite_interval_plot_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
+  const testing::TempDir tmp;
+  const fs::path& dir = tmp.path();
   const std::vector<std::string> cells{"10 boulders", "20 boulders", "40 boulders"};
   const std::vector<IntervalSeries> series{
       {"exact", 0x2ca02c, {1.0, 2.0, kNaN}, {0.5, 1.5, kNaN}, {1.5, 2.5, kNaN}},

@@ -18,9 +18,9 @@
 #include <string>
 #include <vector>
 
-#include "cli/process.hpp"
 #include "landsite/io.hpp"
 #include "server/service.hpp"
+#include "support/process.hpp"
 
 namespace landsite::testing {
 namespace {
@@ -28,7 +28,7 @@ namespace {
 namespace fs = std::filesystem;
 using Json = nlohmann::json;
 
-const fs::path kScenario = fs::path(LANDSITE_SOURCE_ROOT) / "examples" / "crater_field.json";
+const fs::path kScenario = example_path("crater_field.json");
 
 struct OptionSetCase {
   std::string name;
@@ -164,13 +164,6 @@ void expect_row_is_record(const Row& row, const Json& rec, const std::string& wh
 
 class RecordsIdentity : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("landsite_records_identity_" + std::to_string(::getpid()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
   // Runs a campaign of the scenario with every option set (two targets each) and returns its
   // trials.csv rows.
   std::vector<Row> campaign_rows() {
@@ -196,7 +189,8 @@ class RecordsIdentity : public ::testing::Test {
     return rows;
   }
 
-  fs::path dir_;
+  TempDir tmp_;
+  const fs::path dir_ = tmp_.path();
 };
 
 const OptionSetCase& option_set_named(const std::string& name) {

@@ -17,7 +17,7 @@
 #include <string>
 #include <vector>
 
-#include "cli/process.hpp"
+#include "support/process.hpp"
 
 namespace landsite::testing {
 namespace {
@@ -25,7 +25,7 @@ namespace {
 namespace fs = std::filesystem;
 
 const fs::path& golden_dir() {
-  static const fs::path dir = fs::path(LANDSITE_SOURCE_ROOT) / "tests" / "data" / "golden";
+  static const fs::path dir = source_dir() / "tests" / "data" / "golden";
   return dir;
 }
 
@@ -56,7 +56,7 @@ std::vector<GoldenCase> read_cases() {
 // The first `n` targets of the stored list (its comment line kept), in the test's folder.
 std::string first_targets(std::size_t n, const fs::path& dir) {
   const fs::path out = dir / ("targets" + std::to_string(n) + ".csv");
-  std::ifstream in(fs::path(LANDSITE_SOURCE_ROOT) / "tests" / "data" / "paper_map_targets.csv");
+  std::ifstream in(source_dir() / "tests" / "data" / "paper_map_targets.csv");
   std::ofstream o(out);
   std::size_t kept = 0;
   for (std::string line; kept < n && std::getline(in, line);) {
@@ -76,7 +76,7 @@ std::string without_time(const std::string& line) {
 // Runs one command and appends its records; false (with a test failure) when it did not end
 // with exit code 0 or 1 (some target without a pose).
 bool run_records(const std::vector<std::string>& args, std::vector<std::string>& records) {
-  const ProcessResult r = run_landsite(args, LANDSITE_SOURCE_ROOT);
+  const ProcessResult r = run_landsite(args, source_dir());
   EXPECT_TRUE(r.exit_code == 0 || r.exit_code == 1) << r.err;
   if (r.exit_code != 0 && r.exit_code != 1) return false;
   for (const std::string& line : lines_of(r.out)) records.push_back(without_time(line));
@@ -93,7 +93,7 @@ std::vector<std::string> solve_case(const GoldenCase& c, const fs::path& dir) {
   bool every_example = false;
   for (const std::string& a : c.args) {
     if (a == "{targets}") {
-      args.push_back((fs::path(LANDSITE_SOURCE_ROOT) / "tests/data/paper_map_targets.csv"));
+      args.push_back((source_dir() / "tests/data/paper_map_targets.csv"));
     } else if (a.starts_with("{targets") && a.ends_with("}")) {
       args.push_back(first_targets(std::stoul(a.substr(8, a.size() - 9)), dir));
     } else if (a == "{examples}") {
@@ -129,11 +129,7 @@ class GoldenTest : public ::testing::TestWithParam<GoldenCase> {};
 
 TEST_P(GoldenTest, RecordsAreTheStoredOnes) {
   const GoldenCase& c = GetParam();
-  const fs::path dir =
-      fs::temp_directory_path() / ("landsite_golden_" + c.name + "_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
-  const std::vector<std::string> records = solve_case(c, dir);
-  fs::remove_all(dir);
+  const std::vector<std::string> records = solve_case(c, TempDir("golden_" + c.name).path());
   ASSERT_FALSE(records.empty());
   if (const char* write = std::getenv("LANDSITE_WRITE_GOLDEN");
       write && std::string(write) == "1") {

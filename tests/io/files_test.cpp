@@ -1,6 +1,8 @@
 // Whole-file reads and atomic writes: every failure is a kIo error that says why, and a failed
 // write leaves nothing behind.
 
+#include "support/files.hpp"
+
 #include <gtest/gtest.h>
 #include <sys/resource.h>
 #include <sys/stat.h>
@@ -22,18 +24,6 @@ namespace fs = std::filesystem;
 // A fresh folder per test, removed afterwards.
 class FilesTest : public ::testing::Test {
  protected:
-  void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::temp_directory_path() /
-           ("landsite_files_" + std::string(info->name()) + "_" + std::to_string(::getpid()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override {
-    std::error_code ec;
-    fs::permissions(dir_, fs::perms::owner_all, fs::perm_options::add, ec);
-    fs::remove_all(dir_, ec);
-  }
   [[nodiscard]] std::vector<std::string> entries() const {
     std::vector<std::string> names;
     for (const auto& e : fs::directory_iterator(dir_)) names.push_back(e.path().filename());
@@ -42,7 +32,8 @@ class FilesTest : public ::testing::Test {
   static void put(const fs::path& p, const std::string& text) {
     std::ofstream(p, std::ios::binary) << text;
   }
-  fs::path dir_;
+  testing::TempDir tmp_;
+  const fs::path dir_ = tmp_.path();
 };
 
 TEST_F(FilesTest, ReadsTheWholeFileByteForByte) {

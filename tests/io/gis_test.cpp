@@ -10,6 +10,8 @@
 #include <fstream>
 #include <string>
 
+#include "support/files.hpp"
+
 namespace landsite {
 namespace {
 
@@ -17,20 +19,6 @@ namespace fs = std::filesystem;
 
 class GisTest : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("landsite_gis_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
-            "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  fs::path write(const std::string& name, const std::string& text) const {
-    const fs::path p = dir_ / name;
-    std::ofstream(p) << text;
-    return p;
-  }
   // ogr2ogr OUT IN [args]: a file made by GDAL itself.
   fs::path convert(const fs::path& in, const std::string& out, const std::string& args = "") const {
     const fs::path p = dir_ / out;
@@ -39,7 +27,8 @@ class GisTest : public ::testing::Test {
     EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
     return p;
   }
-  fs::path dir_;
+  testing::TempDir tmp_;
+  const fs::path dir_ = tmp_.path();
 };
 
 // An L-shaped rim, a square with a hole, and a MultiPolygon of two triangles.
@@ -66,7 +55,7 @@ double total_area(const std::vector<LayerShape>& shapes) {
 }
 
 TEST_F(GisTest, GeoJsonShapefileAndGeoPackageReadTheSameShapes) {
-  const fs::path geojson = write("rocks.geojson", kLayer);
+  const fs::path geojson = tmp_.write("rocks.geojson", kLayer);
   const double want = (12.0 + 8.0) + (64.0 - 16.0) + 2.0 * 2.0;
   // GDAL gives a GeoJSON file without crs the RFC 7946 default (WGS 84) when it converts it;
   // a real map states its metric CRS, here a UTM zone.
@@ -82,8 +71,8 @@ TEST_F(GisTest, GeoJsonShapefileAndGeoPackageReadTheSameShapes) {
 }
 
 TEST_F(GisTest, ScenarioEntryPathIsRelativeToTheScenarioFile) {
-  write("rocks.geojson", kLayer);
-  const fs::path scenario = write("map.json", R"({"region": {"min": [0, 0], "max": [20, 20]},
+  tmp_.write("rocks.geojson", kLayer);
+  const fs::path scenario = tmp_.write("map.json", R"({"region": {"min": [0, 0], "max": [20, 20]},
     "lander": [[[-0.5, -0.5], [0.5, -0.5], [0.5, 0.5], [-0.5, 0.5]]],
     "hazards": [[[0, 18], [1, 18], [1, 19]], {"file": "rocks.geojson"}]})");
   Expected<LoadedScenario> s = load_scenario_with_gis(scenario);
@@ -96,8 +85,8 @@ TEST_F(GisTest, ScenarioEntryPathIsRelativeToTheScenarioFile) {
 }
 
 TEST_F(GisTest, LayerByName) {
-  const fs::path gpkg =
-      convert(write("a.geojson", kLayer), "two.gpkg", "-f GPKG -a_srs EPSG:32633 -nln craters");
+  const fs::path gpkg = convert(tmp_.write("a.geojson", kLayer), "two.gpkg",
+                                "-f GPKG -a_srs EPSG:32633 -nln craters");
   EXPECT_TRUE(read_gis_layer(gpkg, "craters"));
   const Expected<std::vector<LayerShape>> missing = read_gis_layer(gpkg, "boulders");
   ASSERT_FALSE(missing);
@@ -105,7 +94,7 @@ TEST_F(GisTest, LayerByName) {
 }
 
 TEST_F(GisTest, LineStringIsRefusedNamingTheFeature) {
-  const fs::path f = write("line.geojson", R"({"type": "FeatureCollection", "features": [
+  const fs::path f = tmp_.write("line.geojson", R"({"type": "FeatureCollection", "features": [
    {"type": "Feature", "id": 7, "properties": {}, "geometry": {"type": "LineString",
     "coordinates": [[0, 0], [1, 1]]}}]})");
   const Expected<std::vector<LayerShape>> r = read_gis_layer(f, "");
@@ -116,13 +105,13 @@ TEST_F(GisTest, LineStringIsRefusedNamingTheFeature) {
 
 TEST_F(GisTest, FileThatIsNotGisAtAll) {
   const Expected<std::vector<LayerShape>> r =
-      read_gis_layer(write("notes.txt", "hello\x01\x02"), "");
+      read_gis_layer(tmp_.write("notes.txt", "hello\x01\x02"), "");
   ASSERT_FALSE(r);
   EXPECT_NE(r.error().detail.find("not a GIS vector file"), std::string::npos);
 }
 
 TEST_F(GisTest, GeographicCrsIsRefusedWithHowToReproject) {
-  const fs::path geojson = write("rocks.geojson", kLayer);
+  const fs::path geojson = tmp_.write("rocks.geojson", kLayer);
   const fs::path gpkg = convert(geojson, "deg.gpkg", "-f GPKG -a_srs EPSG:4326");
   const Expected<std::vector<LayerShape>> r = read_gis_layer(gpkg, "");
   ASSERT_FALSE(r);
@@ -132,14 +121,14 @@ TEST_F(GisTest, GeographicCrsIsRefusedWithHowToReproject) {
   std::string stated = kLayer;
   stated.insert(
       1, R"("crs": {"type": "name", "properties": {"name": "urn:ogc:def:crs:OGC:1.3:CRS84"}}, )");
-  EXPECT_FALSE(read_gis_layer(write("stated.geojson", stated), ""));
+  EXPECT_FALSE(read_gis_layer(tmp_.write("stated.geojson", stated), ""));
   // ... a projected one is read, and one without crs is read in the scenario's units.
   EXPECT_TRUE(read_gis_layer(convert(geojson, "utm.gpkg", "-f GPKG -a_srs EPSG:32633"), ""));
   EXPECT_TRUE(read_gis_layer(geojson, ""));
 }
 
 TEST_F(GisTest, InvalidPolygonNamesTheFeatureAndTheRing) {
-  write("bad.geojson", R"({"type": "FeatureCollection", "features": [
+  tmp_.write("bad.geojson", R"({"type": "FeatureCollection", "features": [
    {"type": "Feature", "id": 4, "properties": {}, "geometry": {"type": "Polygon",
     "coordinates": [[[0, 0], [9, 0], [9, 9], [0, 9], [0, 0]], [[8, 1], [12, 1], [12, 2], [8, 1]]]}}]})");
   Scenario s;

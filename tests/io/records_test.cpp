@@ -15,6 +15,7 @@
 #include "landsite/io.hpp"
 #include "landsite/solve.hpp"
 #include "landsite/verify.hpp"
+#include "support/files.hpp"
 
 namespace landsite {
 namespace {
@@ -196,9 +197,7 @@ TEST(Records, NonFiniteAndLargeCountersAreWrittenValidly) {
 }
 
 TEST(Records, ARealSolveGivesARecordWhosePosePassesVerify) {
-  const char* dir = std::getenv("LANDSITE_SOURCE_DIR");
-  const std::filesystem::path root = dir != nullptr ? dir : ".";
-  Expected<LoadedScenario> loaded = load_scenario(root / "examples/paper_map.json");
+  Expected<LoadedScenario> loaded = load_scenario(testing::example_path("paper_map.json"));
   ASSERT_TRUE(loaded.has_value()) << loaded.error().message();
   Planner planner(loaded->scenario);
   const Scenario& s = planner.scenario();

@@ -9,14 +9,12 @@
 
 #include "io/bad_scenarios.hpp"
 #include "landsite/io.hpp"
+#include "support/files.hpp"
 
 namespace landsite {
 namespace {
 
-std::filesystem::path source_dir() {
-  const char* dir = std::getenv("LANDSITE_SOURCE_DIR");
-  return dir != nullptr ? std::filesystem::path(dir) : std::filesystem::path(".");
-}
+using testing::source_dir;
 
 LoadedScenario parse_ok(const std::string& text) {
   Expected<LoadedScenario> r = parse_scenario(text);

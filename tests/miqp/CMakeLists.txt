@@ -18,5 +18,3 @@ target_link_libraries(miqp_cgal_test PRIVATE landsite_miqp CGAL::CGAL)
 
 # `landsite export-miqp` end to end, through the built command line.
 landsite_add_test(miqp_cli_test cli_export_test.cpp)
-add_dependencies(miqp_cli_test landsite)
-target_compile_definitions(miqp_cli_test PRIVATE LANDSITE_CLI="$<TARGET_FILE:landsite>")

@@ -11,6 +11,8 @@
 #include <sstream>
 #include <string>
 
+#include "support/process.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -22,7 +24,7 @@ struct CliRun {
 
 // Runs the landsite binary with `args` (stderr folded into the output).
 CliRun landsite(const std::string& args) {
-  const std::string cmd = std::string(LANDSITE_CLI) + " " + args + " 2>&1";
+  const std::string cmd = landsite::testing::landsite_exe() + " " + args + " 2>&1";
   CliRun r;
   FILE* p = popen(cmd.c_str(), "r");
   if (!p) return r;
@@ -33,41 +35,26 @@ CliRun landsite(const std::string& args) {
   return r;
 }
 
-std::string example(const std::string& name) {
-  const char* dir = std::getenv("LANDSITE_SOURCE_DIR");
-  return std::string(dir ? dir : ".") + "/examples/" + name + ".json";
-}
-
-std::string read(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using landsite::testing::example_path;
+using landsite::testing::slurp;
 
 class ExportMiqp : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("landsite_export_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
-            "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  fs::path dir_;
+  landsite::testing::TempDir tmp_;
+  const fs::path dir_ = tmp_.path();
 };
 
 TEST_F(ExportMiqp, CoarseOnThePaperMap) {
   const fs::path lp = dir_ / "coarse.lp";
   const CliRun r =
-      landsite("export-miqp " + example("paper_map") +
+      landsite("export-miqp " + example_path("paper_map.json") +
                " --target 6,8.5 --method coarse --reference-angle 20 -o " + lp.string());
   ASSERT_EQ(r.code, 0) << r.out;
   // 3 + 4 H K variables, H K_q = 4 H K rows of Eq. 10c, H K of Eq. 10d (H = 5, K = 14).
   EXPECT_NE(r.out.find("283 variables (280 binary), 280 rows of Eq. 10c, 70 of Eq. 10d"),
             std::string::npos)
       << r.out;
-  const std::string text = read(lp);
+  const std::string text = slurp(lp);
   EXPECT_NE(text.find("Minimize\n obj: "), std::string::npos);
   EXPECT_NE(text.find("\nSubject To\n"), std::string::npos);
   EXPECT_NE(text.find("\nBounds\n"), std::string::npos);
@@ -80,10 +67,10 @@ TEST_F(ExportMiqp, CoarseOnThePaperMap) {
 
 TEST_F(ExportMiqp, FineVertexFormAndTheScenarioTarget) {
   const fs::path lp = dir_ / "fine.lp";
-  const CliRun r = landsite("export-miqp " + example("paper_map") +
+  const CliRun r = landsite("export-miqp " + example_path("paper_map.json") +
                             " --constraint-form vertex --axes complete -o " + lp.string());
   ASSERT_EQ(r.code, 0) << r.out;
-  const std::string text = read(lp);
+  const std::string text = slurp(lp);
   EXPECT_NE(text.find("fine (face normals), vertex form"), std::string::npos);
   EXPECT_NE(text.find("target (6, 8.5)"), std::string::npos);
   EXPECT_NE(text.find("_v4_lo: "), std::string::npos);  // the feet have 5 vertices
@@ -114,7 +101,7 @@ TEST_F(ExportMiqp, KeepsOnlyTheHazardsWithinReachUnlessAllHazards) {
   EXPECT_NE(r.out.find("11 variables (8 binary), 8 rows of Eq. 10c, 2 of Eq. 10d; 2 of 4 hazards"),
             std::string::npos)
       << r.out;
-  std::string text = read(lp);
+  std::string text = slurp(lp);
   EXPECT_NE(text.find(" pick_h0_k1_hi: "), std::string::npos);
   EXPECT_EQ(text.find("_k2_"), std::string::npos);
   EXPECT_EQ(text.find("_k3_"), std::string::npos);
@@ -126,7 +113,7 @@ TEST_F(ExportMiqp, KeepsOnlyTheHazardsWithinReachUnlessAllHazards) {
   EXPECT_NE(r.out.find("19 variables (16 binary), 16 rows of Eq. 10c, 4 of Eq. 10d; 4 of 4"),
             std::string::npos)
       << r.out;
-  text = read(lp);
+  text = slurp(lp);
   EXPECT_NE(text.find(" pick_h0_k3_hi: "), std::string::npos);
 }
 
@@ -136,7 +123,7 @@ TEST_F(ExportMiqp, ANameWithLineBreaksStaysInItsComment) {
   const fs::path lp = dir_ / "name.lp";
   const CliRun r = landsite("export-miqp " + map.string() + " -o " + lp.string());
   ASSERT_EQ(r.code, 0) << r.out;
-  const std::string text = read(lp);
+  const std::string text = slurp(lp);
   EXPECT_NE(text.find("(reach\\x0aSubject To\\x0a bad: x >= 1\\x0aEnd)"), std::string::npos)
       << text.substr(0, 600);
   EXPECT_EQ(text.find("\n bad:"), std::string::npos);
@@ -146,7 +133,7 @@ TEST_F(ExportMiqp, ANameWithLineBreaksStaysInItsComment) {
 
 TEST_F(ExportMiqp, BadInputExitsTwoAndWritesNothing) {
   const fs::path lp = dir_ / "never.lp";
-  const std::string map = example("paper_map");
+  const std::string map = example_path("paper_map.json");
   for (const std::string& args :
        {"export-miqp " + map + " --method exact -o " + lp.string(),
         "export-miqp " + map + " --target 1,2,3 -o " + lp.string(),

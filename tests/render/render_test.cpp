@@ -20,11 +20,13 @@
 
 #include "gtest/gtest.h"
 #include "io/render_layout.hpp"
+#include "support/files.hpp"
 
 namespace landsite {
 namespace {
 
 namespace fs = std::filesystem;
+using testing::slurp;
 
 ConvexPolygon poly(std::vector<Vec2> pts) {
   auto p = ConvexPolygon::from_points(pts);
@@ -46,24 +48,13 @@ Scenario make_scenario() {
 // A fresh empty folder per test, removed afterwards.
 class RenderTest : public ::testing::Test {
  protected:
-  void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::temp_directory_path() /
-           ("landsite-render-" + std::to_string(::getpid()) + "-" + info->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override {
-    std::error_code ec;
-    fs::permissions(dir_, fs::perms::owner_all, ec);
-    fs::remove_all(dir_, ec);
-  }
   [[nodiscard]] std::vector<fs::path> entries() const {
     std::vector<fs::path> out;
     for (const auto& e : fs::directory_iterator(dir_)) out.push_back(e.path().filename());
     return out;
   }
-  fs::path dir_;
+  testing::TempDir tmp_;
+  const fs::path dir_ = tmp_.path();
 };
 
 struct Rgb {
@@ -114,11 +105,6 @@ bool near_colour(Rgb c, unsigned rgb) {
   return std::abs(c.r - ((rgb >> 16) & 0xff) / 255.0) < 0.02 &&
          std::abs(c.g - ((rgb >> 8) & 0xff) / 255.0) < 0.02 &&
          std::abs(c.b - (rgb & 0xff) / 255.0) < 0.02;
-}
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
 RenderOptions options_with_pose(const Scenario& s) {

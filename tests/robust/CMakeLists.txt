@@ -2,9 +2,6 @@
 # closed forms and plain counting, the guarantee, and the command line's bad input.
 landsite_add_test(robust_tests model_test.cpp probability_test.cpp solve_test.cpp)
 target_link_libraries(robust_tests PRIVATE landsite_robust landsite_solve landsite_io)
-target_compile_definitions(robust_tests PRIVATE LANDSITE_SOURCE_ROOT="${PROJECT_SOURCE_DIR}")
-landsite_add_test(robust_cli_tests cli_robust_test.cpp ../cli/process.cpp)
+
+landsite_add_test(robust_cli_tests cli_robust_test.cpp)
 target_link_libraries(robust_cli_tests PRIVATE nlohmann_json::nlohmann_json fmt::fmt)
-target_compile_definitions(robust_cli_tests PRIVATE LANDSITE_EXE="$<TARGET_FILE:landsite>"
-                                                    LANDSITE_SOURCE_ROOT="${PROJECT_SOURCE_DIR}")
-add_dependencies(robust_cli_tests landsite)

@@ -7,12 +7,10 @@
 #include <string>
 #include <vector>
 
-#include "cli/process.hpp"
+#include "support/process.hpp"
 
 namespace landsite::testing {
 namespace {
-
-std::string paper() { return (source_dir() / "examples" / "paper_map.json").string(); }
 
 void expect_usage_error(const std::vector<std::string>& args) {
   const ProcessResult r = run_landsite(args);
@@ -24,7 +22,7 @@ void expect_usage_error(const std::vector<std::string>& args) {
 }
 
 TEST(RobustCli, BadValuesAreUsageErrors) {
-  const std::string s = paper();
+  const std::string s = example_path("paper_map.json");
   for (const std::string d : {"-1,0.5", "0.5,-0.1", "nan,1", "1,nan", "1", "1,2,3,4", "a,b"}) {
     expect_usage_error({"solve", s, "--dispersion", d});
     expect_usage_error({"verify", s, "--pose", "6,8,0", "--dispersion", d});
@@ -51,8 +49,8 @@ TEST(RobustCli, BadValuesAreUsageErrors) {
 }
 
 TEST(RobustCli, SolveRecordCarriesTheBoundsAndVerifyAgrees) {
-  const ProcessResult r = run_landsite(
-      {"solve", paper(), "--dispersion", "0.2,0.1,45", "--heading-error", "2", "--json"});
+  const ProcessResult r = run_landsite({"solve", example_path("paper_map.json"), "--dispersion",
+                                        "0.2,0.1,45", "--heading-error", "2", "--json"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   ASSERT_TRUE(j["pose"].is_object());
@@ -62,25 +60,26 @@ TEST(RobustCli, SolveRecordCarriesTheBoundsAndVerifyAgrees) {
                            std::to_string(j["pose"]["y"].get<double>()) + "," +
                            std::to_string(j["pose"]["theta"].get<double>());
   // The printed pose is rounded to 6 digits: check it robustly with slightly smaller bounds.
-  const ProcessResult v = run_landsite({"verify", paper(), "--pose", pose, "--dispersion",
-                                        "0.19,0.09,45", "--heading-error", "1.9", "--json"});
+  const ProcessResult v =
+      run_landsite({"verify", example_path("paper_map.json"), "--pose", pose, "--dispersion",
+                    "0.19,0.09,45", "--heading-error", "1.9", "--json"});
   EXPECT_EQ(v.exit_code, 0) << v.out << v.err;
   EXPECT_TRUE(nlohmann::json::parse(v.out)["robust"]["safe"].get<bool>());
   // The plain optimum is not robust.
-  const ProcessResult plain = run_landsite({"solve", paper(), "--json"});
+  const ProcessResult plain = run_landsite({"solve", example_path("paper_map.json"), "--json"});
   const auto p = nlohmann::json::parse(plain.out);
   const std::string plain_pose = std::to_string(p["pose"]["x"].get<double>()) + "," +
                                  std::to_string(p["pose"]["y"].get<double>()) + "," +
                                  std::to_string(p["pose"]["theta"].get<double>());
-  const ProcessResult vp = run_landsite(
-      {"verify", paper(), "--pose", plain_pose, "--dispersion", "0.2,0.1,45", "--json"});
+  const ProcessResult vp = run_landsite({"verify", example_path("paper_map.json"), "--pose",
+                                         plain_pose, "--dispersion", "0.2,0.1,45", "--json"});
   EXPECT_EQ(vp.exit_code, 1) << vp.out;
 }
 
 TEST(RobustCli, AssessReportsTheIntervalAndConfirmsTheGuarantee) {
   const ProcessResult r = run_landsite(
-      {"assess", paper(), "--target", "6,8.5", "--sigma", "0.08,0.05", "--sigma-heading", "1",
-       "--min-safe-probability", "0.95", "--samples", "20000", "--json"});
+      {"assess", example_path("paper_map.json"), "--target", "6,8.5", "--sigma", "0.08,0.05",
+       "--sigma-heading", "1", "--min-safe-probability", "0.95", "--samples", "20000", "--json"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["samples"].get<int>(), 20000);
@@ -88,8 +87,11 @@ TEST(RobustCli, AssessReportsTheIntervalAndConfirmsTheGuarantee) {
   EXPECT_GE(j["ci_high"].get<double>(), 0.95);
   EXPECT_LE(j["ci_low"].get<double>(), j["p_safe"].get<double>());
   // Deterministic for a seed, whatever the thread count.
-  const std::vector<std::string> base = {"assess",  paper(),     "--pose", "6,8.4,1.38", "--sigma",
-                                         "0.2,0.2", "--samples", "30000",  "--json"};
+  const std::vector<std::string> base = {"assess",    example_path("paper_map.json"),
+                                         "--pose",    "6,8.4,1.38",
+                                         "--sigma",   "0.2,0.2",
+                                         "--samples", "30000",
+                                         "--json"};
   auto one = base;
   one.insert(one.end(), {"--threads", "1"});
   auto two = base;

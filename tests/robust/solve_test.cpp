@@ -12,13 +12,12 @@
 #include "landsite/io.hpp"
 #include "landsite/robust.hpp"
 #include "landsite/verify.hpp"
+#include "support/maps.hpp"
 
 namespace landsite {
 namespace {
 
-Scenario load_example(const std::string& name) {
-  return load_scenario(std::string(LANDSITE_SOURCE_ROOT) + "/examples/" + name)->scenario;
-}
+using testing::load_example;
 
 // Positions on the ellipse's boundary and on a grid inside it, times headings across [-d, d]:
 // every touchdown verified in the original scenario. Returns the number of unsafe ones.
@@ -46,7 +45,7 @@ int unsafe_touchdowns(const Scenario& s, const Pose2& pose, const ErrorBounds& b
 }
 
 TEST(RobustSolve, EveryMethodReturnsPosesSafeForDenseTouchdownErrors) {
-  const Scenario s = load_example("paper_map.json");
+  const Scenario s = load_example("paper_map");
   Planner planner(s);
   const ErrorBounds bounds{{0.25, 0.15, 30.0 * kPi / 180.0}, 3.0 * kPi / 180.0};
   for (const Method m : {Method::kExact, Method::kSweep, Method::kCircle, Method::kCoarse}) {
@@ -77,7 +76,7 @@ TEST(RobustSolve, ConservativeOptimumLiesBetweenTheTrueRobustOptimaOfTheSlack) {
   // 16-gon, between disc(r) and disc(r + hazard_slack); --margin m grows by a polygon between
   // disc(m) and disc(1.0087 m). So the conservative optimum is no closer than the plain one
   // with margin 0.99 r (inside disc(r)) and no farther than with margin r + hazard_slack.
-  const Scenario s = load_example("paper_map.json");
+  const Scenario s = load_example("paper_map");
   Planner planner(s);
   const double r = 0.2;
   SolveSettings settings;
@@ -96,7 +95,7 @@ TEST(RobustSolve, ConservativeOptimumLiesBetweenTheTrueRobustOptimaOfTheSlack) {
 }
 
 TEST(RobustSolve, GuaranteedProbabilityIsConfirmedByAssessOnThePublicMaps) {
-  for (const std::string name : {"paper_map.json", "grid_map.json"}) {
+  for (const std::string name : {"paper_map", "grid_map"}) {
     const Scenario s = load_example(name);
     Planner planner(s);
     SolveSettings settings;
@@ -120,7 +119,7 @@ TEST(RobustSolve, GuaranteedProbabilityIsConfirmedByAssessOnThePublicMaps) {
 // expired one tries no split of a guaranteed probability and no inner search, and says so;
 // never a proof (optimal, infeasible) from it.
 TEST(RobustSolve, AnExpiredLimitTriesNothingAndSaysSo) {
-  const Scenario s = load_example("paper_map.json");
+  const Scenario s = load_example("paper_map");
   Planner planner(s);
   for (const Method m : {Method::kExact, Method::kSweep}) {
     SolveSettings settings;
@@ -144,7 +143,7 @@ TEST(RobustSolve, AnExpiredLimitTriesNothingAndSaysSo) {
 // A limit that stops the splits' solves part way: whatever is returned is flagged, verified
 // with the true rotation, and never claimed optimal.
 TEST(RobustSolve, AShortLimitStopsTheSplitsHonestly) {
-  const Scenario s = load_example("paper_map.json");
+  const Scenario s = load_example("paper_map");
   Planner planner(s);
   for (const double limit : {1e-5, 1e-4, 1e-3}) {
     SolveSettings settings;

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "landsite/io.hpp"
+#include "support/files.hpp"
 
 namespace landsite::server {
 namespace {
@@ -23,9 +24,7 @@ using Json = nlohmann::json;
 class HttpServerTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    const char* root = std::getenv("LANDSITE_SOURCE_DIR");
-    auto loaded =
-        load_scenario(std::string(root != nullptr ? root : ".") + "/examples/paper_map.json");
+    auto loaded = load_scenario(testing::example_path("paper_map.json"));
     ASSERT_TRUE(loaded);
     service = std::make_unique<Service>(loaded->scenario, ServiceOptions{5.0});
     http = std::make_unique<HttpServer>(*service);

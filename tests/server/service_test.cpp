@@ -17,19 +17,14 @@
 #include "landsite/io.hpp"
 #include "landsite/verify.hpp"
 #include "server/web_assets.hpp"
+#include "support/maps.hpp"
 
 namespace landsite::server {
 namespace {
 
 using Json = nlohmann::json;
 
-Scenario paper_map() {
-  const char* root = std::getenv("LANDSITE_SOURCE_DIR");
-  const std::string dir = root != nullptr ? root : ".";
-  auto loaded = load_scenario(dir + "/examples/paper_map.json");
-  EXPECT_TRUE(loaded) << (loaded ? "" : loaded.error().message());
-  return loaded->scenario;
-}
+using testing::load_example;
 
 // A record without its wall time, the one field that differs between two runs.
 Json without_time(const std::string& record) {
@@ -42,7 +37,7 @@ std::string error_of(const Reply& r) { return Json::parse(r.body).at("error").ge
 
 class ServiceTest : public ::testing::Test {
  protected:
-  Scenario scenario = paper_map();
+  Scenario scenario = load_example("paper_map");
   Service service{scenario, ServiceOptions{5.0}};
 
   Reply post(std::string_view path, std::string_view body) {

@@ -16,6 +16,7 @@
 #include "landsite/geometry.hpp"
 #include "landsite/io.hpp"
 #include "landsite/scenario.hpp"
+#include "support/files.hpp"
 
 namespace landsite::testing {
 
@@ -91,13 +92,6 @@ inline double distance_to_polygon(const ConvexPolygon& poly, Vec2 p) {
     best = std::min(best, distance_to_segment(v[i], v[(i + 1) % v.size()], p));
   }
   return best;
-}
-
-/// The repository root: LANDSITE_SOURCE_DIR (set by CTest), else the one the tests were built
-/// from, so that a test binary also runs by hand.
-inline std::filesystem::path source_dir() {
-  const char* dir = std::getenv("LANDSITE_SOURCE_DIR");
-  return dir != nullptr ? std::filesystem::path(dir) : std::filesystem::path(LANDSITE_SOURCE_ROOT);
 }
 
 /// examples/<name>.json (a test failure, and an empty scenario, when it cannot be read).

@@ -150,8 +150,7 @@ TEST_F(TerrainCli, GeneratedTerrainToScenarioCoversEveryHazardCell) {
     EXPECT_EQ(j["target"][0], 20.0);
     EXPECT_EQ(j["lander"].size(), 5u);  // the default four-legged lander: body and four feet
     EXPECT_GT(j["hazards"].size(), 0u);
-    std::ifstream pic(svg);
-    const std::string text((std::istreambuf_iterator<char>(pic)), {});
+    const std::string text = slurp(svg);
     EXPECT_NE(text.find("<svg"), std::string::npos);
     EXPECT_NE(text.find("data:image/png;base64,"), std::string::npos);
   }
@@ -169,7 +168,7 @@ TEST_F(TerrainCli, RandomMasksInAnAsciiGridAreCoveredExactly) {
     const std::string sc = path("mask" + std::to_string(seed) + ".json");
     const std::string hz = path("mask" + std::to_string(seed) + ".tif");
     const ProcessResult r = run_landsite({"terrain", in, "--mask", "-o", sc, "--hazard-raster", hz,
-                                          "--lander", source_dir() / "examples/paper_map.json"});
+                                          "--lander", example_path("paper_map.json")});
     ASSERT_EQ(r.exit_code, 0) << r.err;
     expect_conservative(hz, sc);
   }
@@ -353,7 +352,7 @@ TEST_F(TerrainCli, SolvedPosesKeepTheLanderOffEveryHazardCell) {
 // their outer rings at cell corners, which the loader moves off (docs/shapes.md "Validation").
 TEST_F(TerrainCli, BundledTerrainExampleSolves) {
   const std::string sc = path("small.json");
-  const std::string tif = (source_dir() / "examples" / "terrain_small.tif").string();
+  const std::string tif = example_path("terrain_small.tif");
   ProcessResult r = run_landsite({"terrain", tif, "-o", sc});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   // The report's piece count is the one the scenario reader makes.

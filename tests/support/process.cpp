@@ -1,4 +1,4 @@
-#include "cli/process.hpp"
+#include "support/process.hpp"
 
 #include <fcntl.h>
 #include <gtest/gtest.h>
@@ -106,11 +106,6 @@ ProcessResult run_landsite(const std::vector<std::string>& args, const std::file
     ADD_FAILURE() << command << ": stopped by a sanitizer report:\n" << r.err;
   }
   return r;
-}
-
-std::filesystem::path source_dir() {
-  const char* dir = std::getenv("LANDSITE_SOURCE_DIR");
-  return dir != nullptr ? std::filesystem::path(dir) : std::filesystem::path(LANDSITE_SOURCE_ROOT);
 }
 
 std::vector<std::string> lines_of(const std::string& text) {

@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "support/files.hpp"
+
 namespace landsite::testing {
 
 struct ProcessResult {
@@ -33,9 +35,6 @@ inline constexpr int kSanitizerExitCode = LANDSITE_SANITIZER_EXIT_CODE;
 /// test failure that shows the report.
 ProcessResult run_landsite(const std::vector<std::string>& args,
                            const std::filesystem::path& cwd = {});
-
-/// The repository root (LANDSITE_SOURCE_DIR), for examples/.
-std::filesystem::path source_dir();
 
 /// Lines of `text` (without their newlines); a last line without a newline counts.
 std::vector<std::string> lines_of(const std::string& text);
