@@ -12,11 +12,14 @@
 #include "miqp/branch_and_bound.hpp"
 #include "miqp/formulation.hpp"
 #include "qp_instances.hpp"
-#include "scenarios.hpp"
 #include "support/alloc_counter.hpp"
+#include "support/miqp_scenarios.hpp"
 
 namespace landsite {
 namespace {
+
+using test::all_hazards;
+using test::options_for;
 
 constexpr double kTol = 1e-10;
 
@@ -25,24 +28,6 @@ BnbSettings exact_settings() {
   b.iteration_factor = kInf;
   b.tol = kTol;
   return b;
-}
-
-FormulationOptions options_for(const Scenario& s, SearchSet set, double theta_ref) {
-  FormulationOptions o;
-  o.search_set = set;
-  o.big_m = s.d_sr();
-  o.upper_bound = s.d_sr();
-  o.theta_ref_rad = theta_ref;
-  o.position_box = s.region;
-  o.target = *s.target;
-  o.weights = s.weights;
-  return o;
-}
-
-std::vector<std::uint32_t> all_hazards(const Scenario& s) {
-  std::vector<std::uint32_t> k(s.hazards.size());
-  for (std::uint32_t i = 0; i < k.size(); ++i) k[i] = i;
-  return k;
 }
 
 // The node QP of a binary assignment, read off the matrices of Eq. 13: row i of Eq. 10c is

@@ -12,7 +12,7 @@
 #include "core/hazard_index.hpp"
 #include "landsite/verify.hpp"
 #include "miqp/miqp_solver.hpp"
-#include "scenarios.hpp"
+#include "support/miqp_scenarios.hpp"
 
 namespace landsite {
 namespace {

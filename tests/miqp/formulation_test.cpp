@@ -10,30 +10,14 @@
 #include <random>
 
 #include "landsite/verify.hpp"
-#include "scenarios.hpp"
+#include "support/miqp_scenarios.hpp"
 
 namespace landsite {
 namespace {
 
+using test::all_hazards;
+using test::options_for;
 using test::polygon;
-
-FormulationOptions options_for(const Scenario& s, SearchSet set, double theta_ref) {
-  FormulationOptions o;
-  o.search_set = set;
-  o.big_m = s.d_sr();
-  o.upper_bound = s.d_sr();
-  o.theta_ref_rad = theta_ref;
-  o.position_box = s.region;
-  o.target = *s.target;
-  o.weights = s.weights;
-  return o;
-}
-
-std::vector<std::uint32_t> all_hazards(const Scenario& s) {
-  std::vector<std::uint32_t> k(s.hazards.size());
-  for (std::uint32_t i = 0; i < k.size(); ++i) k[i] = i;
-  return k;
-}
 
 TEST(Preprocess, CentroidsAndSupportValues) {
   Scenario s;

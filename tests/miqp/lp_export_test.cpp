@@ -14,11 +14,12 @@
 
 #include "miqp/branch_and_bound.hpp"
 #include "miqp/formulation.hpp"
-#include "scenarios.hpp"
+#include "support/miqp_scenarios.hpp"
 
 namespace landsite {
 namespace {
 
+using test::options_for;
 using Terms = std::map<std::string, double>;
 
 struct LpRow {
@@ -121,18 +122,6 @@ LpFile parse_lp(const std::string& text) {
     }
   }
   return f;
-}
-
-FormulationOptions options_for(const Scenario& s, SearchSet set, double theta_ref) {
-  FormulationOptions o;
-  o.search_set = set;
-  o.big_m = s.d_sr();
-  o.upper_bound = s.d_sr();
-  o.theta_ref_rad = theta_ref;
-  o.position_box = s.region;
-  o.target = *s.target;
-  o.weights = s.weights;
-  return o;
 }
 
 std::string binary_name(const MiqpInstance& inst, std::size_t b) {

@@ -13,7 +13,7 @@
 #include "landsite/solve.hpp"
 #include "landsite/verify.hpp"
 #include "miqp/miqp_solver.hpp"
-#include "scenarios.hpp"
+#include "support/miqp_scenarios.hpp"
 
 namespace landsite {
 namespace {

@@ -18,6 +18,7 @@
 #include "qp_instances.hpp"
 #include "support/alloc_counter.hpp"
 #include "support/maps.hpp"
+#include "support/miqp_scenarios.hpp"
 
 namespace landsite {
 namespace {
@@ -81,15 +82,11 @@ TEST(NodeQpDeadline, ASmallQpDoesNotReadTheClock) {
   EXPECT_EQ(same.z.y, free.z.y);
 }
 
+// The fine MIQP about `target` over every heading.
 FormulationOptions options_for(const Scenario& s, Vec2 target) {
-  FormulationOptions o;
-  o.search_set = SearchSet::kFine;
-  o.big_m = s.d_sr();
-  o.upper_bound = s.d_sr();
+  FormulationOptions o = test::options_for(s, SearchSet::kFine, 0.0);
   o.theta_half_range_rad = kPi;
-  o.position_box = s.region;
   o.target = target;
-  o.weights = s.weights;
   return o;
 }
 

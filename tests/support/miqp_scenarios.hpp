@@ -1,10 +1,11 @@
 #pragma once
-// Scenarios for the MIQP tests: polygons from literals, small random maps, and the bundled
-// examples (examples/*.json, found through LANDSITE_SOURCE_DIR).
+// Scenarios for the MIQP tests: polygons from literals, small random maps, the bundled examples
+// (examples/*.json, found through LANDSITE_SOURCE_DIR), and the formulation options of a map.
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
 #include <random>
 #include <string>
@@ -12,6 +13,7 @@
 
 #include "landsite/io.hpp"
 #include "landsite/scenario.hpp"
+#include "miqp/formulation.hpp"
 #include "support/maps.hpp"
 
 namespace landsite::test {
@@ -58,6 +60,27 @@ inline Scenario small_scenario(std::mt19937& rng, int pieces, int hazards, int m
     s.hazards.push_back(random_convex(rng, c + Vec2{u(rng), u(rng)}, 0.8, nv(rng)));
   }
   return s;
+}
+
+/// The options of the MIQP at reference angle `theta_ref` over the whole region, with big-M and
+/// upper bound d_sr and the scenario's target and weights.
+inline FormulationOptions options_for(const Scenario& s, SearchSet set, double theta_ref) {
+  FormulationOptions o;
+  o.search_set = set;
+  o.big_m = s.d_sr();
+  o.upper_bound = s.d_sr();
+  o.theta_ref_rad = theta_ref;
+  o.position_box = s.region;
+  o.target = *s.target;
+  o.weights = s.weights;
+  return o;
+}
+
+/// The indices of every hazard of `s`.
+inline std::vector<std::uint32_t> all_hazards(const Scenario& s) {
+  std::vector<std::uint32_t> k(s.hazards.size());
+  for (std::uint32_t i = 0; i < k.size(); ++i) k[i] = i;
+  return k;
 }
 
 /// examples/<name>.json.
