@@ -336,27 +336,11 @@ TEST(CircleHand, ZeroTimeLimitFarFromFreeSpaceReturnsNoClaim) {
 
 // ---- random maps against a dense grid --------------------------------------------------------
 
-ConvexPolygon random_hazard(std::mt19937& rng, Vec2 center, double radius) {
-  std::uniform_real_distribution<double> angle(0.0, 2.0 * kPi);
-  std::uniform_real_distribution<double> unit(0.3, 1.0);
-  std::vector<Vec2> pts;
-  for (int i = 0; i < 7; ++i) {
-    pts.push_back(center + rotate(Vec2{radius * unit(rng), 0.0}, angle(rng)));
-  }
-  return polygon(convex_hull(pts));
-}
-
+// testing::random_map with weights `weights` and no target (each test names its own).
 Scenario random_scenario(unsigned seed, int hazards, Vec2 weights) {
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> coord(0.0, 10.0);
-  std::uniform_real_distribution<double> size(0.3, 1.6);
-  Scenario s;
-  s.region = {{0.0, 0.0}, {10.0, 10.0}};
-  s.lander = paper_lander();
+  Scenario s = testing::random_map(seed, hazards);
   s.weights = weights;
-  for (int k = 0; k < hazards; ++k) {
-    s.hazards.push_back(random_hazard(rng, {coord(rng), coord(rng)}, size(rng)));
-  }
+  s.target.reset();
   return s;
 }
 
@@ -488,8 +472,7 @@ TEST(CircleRandom, WarmKernelSolveDoesNotAllocate) {
 // Reads an example scenario with nlohmann::json directly (FORMATS.md "Scenario file"), so that
 // these tests do not depend on the loader under test elsewhere.
 Scenario load_example(const std::string& name) {
-  const char* root = std::getenv("LANDSITE_SOURCE_DIR");
-  std::ifstream in(std::string(root ? root : ".") + "/examples/" + name);
+  std::ifstream in(testing::example_path(name));
   EXPECT_TRUE(in.good()) << name;
   Scenario s;
   if (!in.good()) return s;

@@ -19,21 +19,7 @@ namespace {
 
 using testing::paper_lander;
 using testing::polygon;
-using testing::random_hazard;
-
-Scenario random_scenario(unsigned seed, int hazards) {
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> coord(0.0, 10.0);
-  std::uniform_real_distribution<double> size(0.3, 1.6);
-  Scenario s;
-  s.region = {{0.0, 0.0}, {10.0, 10.0}};
-  s.lander = paper_lander();
-  for (int k = 0; k < hazards; ++k)
-    s.hazards.push_back(random_hazard(rng, {coord(rng), coord(rng)}, size(rng)));
-  // Aim at the middle of a hazard, so that the answer is never the target itself.
-  s.target = s.hazards.front().vertex_centroid();
-  return s;
-}
+using testing::random_map;  // aimed at a hazard's middle: the answer is never the target
 
 bool safe_at(const Scenario& s, Vec2 f, double theta) {
   const VerifyReport r = verify(s, Pose2{f, theta});
@@ -65,7 +51,7 @@ class HeadingSolverGrid : public ::testing::TestWithParam<unsigned> {};
 
 TEST_P(HeadingSolverGrid, NoSafeGridPointIsCloserAndTheAnswerIsSafe) {
   const unsigned seed = GetParam();
-  Scenario s = random_scenario(seed, 14);
+  Scenario s = random_map(seed, 14);
   if (seed % 2 == 1) s.weights = {1.0, 3.0};  // the elliptical norm, too
   const HazardIndex index(s.hazards);
   HeadingSolver solver(s, index);
@@ -165,7 +151,7 @@ TEST(HeadingSolver, TargetOutsideTheRegionLandsOnItsBoundary) {
 
 TEST(HeadingSolver, IndexAndFullScanAgree) {
   for (unsigned seed = 10; seed < 20; ++seed) {
-    const Scenario s = random_scenario(seed, 40);
+    const Scenario s = random_map(seed, 40);
     const HazardIndex index(s.hazards);
     const HazardIndex scan(s.hazards, HazardIndex::Mode::kScan);
     HeadingSolver a(s, index);
@@ -184,7 +170,7 @@ TEST(HeadingSolver, IndexAndFullScanAgree) {
 
 TEST(SweepSolver, EveryPoseVerifiesAndNoHeadingOfTheSweepDoesBetter) {
   for (unsigned seed = 30; seed < 36; ++seed) {
-    const Scenario s = random_scenario(seed, 25);
+    const Scenario s = random_map(seed, 25);
     Planner planner(s);
     SolveSettings settings;
     settings.method = Method::kSweep;
