@@ -5,9 +5,9 @@ if(NOT bench_sources)
   return()
 endif()
 add_executable(landsite_bench ${bench_sources})
-# src/ for private headers (solver internals), tests/ for the brute-force references that a
-# benchmark checks its answers against before timing.
-target_include_directories(landsite_bench PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/tests)
+# src/ for private headers (solver internals); bench/reference/ holds the brute-force references
+# that a benchmark checks its answers against before timing (the tests use them too).
+target_include_directories(landsite_bench PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(landsite_bench PRIVATE benchmark::benchmark_main landsite_io landsite_solve)
 
 # Every library layer under src/ that exists in this tree, plus the ones named below; a layer

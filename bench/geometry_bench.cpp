@@ -1,8 +1,8 @@
 // Geometry kernels: the separating-axis test, the signed distance and the Minkowski sum, on
 // random convex polygons of the sizes the solvers see (lander pieces of ~5 vertices against
 // hazards of 4-8, and larger ones to show the scaling). Every benchmark first checks the
-// kernel's answers on its whole input against the brute-force references of the tests, and
-// refuses to time a wrong kernel.
+// kernel's answers on its whole input against the brute-force references
+// (reference/brute_force.hpp), and refuses to time a wrong kernel.
 
 #include <benchmark/benchmark.h>
 
@@ -11,8 +11,8 @@
 #include <string>
 #include <vector>
 
-#include "geometry/brute_force.hpp"
 #include "landsite/geometry.hpp"
+#include "reference/brute_force.hpp"
 
 namespace landsite {
 namespace {

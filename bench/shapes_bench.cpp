@@ -9,11 +9,11 @@
 #include <fstream>
 #include <random>
 
-#include "geometry/shape_support.hpp"
 #include "landsite/gis.hpp"
 #include "landsite/io.hpp"
 #include "landsite/shape.hpp"
 #include "landsite/solve.hpp"
+#include "reference/shapes.hpp"
 
 namespace landsite {
 namespace {

@@ -9,8 +9,8 @@
 #include <cmath>
 #include <vector>
 
-#include "geometry/brute_force.hpp"
 #include "landsite/scenario.hpp"
+#include "reference/brute_force.hpp"
 
 namespace landsite {
 namespace {

@@ -13,8 +13,8 @@
 #include <list>
 #include <random>
 
-#include "geometry/shape_support.hpp"
 #include "landsite/shape.hpp"
+#include "reference/shapes.hpp"
 
 namespace landsite {
 namespace {

@@ -7,8 +7,8 @@
 #include <cmath>
 #include <vector>
 
-#include "geometry/brute_force.hpp"
 #include "landsite/geometry.hpp"
+#include "reference/brute_force.hpp"
 
 namespace landsite {
 namespace {

@@ -11,8 +11,8 @@
 #include <string>
 #include <vector>
 
-#include "geometry/brute_force.hpp"
 #include "landsite/geometry.hpp"
+#include "reference/brute_force.hpp"
 
 namespace landsite {
 namespace {

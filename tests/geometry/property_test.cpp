@@ -1,5 +1,5 @@
 // Property tests with fixed seeds on random convex polygons, each against an independent
-// brute-force reference (tests/geometry/brute_force.hpp):
+// brute-force reference (bench/reference/brute_force.hpp):
 //   - SAT (`overlaps`) agrees with edge crossings plus containment, including touching, nested
 //     and far-from-origin pairs; it is symmetric and unchanged by a common rigid motion;
 //   - the Minkowski sum equals the convex hull of all pairwise vertex sums, with at most n + m
@@ -14,8 +14,8 @@
 #include <cmath>
 #include <vector>
 
-#include "geometry/brute_force.hpp"
 #include "landsite/geometry.hpp"
+#include "reference/brute_force.hpp"
 
 namespace landsite {
 namespace {

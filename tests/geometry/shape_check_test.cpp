@@ -7,8 +7,8 @@
 #include <cmath>
 #include <random>
 
-#include "geometry/shape_support.hpp"
 #include "landsite/shape.hpp"
+#include "reference/shapes.hpp"
 
 namespace landsite {
 namespace {

@@ -1,7 +1,7 @@
 #pragma once
-// Independent reference implementations for the geometry tests (and the verify tests): random
-// convex polygons from fixed seeds, and brute-force answers that share no code with the kernels
-// under test (no normals, no support functions, no SAT).
+// Independent reference implementations for the geometry benchmarks, the geometry tests and the
+// verify tests: random convex polygons from fixed seeds, and brute-force answers that share no code
+// with the kernels under test (no normals, no support functions, no SAT).
 
 #include <algorithm>
 #include <cmath>

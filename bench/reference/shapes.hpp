@@ -1,6 +1,7 @@
 #pragma once
-// Shape generators for the decomposition tests (fixed seeds): random simple polygons, spirals,
-// combs, grids of holes, collinear runs, near-touching holes, rectilinear staircases.
+// Shape generators for the decomposition benchmarks and tests (fixed seeds): random simple
+// polygons, spirals, combs, grids of holes, collinear runs, near-touching holes, rectilinear
+// staircases.
 
 #include <cmath>
 #include <random>
