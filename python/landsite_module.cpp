@@ -751,7 +751,7 @@ PYBIND11_MODULE(landsite, m) {
           raise_error(vectorised.error(), vectorised.error().code == ErrorCode::kUsage
                                               ? std::string()
                                               : input.string());
-        const std::string text = terrain_scenario_to_json(vectorised->scenario);
+        const std::string text = scenario_to_json_text(vectorised->scenario);
         if (hazard_raster) {
           if (auto err = write_mask_geotiff(*hazard_raster, vectorised->decision)) {
             raise_error(*err, hazard_raster->string());

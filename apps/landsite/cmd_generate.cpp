@@ -138,7 +138,7 @@ int run_generate(GenerateOptions& o) {
     report_usage(fmt::format("--{}: {}", option_name(e.item), e.detail));
     return kExitBadInput;
   }
-  const std::string text = scenario_to_json(field->scenario);
+  const std::string text = scenario_to_json_text(field->scenario);
   if (o.output == "-") {
     fmt::print("{}", text);
     return kExitOk;

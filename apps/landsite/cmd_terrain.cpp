@@ -149,7 +149,7 @@ int run_terrain_command(TerrainOptions& o) {
     }
     svg = std::move(*picture);
   }
-  const std::string text = terrain_scenario_to_json(result->scenario);
+  const std::string text = scenario_to_json_text(result->scenario);
   // The scenario last: a reader that finds it finds the raster and the picture beside it.
   if (!o.hazard_raster.empty()) {
     if (auto err = write_mask_geotiff(o.hazard_raster, result->decision)) {

@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <functional>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -85,8 +86,34 @@ std::string scenario_to_geojson(const Scenario& scenario);
 Expected<LoadedScenario> parse_scenario_geojson(std::string_view text,
                                                 const LoadOptions& options = {});
 
-/// A scenario file's text, with the shapes as given (FORMATS.md "Scenario file").
+/// What a scenario file holds (FORMATS.md "Scenario file") before it is read: shapes of any
+/// kind, not yet validated or decomposed. A shape without holes is written as a vertex list,
+/// one with holes as {"outer": ..., "holes": ...}.
+struct ScenarioShapes {
+  std::string name;
+  Box2 region;
+  std::vector<Shape> lander;
+  std::vector<Shape> hazards;
+  std::optional<Vec2> target;
+  std::optional<Vec2> weights;  ///< unset: not written (a reader takes [1, 1])
+};
+
+/// The scenario's shapes as given (its convex pieces where it kept none), target and weights.
+ScenarioShapes shapes_as_given(const Scenario& scenario);
+/// The same with every lander and hazard list as its convex pieces, the polygons the solvers
+/// see, one vertex list each.
+ScenarioShapes convex_pieces(const Scenario& scenario);
+
+/// A scenario file's text: one polygon per line, numbers in their shortest round-trip form, so
+/// that reading the text gives back the same doubles.
+std::string scenario_to_json_text(const ScenarioShapes& shapes);
+/// The same for `shapes_as_given(scenario)`.
 std::string scenario_to_json_text(const Scenario& scenario);
+
+/// Reads `shapes` as parse_scenario reads the text `scenario_to_json_text(shapes)`: the same
+/// checks, the same errors, the same scenario, without the text.
+Expected<LoadedScenario> scenario_from_shapes(ScenarioShapes shapes,
+                                              const LoadOptions& options = {});
 
 /// The record of `landsite verify --json` for `report` at `pose`, one line (FORMATS.md
 /// "Verify record").

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "landsite/expected.hpp"
+#include "landsite/io.hpp"
 #include "landsite/terrain.hpp"
 
 namespace landsite {
@@ -70,9 +71,9 @@ struct TerrainReport {
 };
 
 struct TerrainOutput {
-  TerrainScenario scenario;
-  HazardMask decision;  ///< the per-cell decision (before the margin)
-  ElevationGrid input;  ///< the raster as read
+  ScenarioShapes scenario;  ///< the scenario file (landsite/io.hpp writes and reads it)
+  HazardMask decision;      ///< the per-cell decision (before the margin)
+  ElevationGrid input;      ///< the raster as read
   TerrainReport report;
 };
 

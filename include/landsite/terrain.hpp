@@ -131,17 +131,4 @@ Expected<std::vector<HazardPolygon>> simplify_outward(const std::vector<HazardPo
 /// The sum of the polygons' areas.
 double total_area(const std::vector<HazardPolygon>& polygons) noexcept;
 
-/// What a terrain scenario file holds (docs/FORMATS.md "Scenario file"; hazards with holes are
-/// written as {"outer": ..., "holes": ...}, the others as a vertex list).
-struct TerrainScenario {
-  std::string name;
-  Box2 region;
-  std::vector<ConvexPolygon> lander;
-  std::vector<HazardPolygon> hazards;
-  std::optional<Vec2> target;
-};
-
-/// The scenario as JSON text, numbers in their shortest round-trip form.
-std::string terrain_scenario_to_json(const TerrainScenario& scenario);
-
 }  // namespace landsite

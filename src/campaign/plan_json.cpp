@@ -319,9 +319,9 @@ void append_raster_files(const fs::path& raster, const std::string& item, std::s
   }
 }
 
-// A terrain raster vectorised as `landsite terrain` does (run_terrain), and read back through
-// the scenario text it would write: the map is the scenario `landsite terrain` writes, number
-// for number (shortest round-trip form), whatever the reader does with it.
+// A terrain raster vectorised as `landsite terrain` does (run_terrain), and read as the scenario
+// reader reads the file `landsite terrain` writes (scenario_from_shapes: the same checks, and the
+// text keeps every double), so the map is that file's scenario, number for number.
 MapSource terrain_map_of(const Json& t, const std::string& item, const fs::path& base,
                          std::string& files_read) {
   const TerrainJob job = terrain_job_of(t, item, base, files_read);
@@ -340,7 +340,7 @@ MapSource terrain_map_of(const Json& t, const std::string& item, const fs::path&
     }
     fail(e.code, input_item, fmt::format("{}: {}", job.input.string(), e.message()));
   }
-  auto loaded = parse_scenario(terrain_scenario_to_json(out->scenario));
+  auto loaded = scenario_from_shapes(std::move(out->scenario));
   if (!loaded) {
     fail(ErrorCode::kInvalid, input_item,
          fmt::format("{}: the vectorised scenario is refused: {}", job.input.string(),

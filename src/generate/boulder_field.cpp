@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <nlohmann/json.hpp>
 
 #include "generate/rng.hpp"
 
@@ -16,17 +15,6 @@ Unexpected usage(const char* item, const std::string& detail) {
 }
 
 ConvexPolygon polygon(std::vector<Vec2> pts) { return *ConvexPolygon::from_points(pts); }
-
-std::string number(double v) { return fmt::format("{}", v); }
-
-std::string polygon_json(const ConvexPolygon& p) {
-  std::string s = "[";
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    const Vec2 v = p.vertices()[i];
-    s += fmt::format("{}[{}, {}]", i == 0 ? "" : ", ", number(v.x), number(v.y));
-  }
-  return s + "]";
-}
 
 std::optional<Unexpected> check(const BoulderFieldSettings& s) {
   const auto finite = [](Vec2 v) { return std::isfinite(v.x) && std::isfinite(v.y); };
@@ -112,27 +100,6 @@ Expected<BoulderField> generate_boulder_field(const BoulderFieldSettings& settin
     field.radii.push_back(r);
   }
   return field;
-}
-
-std::string scenario_to_json(const Scenario& s) {
-  std::string out = "{\n";
-  if (!s.name.empty()) out += "  \"name\": " + nlohmann::json(s.name).dump() + ",\n";
-  out += fmt::format("  \"region\": {{\"min\": [{}, {}], \"max\": [{}, {}]}},\n",
-                     number(s.region.min.x), number(s.region.min.y), number(s.region.max.x),
-                     number(s.region.max.y));
-  out += "  \"lander\": [\n";
-  for (std::size_t h = 0; h < s.lander.size(); ++h) {
-    out += "    " + polygon_json(s.lander[h]) + (h + 1 < s.lander.size() ? ",\n" : "\n");
-  }
-  out += "  ],\n  \"hazards\": [";
-  for (std::size_t k = 0; k < s.hazards.size(); ++k) {
-    out += (k == 0 ? "\n    " : ",\n    ") + polygon_json(s.hazards[k]);
-  }
-  out += s.hazards.empty() ? "],\n" : "\n  ],\n";
-  if (s.target)
-    out += fmt::format("  \"target\": [{}, {}],\n", number(s.target->x), number(s.target->y));
-  out += fmt::format("  \"weights\": [{}, {}]\n}}\n", number(s.weights.x), number(s.weights.y));
-  return out;
 }
 
 }  // namespace landsite

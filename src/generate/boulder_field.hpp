@@ -50,8 +50,4 @@ Expected<BoulderField> generate_boulder_field(const BoulderFieldSettings& settin
 /// The paper's four-legged lander (examples/paper_map.json): a body and four feet.
 std::vector<ConvexPolygon> paper_lander();
 
-/// The scenario as a FORMATS.md scenario file: one polygon per line, numbers in their
-/// shortest round-trip form, so that loading the text gives back the same doubles.
-std::string scenario_to_json(const Scenario& scenario);
-
 }  // namespace landsite

@@ -1,6 +1,6 @@
 # Files of the public contract (JSON, CSV, records) and pictures (Cairo), in two targets so that
 # only the picture code links Cairo.
-add_library(landsite_io STATIC files.cpp json_reader.cpp shape_input.cpp scenario_json.cpp geojson.cpp targets.cpp records.cpp)
+add_library(landsite_io STATIC files.cpp json_reader.cpp shape_input.cpp scenario_json.cpp scenario_text.cpp geojson.cpp targets.cpp records.cpp)
 target_include_directories(landsite_io PUBLIC ${PROJECT_SOURCE_DIR}/include
                                        PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(landsite_io PUBLIC landsite_core PRIVATE nlohmann_json::nlohmann_json fmt::fmt)
@@ -23,6 +23,6 @@ landsite_configure_target(landsite_gis)
 add_library(landsite_raster STATIC raster.cpp terrain_job.cpp)
 target_include_directories(landsite_raster PUBLIC ${PROJECT_SOURCE_DIR}/include
                                            PRIVATE ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(landsite_raster PUBLIC landsite_terrain landsite_geometry
+target_link_libraries(landsite_raster PUBLIC landsite_terrain landsite_geometry landsite_io
                                       PRIVATE GDAL::GDAL fmt::fmt)
 landsite_configure_target(landsite_raster)

@@ -47,16 +47,6 @@ Shape placed(const ConvexPolygon& piece, const Pose2& pose) {
   return s;
 }
 
-// Every kept shape of a list, or its pieces when none are kept.
-std::vector<Shape> shapes_of(const std::vector<Shape>& shapes,
-                             const std::vector<ConvexPolygon>& pieces) {
-  if (!shapes.empty()) return shapes;
-  std::vector<Shape> out;
-  for (const ConvexPolygon& p : pieces)
-    out.push_back(Shape{{p.vertices().begin(), p.vertices().end()}, {}});
-  return out;
-}
-
 std::vector<std::size_t> pieces_per_shape(const std::vector<std::size_t>& shape_of,
                                           std::size_t shapes) {
   std::vector<std::size_t> count(shapes, shape_of.empty() ? 1 : 0);
@@ -100,13 +90,14 @@ std::string scenario_to_geojson(const Scenario& s) {
   features.push_back(
       feature(polygon_geometry(Shape{{r.min, {r.max.x, r.min.y}, r.max, {r.min.x, r.max.y}}, {}}),
               Json{{"layer", "region"}, {"name", s.name}, {"weights", position(s.weights)}}));
-  const std::vector<Shape> hazards = shapes_of(s.hazard_shapes, s.hazards);
+  const ScenarioShapes given = shapes_as_given(s);
+  const std::vector<Shape>& hazards = given.hazards;
   const std::vector<std::size_t> pieces = pieces_per_shape(s.hazard_shape_of, hazards.size());
   for (std::size_t k = 0; k < hazards.size(); ++k) {
     features.push_back(feature(polygon_geometry(hazards[k]),
                                Json{{"layer", "hazard"}, {"index", k}, {"pieces", pieces[k]}}));
   }
-  const std::vector<Shape> lander = shapes_of(s.lander_shapes, s.lander);
+  const std::vector<Shape>& lander = given.lander;
   for (std::size_t k = 0; k < lander.size(); ++k) {
     features.push_back(
         feature(polygon_geometry(lander[k]), Json{{"layer", "lander"}, {"index", k}}));
@@ -273,36 +264,6 @@ Expected<LoadedScenario> parse_scenario_geojson(std::string_view text, const Loa
   } catch (const std::exception& e) {
     return make_error(ErrorCode::kParse, "", std::string("cannot be read: ") + e.what());
   }
-}
-
-std::string scenario_to_json_text(const Scenario& s) {
-  Json j;
-  if (!s.name.empty()) j["name"] = s.name;
-  j["region"] = Json{{"min", position(s.region.min)}, {"max", position(s.region.max)}};
-  const auto shapes_json = [](const std::vector<Shape>& shapes) {
-    Json list = Json::array();
-    for (const Shape& sh : shapes) {
-      Json outer = Json::array();
-      for (Vec2 p : sh.outer) outer.push_back(position(p));
-      if (sh.holes.empty()) {
-        list.push_back(std::move(outer));
-        continue;
-      }
-      Json holes = Json::array();
-      for (const std::vector<Vec2>& hole : sh.holes) {
-        Json h = Json::array();
-        for (Vec2 p : hole) h.push_back(position(p));
-        holes.push_back(std::move(h));
-      }
-      list.push_back(Json{{"outer", std::move(outer)}, {"holes", std::move(holes)}});
-    }
-    return list;
-  };
-  j["lander"] = shapes_json(shapes_of(s.lander_shapes, s.lander));
-  j["hazards"] = shapes_json(shapes_of(s.hazard_shapes, s.hazards));
-  if (s.target) j["target"] = position(*s.target);
-  j["weights"] = position(s.weights);
-  return dump(j);
 }
 
 }  // namespace landsite

@@ -294,8 +294,11 @@ Expected<Json> parse(std::string_view text, std::string_view expected) {
 
 Expected<double> read_number(const Json& j, const std::string& item, double max_magnitude) {
   if (!j.is_number()) return invalid(item, "must be a number, " + got(j));
-  const double v = j.get<double>();
   // JSON has no NaN or infinity, and the parser rejects overflow; this catches the rest.
+  return check_number(j.get<double>(), item, max_magnitude);
+}
+
+Expected<double> check_number(double v, const std::string& item, double max_magnitude) {
   if (!std::isfinite(v)) return invalid(item, "must be a finite number");
   if (std::abs(v) > max_magnitude) {
     return invalid(item, fmt::format("{} is too large (magnitudes above {} are not accepted)", v,

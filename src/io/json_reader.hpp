@@ -45,6 +45,8 @@ Expected<Json> parse(std::string_view text, std::string_view expected = "a JSON 
 
 /// A finite number of magnitude at most `max_magnitude`.
 Expected<double> read_number(const Json& j, const std::string& item, double max_magnitude);
+/// The checks of read_number on a number that is already a double (finite, magnitude).
+Expected<double> check_number(double v, const std::string& item, double max_magnitude);
 
 /// `[x, y]`: exactly two finite numbers of magnitude at most `max_magnitude`.
 Expected<Vec2> read_pair(const Json& j, const std::string& item, double max_magnitude);

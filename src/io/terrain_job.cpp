@@ -114,17 +114,19 @@ Expected<TerrainOutput> run_terrain(const TerrainJob& job, const StageProgress& 
   if (progress) progress("simplify", 1.0);
   rep.times.simplify = seconds_since(t0);
 
-  TerrainScenario& sc = out.scenario;
+  rep.polygon_area = total_area(*simple);
+  ScenarioShapes& sc = out.scenario;
   sc.name = job.name.empty() ? "terrain from " + job.input.filename().string() : job.name;
   sc.region = region;
-  sc.lander = job.lander;
-  sc.hazards = std::move(*simple);
+  for (const ConvexPolygon& piece : job.lander)
+    sc.lander.push_back(Shape{{piece.vertices().begin(), piece.vertices().end()}, {}});
+  for (HazardPolygon& p : *simple)
+    sc.hazards.push_back(Shape{std::move(p.outer), std::move(p.holes)});
   sc.target = job.target ? *job.target : (region.min + region.max) * 0.5;
-  rep.polygon_area = total_area(sc.hazards);
   rep.added_pct =
       rep.hazard_cell_area > 0.0 ? 100.0 * (rep.polygon_area / rep.hazard_cell_area - 1.0) : 0.0;
   rep.polygons = sc.hazards.size();
-  for (const HazardPolygon& p : sc.hazards) {
+  for (const Shape& p : sc.hazards) {
     rep.holes += p.holes.size();
     rep.vertices += p.outer.size();
     for (const auto& hole : p.holes) rep.vertices += hole.size();
@@ -135,8 +137,7 @@ Expected<TerrainOutput> run_terrain(const TerrainJob& job, const StageProgress& 
   t0 = std::chrono::steady_clock::now();
   if (progress) progress("decompose", 0.0);
   for (std::size_t k = 0; k < sc.hazards.size(); ++k) {
-    const HazardPolygon& p = sc.hazards[k];
-    auto pieces = decompose(Shape{p.outer, p.holes});
+    auto pieces = decompose(sc.hazards[k]);
     if (!pieces) {
       return make_error(
           ErrorCode::kInvalid, fmt::format("hazards[{}]", k),
@@ -241,7 +242,7 @@ Expected<std::string> terrain_preview_svg(const TerrainOutput& o) {
       "<g transform=\"scale(1,-1)\" fill=\"#ffcc00\" fill-opacity=\"0.25\" stroke=\"#ffcc00\" "
       "stroke-width=\"{}\" fill-rule=\"evenodd\">\n",
       0.002 * std::max(wv, hv));
-  for (const HazardPolygon& p : o.scenario.hazards) {
+  for (const Shape& p : o.scenario.hazards) {
     s += "<path d=\"";
     const auto ring = [&s](const std::vector<Vec2>& r) {
       for (std::size_t k = 0; k < r.size(); ++k) {

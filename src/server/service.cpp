@@ -13,7 +13,6 @@
 #include <vector>
 
 #include "frontend/planner_pool.hpp"
-#include "generate/boulder_field.hpp"
 #include "landsite/frontend.hpp"
 #include "landsite/io.hpp"
 #include "landsite/verify.hpp"
@@ -30,7 +29,8 @@ Reply bad_request(const Error& error) { return error_reply(400, error.message())
 }  // namespace
 
 struct Service::State {
-  explicit State(Scenario s) : scenario(std::move(s)), json(scenario_to_json(scenario)) {}
+  explicit State(Scenario s)
+      : scenario(std::move(s)), json(scenario_to_json_text(convex_pieces(scenario))) {}
 
   Scenario scenario;
   std::string json;  // GET /api/scenario, written once

@@ -3,7 +3,7 @@
 # writing raster files is in landsite_raster (src/io).
 find_package(PkgConfig REQUIRED)
 
-add_library(landsite_terrain STATIC grid.cpp detect.cpp trace.cpp simplify.cpp terrain_json.cpp)
+add_library(landsite_terrain STATIC grid.cpp detect.cpp trace.cpp simplify.cpp)
 target_include_directories(landsite_terrain PUBLIC ${PROJECT_SOURCE_DIR}/include
                                             PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(landsite_terrain PUBLIC landsite_geometry PRIVATE GEOS::geos_c fmt::fmt)

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "generate/boulder_field.hpp"
+#include "landsite/io.hpp"
 
 namespace landsite {
 namespace {
@@ -27,8 +28,8 @@ TEST(BoulderField, SameSeedSameFileOtherSeedOtherField) {
   const auto b = generate_boulder_field(small(7));
   const auto c = generate_boulder_field(small(8));
   ASSERT_TRUE(a && b && c);
-  EXPECT_EQ(scenario_to_json(a->scenario), scenario_to_json(b->scenario));
-  EXPECT_NE(scenario_to_json(a->scenario), scenario_to_json(c->scenario));
+  EXPECT_EQ(scenario_to_json_text(a->scenario), scenario_to_json_text(b->scenario));
+  EXPECT_NE(scenario_to_json_text(a->scenario), scenario_to_json_text(c->scenario));
 }
 
 TEST(BoulderField, HonoursCountRegionSizesAndVertexCounts) {
@@ -103,7 +104,7 @@ TEST(BoulderField, ScenarioFileReadsBackToTheSameNumbers) {
   const auto f = generate_boulder_field(s);
   ASSERT_TRUE(f);
   const Scenario& sc = f->scenario;
-  const nlohmann::json j = nlohmann::json::parse(scenario_to_json(sc));
+  const nlohmann::json j = nlohmann::json::parse(scenario_to_json_text(sc));
   EXPECT_EQ(j["name"], s.name);
   EXPECT_EQ(j["region"]["min"][0].get<double>(), sc.region.min.x);
   EXPECT_EQ(j["region"]["max"][1].get<double>(), sc.region.max.y);
@@ -138,7 +139,7 @@ TEST(BoulderField, EmptyFieldIsAValidScenario) {
   const auto f = generate_boulder_field(s);
   ASSERT_TRUE(f);
   EXPECT_TRUE(f->scenario.hazards.empty());
-  const nlohmann::json j = nlohmann::json::parse(scenario_to_json(f->scenario));
+  const nlohmann::json j = nlohmann::json::parse(scenario_to_json_text(f->scenario));
   EXPECT_TRUE(j["hazards"].is_array());
   EXPECT_TRUE(j["hazards"].empty());
 }

@@ -11,6 +11,7 @@
 #include <boost/geometry/geometries/polygon.hpp>
 #include <nlohmann/json.hpp>
 
+#include "landsite/io.hpp"
 #include "terrain/terrain_test_support.hpp"
 
 namespace landsite {
@@ -213,14 +214,15 @@ TEST(TerrainJson, WritesVertexListsAndPolygonsWithHolesThatReadBack) {
                                  1, 1, 1, 1, 1,  //
                                  0, 0, 0, 0, 0,  //
                                  0, 0, 1, 0, 0}};
-  TerrainScenario sc;
+  ScenarioShapes sc;
   sc.name = "a \"test\"";
   sc.region = {{1.0, 1.0}, {4.0, 4.0}};
-  sc.lander.push_back(
-      *ConvexPolygon::from_points(std::vector<Vec2>{{-0.1, -0.1}, {0.1, -0.1}, {0.0, 0.1}}));
-  sc.hazards = trace_hazard_cells(m);
+  sc.lander.push_back(Shape{{{-0.1, -0.1}, {0.1, -0.1}, {0.0, 0.1}}, {}});
+  for (HazardPolygon& p : trace_hazard_cells(m))
+    sc.hazards.push_back(Shape{std::move(p.outer), std::move(p.holes)});
   sc.target = Vec2{2.5, 0.1};
-  const auto j = nlohmann::json::parse(terrain_scenario_to_json(sc));
+  const std::string text = scenario_to_json_text(sc);
+  const auto j = nlohmann::json::parse(text);
   EXPECT_EQ(j["name"], sc.name);
   EXPECT_EQ(j["region"]["max"][0], 4.0);
   ASSERT_EQ(j["hazards"].size(), 2u);
@@ -231,6 +233,26 @@ TEST(TerrainJson, WritesVertexListsAndPolygonsWithHolesThatReadBack) {
   EXPECT_EQ(j["hazards"][1]["holes"].size(), 1u);
   EXPECT_EQ(j["target"][1], 0.1);
   EXPECT_EQ(j["lander"][0].size(), 3u);
+  EXPECT_FALSE(j.contains("weights"));
+
+  // Reading the value is reading the text.
+  const Expected<LoadedScenario> from_text = parse_scenario(text);
+  const Expected<LoadedScenario> from_value = scenario_from_shapes(sc);
+  ASSERT_TRUE(from_text) << from_text.error().message();
+  ASSERT_TRUE(from_value) << from_value.error().message();
+  EXPECT_EQ(scenario_to_json_text(from_value->scenario),
+            scenario_to_json_text(from_text->scenario));
+  EXPECT_EQ(scenario_to_json_text(convex_pieces(from_value->scenario)),
+            scenario_to_json_text(convex_pieces(from_text->scenario)));
+
+  // and refuses what the text would refuse, naming the same item.
+  ScenarioShapes bad = sc;
+  bad.hazards[1].holes[0][0].x = 1e80;
+  const Expected<LoadedScenario> refused = scenario_from_shapes(bad);
+  ASSERT_FALSE(refused);
+  const Expected<LoadedScenario> refused_text = parse_scenario(scenario_to_json_text(bad));
+  ASSERT_FALSE(refused_text);
+  EXPECT_EQ(refused.error().message(), refused_text.error().message());
 }
 
 }  // namespace
