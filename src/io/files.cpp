@@ -11,7 +11,9 @@
 #include <cstring>
 #include <string>
 #include <system_error>
+#include <utility>
 
+#include "io/temp_file.hpp"
 #include "landsite/io.hpp"
 
 namespace landsite {
@@ -89,57 +91,94 @@ Expected<std::string> read_file(const std::filesystem::path& path) {
   return text;
 }
 
-std::optional<Error> write_file_atomically(const std::filesystem::path& path,
-                                           std::string_view contents) {
-  const auto fail = [](std::string detail) { return Error{ErrorCode::kIo, "", std::move(detail)}; };
-  if (path.empty() || !path.has_filename()) return fail("no file name given");
+Expected<TempFile> TempFile::create_beside(const std::filesystem::path& destination) {
+  if (destination.empty() || !destination.has_filename()) return io_error("no file name given");
   std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) return fail("is a directory, not a file");
-
-  // The temporary file lives in the destination's own folder so that rename() stays on one
-  // file system and is atomic: a reader sees the old file or the whole new one, never a part.
-  const std::filesystem::path folder = path.has_parent_path() ? path.parent_path() : ".";
+  if (std::filesystem::is_directory(destination, ec)) return io_error("is a directory, not a file");
+  const std::filesystem::path folder =
+      destination.has_parent_path() ? destination.parent_path() : ".";
   // A clock-based suffix (not a counter: the library keeps no mutable static state); O_EXCL
-  // below makes a collision a retry, never a clobber.
-  std::filesystem::path temp;
-  int raw_fd = -1;
-  for (int attempt = 0; attempt < 100 && raw_fd < 0; ++attempt) {
+  // makes a collision a retry, never a clobber.
+  const auto ticks = std::chrono::steady_clock::now().time_since_epoch().count();
+  for (int attempt = 0; attempt < 100; ++attempt) {
     // Hidden, and named after its destination.
-    const std::string name =
-        fmt::format(".{}.tmp-{}-{}-{}", path.filename().string(), ::getpid(),
-                    std::chrono::steady_clock::now().time_since_epoch().count(), attempt);
-    temp = folder / name;
+    std::filesystem::path temp =
+        folder / fmt::format(".{}.tmp-{}-{}-{}", destination.filename().string(), ::getpid(), ticks,
+                             attempt);
     // 0666: the umask decides the permissions, as for any file the user creates.
-    raw_fd = ::open(temp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
-    if (raw_fd < 0 && errno != EEXIST) {
-      return fail("cannot create a file in folder '" + folder.string() + "': " + errno_text(errno));
+    const int fd = ::open(temp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+    if (fd >= 0) return TempFile(std::move(temp), destination, fd);
+    if (errno != EEXIST) {
+      return io_error("cannot create a file in folder '" + folder.string() +
+                      "': " + errno_text(errno));
     }
   }
-  if (raw_fd < 0) return fail("cannot create a temporary file in folder '" + folder.string() + "'");
-  Fd fd(raw_fd);
-  const auto discard = [&temp](std::string detail) {
-    ::unlink(temp.c_str());
-    return Error{ErrorCode::kIo, "", std::move(detail)};
-  };
+  return io_error("cannot create a temporary file in folder '" + folder.string() + "'");
+}
 
-  const char* data = contents.data();
-  std::size_t left = contents.size();
-  while (left > 0) {
-    const ssize_t n = ::write(fd.get(), data, left);
+TempFile::TempFile(std::filesystem::path path, std::filesystem::path destination, int fd) noexcept
+    : path_(std::move(path)), destination_(std::move(destination)), fd_(fd) {}
+
+TempFile::TempFile(TempFile&& other) noexcept
+    : path_(std::move(other.path_)),
+      destination_(std::move(other.destination_)),
+      fd_(std::exchange(other.fd_, -1)),
+      write_errno_(other.write_errno_),
+      committed_(std::exchange(other.committed_, true)) {}
+
+TempFile::~TempFile() {
+  close_descriptor();
+  if (!committed_) ::unlink(path_.c_str());
+}
+
+bool TempFile::write(const void* data, std::size_t size) noexcept {
+  if (write_errno_ != 0) return false;
+  if (fd_ < 0) {
+    write_errno_ = EBADF;
+    return false;
+  }
+  const char* p = static_cast<const char*>(data);
+  while (size > 0) {
+    const ssize_t n = ::write(fd_, p, size);
     if (n < 0) {
       if (errno == EINTR) continue;
-      return discard("cannot be written: " + errno_text(errno));
+      write_errno_ = errno;
+      return false;
     }
-    data += n;
-    left -= static_cast<std::size_t>(n);
+    p += n;
+    size -= static_cast<std::size_t>(n);
   }
-  // fsync before rename: otherwise a crash can leave the new name pointing at an empty file.
-  if (::fsync(fd.get()) != 0) return discard("cannot be written: " + errno_text(errno));
-  if (fd.close_now() != 0) return discard("cannot be written: " + errno_text(errno));
-  if (::rename(temp.c_str(), path.c_str()) != 0) {
-    return discard("cannot be written: " + errno_text(errno));
-  }
+  return true;
+}
+
+void TempFile::close_descriptor() noexcept {
+  if (fd_ >= 0) ::close(fd_);
+  fd_ = -1;
+}
+
+std::optional<Error> TempFile::commit() {
+  const auto fail = [](int err) {
+    return Error{ErrorCode::kIo, "", "cannot be written: " + errno_text(err)};
+  };
+  if (committed_) return fail(EINVAL);
+  if (write_errno_ != 0) return fail(write_errno_);
+  // fsync before rename: otherwise a crash can leave the new name pointing at an empty file. A
+  // file written by name (close_descriptor) is opened again for it.
+  Fd fd(fd_ >= 0 ? std::exchange(fd_, -1) : ::open(path_.c_str(), O_RDONLY | O_CLOEXEC));
+  if (fd.get() < 0) return fail(errno);
+  if (::fsync(fd.get()) != 0) return fail(errno);
+  if (fd.close_now() != 0) return fail(errno);
+  if (::rename(path_.c_str(), destination_.c_str()) != 0) return fail(errno);
+  committed_ = true;
   return std::nullopt;
+}
+
+std::optional<Error> write_file_atomically(const std::filesystem::path& path,
+                                           std::string_view contents) {
+  Expected<TempFile> file = TempFile::create_beside(path);
+  if (!file) return file.error();
+  file->write(contents.data(), contents.size());
+  return file->commit();
 }
 
 }  // namespace landsite

@@ -13,11 +13,11 @@
 #include <unistd.h>
 
 #include <atomic>
-#include <chrono>
 #include <cmath>
 #include <mutex>
 
 #include "io/raster_memory.hpp"
+#include "io/temp_file.hpp"
 
 namespace landsite {
 namespace {
@@ -66,24 +66,19 @@ std::optional<Error> check_crs(GDALDatasetH ds) {
   return std::nullopt;
 }
 
-// A temporary name beside `path`, so that rename() is atomic.
-std::filesystem::path temporary_beside(const std::filesystem::path& path) {
-  const std::filesystem::path folder = path.has_parent_path() ? path.parent_path() : ".";
-  return folder / fmt::format(".{}.tmp-{}-{}", path.filename().string(), ::getpid(),
-                              std::chrono::steady_clock::now().time_since_epoch().count());
-}
-
 template <class Fill>
 std::optional<Error> write_geotiff(const std::filesystem::path& path, const GridGeometry& g,
                                    GDALDataType type, std::optional<double> nodata, Fill&& fill) {
   const auto fail = [](std::string detail) { return Error{ErrorCode::kIo, "", std::move(detail)}; };
-  if (path.empty() || !path.has_filename()) return fail("no file name given");
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) return fail("is a directory, not a file");
   QuietGdal quiet;
   GDALDriverH driver = GDALGetDriverByName("GTiff");
   if (!driver) return fail("GDAL has no GeoTIFF driver");
-  const std::filesystem::path temp = temporary_beside(path);
+  // GDAL writes the file by name: the temporary file is created (ours alone), closed, and
+  // rewritten by GDAL; the destructor removes it on every failure.
+  Expected<TempFile> file = TempFile::create_beside(path);
+  if (!file) return file.error();
+  file->close_descriptor();
+  const std::filesystem::path& temp = file->path();
   char** options = nullptr;
   options = CSLSetNameValue(options, "COMPRESS", "DEFLATE");
   options = CSLSetNameValue(options, "PREDICTOR", type == GDT_Float32 ? "3" : "2");
@@ -110,15 +105,9 @@ std::optional<Error> write_geotiff(const std::filesystem::path& path, const Grid
   GDALClose(ds.h);
   ds.h = nullptr;
   if (err != CE_None || CPLGetLastErrorType() >= CE_Failure) {
-    std::filesystem::remove(temp, ec);
     return fail("cannot be written" + QuietGdal::last());
   }
-  std::filesystem::rename(temp, path, ec);
-  if (ec) {
-    std::filesystem::remove(temp, ec);
-    return fail("cannot be written: " + ec.message());
-  }
-  return std::nullopt;
+  return file->commit();
 }
 
 // Band 1 of the dataset GDAL opens under `name` (a file or a /vsimem/ buffer).

@@ -13,21 +13,16 @@
 #include <cairo-pdf.h>
 #include <cairo-svg.h>
 #include <cairo.h>
-#include <fcntl.h>
 #include <fmt/format.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <cctype>
-#include <cerrno>
-#include <chrono>
 #include <cmath>
-#include <cstring>
 #include <memory>
 #include <string>
-#include <system_error>
 
 #include "io/render_layout.hpp"
+#include "io/temp_file.hpp"
 
 namespace landsite {
 namespace {
@@ -257,83 +252,11 @@ void draw(cairo_t* cr, const Scenario& scenario, const RenderOptions& options,
 
 // ---- atomic output -------------------------------------------------------------------------
 
-// File errors carry no item: the caller names the file (io.hpp convention).
-Unexpected io_error(const std::string& what, int err) {
-  return make_error(ErrorCode::kIo, "", what + ": " + std::strerror(err));
+// Cairo's stream callback into the temporary file (TempFile remembers why a write failed).
+cairo_status_t write_chunk(void* closure, const unsigned char* data, unsigned int length) {
+  return static_cast<TempFile*>(closure)->write(data, length) ? CAIRO_STATUS_SUCCESS
+                                                              : CAIRO_STATUS_WRITE_ERROR;
 }
-
-// A new file beside `path`, open for writing; removed by the destructor unless released.
-class TempFile {
- public:
-  static Expected<std::unique_ptr<TempFile>> create_beside(const std::filesystem::path& path) {
-    std::filesystem::path dir = path.parent_path();
-    if (dir.empty()) dir = ".";
-    const auto ticks = std::chrono::steady_clock::now().time_since_epoch().count();
-    int err = 0;
-    for (int attempt = 0; attempt < 100; ++attempt) {
-      // O_EXCL makes the name ours alone; a clash (another writer) just tries the next name.
-      const std::filesystem::path tmp =
-          dir /
-          fmt::format(".{}.{}-{}-{}.tmp", path.filename().string(), ::getpid(), ticks, attempt);
-      const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
-      if (fd >= 0) return std::unique_ptr<TempFile>(new TempFile(tmp, fd));
-      err = errno;
-      if (err != EEXIST) break;
-    }
-    return io_error("cannot create a file in folder '" + dir.string() + "'", err);
-  }
-
-  TempFile(const TempFile&) = delete;
-  TempFile& operator=(const TempFile&) = delete;
-  ~TempFile() {
-    if (fd_ >= 0) ::close(fd_);
-    if (!released_) ::unlink(path_.c_str());
-  }
-
-  // Cairo's stream callback: writes everything or records why not.
-  static cairo_status_t write_chunk(void* closure, const unsigned char* data, unsigned int length) {
-    auto* self = static_cast<TempFile*>(closure);
-    while (length > 0) {
-      const ssize_t n = ::write(self->fd_, data, length);
-      if (n < 0) {
-        if (errno == EINTR) continue;
-        self->write_errno_ = errno;
-        return CAIRO_STATUS_WRITE_ERROR;
-      }
-      data += n;
-      length -= static_cast<unsigned int>(n);
-    }
-    return CAIRO_STATUS_SUCCESS;
-  }
-
-  // Flushes and closes the file, then renames it over `dest`.
-  std::optional<Error> commit(const std::filesystem::path& dest) {
-    if (write_errno_ != 0) return io_error("cannot write", write_errno_).error;
-    const int fd = fd_;
-    fd_ = -1;
-    const int sync_errno = ::fsync(fd) == 0 ? 0 : errno;
-    const int close_errno = ::close(fd) == 0 ? 0 : errno;
-    if (sync_errno != 0 || close_errno != 0) {
-      return io_error("cannot write", sync_errno != 0 ? sync_errno : close_errno).error;
-    }
-    std::error_code ec;
-    std::filesystem::rename(path_, dest, ec);
-    if (ec) {
-      return Error{ErrorCode::kIo, "", "cannot replace it with the picture: " + ec.message()};
-    }
-    released_ = true;
-    return std::nullopt;
-  }
-
-  [[nodiscard]] int write_errno() const noexcept { return write_errno_; }
-
- private:
-  TempFile(std::filesystem::path path, int fd) : path_(std::move(path)), fd_(fd) {}
-  std::filesystem::path path_;
-  int fd_ = -1;
-  int write_errno_ = 0;
-  bool released_ = false;
-};
 
 struct SurfaceDeleter {
   void operator()(cairo_surface_t* s) const noexcept { cairo_surface_destroy(s); }
@@ -403,17 +326,17 @@ std::optional<Error> render_to_file(const Scenario& scenario, const RenderOption
   if (!layout) return layout.error();
   auto tmp = TempFile::create_beside(path);
   if (!tmp) return tmp.error();
-  TempFile& file = **tmp;
+  TempFile& file = *tmp;
 
   const double w = layout->width_px;
   const double h = layout->height_px;
   SurfacePtr surface;
   switch (*format) {
     case Format::kSvg:
-      surface.reset(cairo_svg_surface_create_for_stream(&TempFile::write_chunk, &file, w, h));
+      surface.reset(cairo_svg_surface_create_for_stream(&write_chunk, &file, w, h));
       break;
     case Format::kPdf:
-      surface.reset(cairo_pdf_surface_create_for_stream(&TempFile::write_chunk, &file, w, h));
+      surface.reset(cairo_pdf_surface_create_for_stream(&write_chunk, &file, w, h));
       break;
     case Format::kPng:
       surface.reset(
@@ -421,7 +344,7 @@ std::optional<Error> render_to_file(const Scenario& scenario, const RenderOption
       break;
   }
   const auto cairo_failure = [&](cairo_status_t status) {
-    if (file.write_errno() != 0) return io_error("cannot write", file.write_errno()).error;
+    if (file.write_errno() != 0) return *file.commit();  // the write's error
     return Error{ErrorCode::kIo, "",
                  std::string("cannot draw the picture: ") + cairo_status_to_string(status)};
   };
@@ -437,7 +360,7 @@ std::optional<Error> render_to_file(const Scenario& scenario, const RenderOption
   if (*format == Format::kPng) {
     cairo_surface_flush(surface.get());
     const cairo_status_t status =
-        cairo_surface_write_to_png_stream(surface.get(), &TempFile::write_chunk, &file);
+        cairo_surface_write_to_png_stream(surface.get(), &write_chunk, &file);
     if (status != CAIRO_STATUS_SUCCESS) return cairo_failure(status);
   } else {
     // Finishing a vector surface writes out the rest of the document.
@@ -447,7 +370,7 @@ std::optional<Error> render_to_file(const Scenario& scenario, const RenderOption
     }
   }
   surface.reset();
-  return file.commit(path);
+  return file.commit();
 }
 
 }  // namespace landsite
