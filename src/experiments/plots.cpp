@@ -5,9 +5,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <memory>
 
 #include "experiments/summary.hpp"
+#include "io/cairo_handles.hpp"
 #include "landsite/io.hpp"
 
 namespace landsite::experiments {
@@ -24,15 +24,6 @@ double nice_step(double x) {
 int decimals_for(double step) {
   return std::max(0, static_cast<int>(-std::floor(std::log10(step) + 1e-9)));
 }
-
-struct SurfaceDeleter {
-  void operator()(cairo_surface_t* s) const noexcept { cairo_surface_destroy(s); }
-};
-struct ContextDeleter {
-  void operator()(cairo_t* cr) const noexcept { cairo_destroy(cr); }
-};
-using SurfacePtr = std::unique_ptr<cairo_surface_t, SurfaceDeleter>;
-using ContextPtr = std::unique_ptr<cairo_t, ContextDeleter>;
 
 void set_rgb(cairo_t* cr, unsigned rgb) {
   cairo_set_source_rgb(cr, ((rgb >> 16) & 0xffU) / 255.0, ((rgb >> 8) & 0xffU) / 255.0,

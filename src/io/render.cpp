@@ -18,9 +18,9 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
-#include <memory>
 #include <string>
 
+#include "io/cairo_handles.hpp"
 #include "io/render_layout.hpp"
 #include "io/temp_file.hpp"
 
@@ -257,15 +257,6 @@ cairo_status_t write_chunk(void* closure, const unsigned char* data, unsigned in
   return static_cast<TempFile*>(closure)->write(data, length) ? CAIRO_STATUS_SUCCESS
                                                               : CAIRO_STATUS_WRITE_ERROR;
 }
-
-struct SurfaceDeleter {
-  void operator()(cairo_surface_t* s) const noexcept { cairo_surface_destroy(s); }
-};
-struct ContextDeleter {
-  void operator()(cairo_t* cr) const noexcept { cairo_destroy(cr); }
-};
-using SurfacePtr = std::unique_ptr<cairo_surface_t, SurfaceDeleter>;
-using ContextPtr = std::unique_ptr<cairo_t, ContextDeleter>;
 
 }  // namespace
 
