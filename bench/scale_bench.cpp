@@ -26,7 +26,7 @@
 #include <string>
 #include <vector>
 
-#include "generate/boulder_field.hpp"
+#include "landsite/generate.hpp"
 #include "landsite/scenario.hpp"
 #include "landsite/solve.hpp"
 #include "landsite/verify.hpp"

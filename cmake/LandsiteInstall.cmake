@@ -14,9 +14,9 @@ include(CMakePackageConfigHelpers)
 # landsite_ library they link, found by walking the link graph so that a layer added later is
 # installed without a change here.
 # Every public header's library: files, pictures, the Planner, the front end (which reads GIS
-# layers) and the terrain chain with its rasters.
+# layers), the terrain chain with its rasters and the boulder-field generator.
 set(landsite_public_roots landsite_frontend landsite_io landsite_render landsite_solve
-                          landsite_raster)
+                          landsite_raster landsite_generate)
 
 # landsite_link_closure(<out> <targets>...): <targets> and the landsite_ libraries they reach,
 # each before every library it links (the order a static link line needs).

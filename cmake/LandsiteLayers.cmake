@@ -10,7 +10,8 @@
 # which every layer links).
 set(landsite_public_header_targets
     solve=landsite_solve frontend=landsite_frontend gis=landsite_gis raster=landsite_raster
-    render=landsite_render robust=landsite_robust terrain=landsite_terrain io=landsite_io)
+    render=landsite_render robust=landsite_robust terrain=landsite_terrain io=landsite_io
+    generate=landsite_generate)
 
 # The targets of the public headers that `file` includes (landsite_public_header_targets).
 function(_landsite_included_public file out)

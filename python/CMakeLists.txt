@@ -60,7 +60,6 @@ set_target_properties(landsite_python PROPERTIES
 target_link_libraries(landsite_python PRIVATE landsite_frontend landsite_io landsite_render
                                               landsite_solve)
 target_link_libraries(landsite_python PRIVATE landsite_raster landsite_generate)
-target_include_directories(landsite_python PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_compile_definitions(landsite_python PRIVATE LANDSITE_VERSION="${PROJECT_VERSION}")
 landsite_configure_target(landsite_python)
 

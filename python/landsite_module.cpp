@@ -34,9 +34,9 @@
 #include <utility>
 #include <vector>
 
-#include "generate/boulder_field.hpp"
 #include "landsite/expected.hpp"
 #include "landsite/frontend.hpp"
+#include "landsite/generate.hpp"
 #include "landsite/geometry.hpp"
 #include "landsite/io.hpp"
 #include "landsite/raster.hpp"

@@ -18,8 +18,8 @@
 
 #include "cli_common.hpp"
 #include "commands.hpp"
-#include "generate/boulder_field.hpp"
 #include "generate/terrain_dem.hpp"
+#include "landsite/generate.hpp"
 #include "landsite/io.hpp"
 #include "landsite/raster.hpp"
 

@@ -14,7 +14,7 @@
 
 #include "cli_common.hpp"
 #include "commands.hpp"
-#include "generate/boulder_field.hpp"
+#include "landsite/generate.hpp"
 #include "landsite/io.hpp"
 #include "landsite/raster.hpp"
 

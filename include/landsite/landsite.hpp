@@ -2,11 +2,12 @@
 /// \file landsite.hpp
 /// The whole public API of the landsite library in one include: geometry and shapes, scenarios,
 /// the method and option tables, the Planner, verify, landing errors, the front-end layer,
-/// files, GIS layers, rasters and terrain, and pictures. Nothing here includes a third-party
-/// header (docs/design.md "Layers").
+/// files, GIS layers, rasters and terrain, boulder-field generation, and pictures. Nothing here
+/// includes a third-party header (docs/design.md "Layers").
 
 #include "landsite/expected.hpp"
 #include "landsite/frontend.hpp"
+#include "landsite/generate.hpp"
 #include "landsite/geometry.hpp"
 #include "landsite/gis.hpp"
 #include "landsite/io.hpp"

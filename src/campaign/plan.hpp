@@ -13,8 +13,8 @@
 #include <utility>
 #include <vector>
 
-#include "generate/boulder_field.hpp"
 #include "landsite/expected.hpp"
+#include "landsite/generate.hpp"
 #include "landsite/geometry.hpp"
 #include "landsite/scenario.hpp"
 #include "landsite/solve.hpp"

@@ -1,11 +1,10 @@
-#include "generate/boulder_field.hpp"
-
 #include <fmt/core.h>
 
 #include <algorithm>
 #include <cmath>
 
 #include "generate/rng.hpp"
+#include "landsite/generate.hpp"
 
 namespace landsite {
 namespace {

@@ -265,8 +265,10 @@ Expected<ShapeList> shape_list_of(std::vector<Shape> shapes, const std::string& 
     for (std::size_t k = 0; !e && k < shape.holes.size(); ++k) {
       e = check_ring(shape.holes[k], json::element_path(json::member_path(where, "holes"), k));
     }
-    if (!e) e = add_shape(std::move(shape), where, plain, options, list);
     if (e) return Unexpected{std::move(*e)};
+    if (auto added = add_shape(std::move(shape), where, plain, options, list); !added) {
+      return Unexpected{added.error()};
+    }
   }
   return list;
 }
@@ -308,7 +310,7 @@ Expected<LoadedScenario> scenario_from_shapes(ScenarioShapes in, const LoadOptio
     s.weights = *in.weights;
   }
 
-  if (std::optional<Error> e = validate(s)) return Unexpected{std::move(*e)};
+  if (auto valid = validate(s); !valid) return Unexpected{valid.error()};
   return out;
 }
 

@@ -18,5 +18,5 @@ target_include_directories(landsite_server PUBLIC ${PROJECT_SOURCE_DIR}/include
                                            PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(landsite_server
   PUBLIC landsite_frontend landsite_io landsite_solve
-  PRIVATE landsite_generate PkgConfig::HTTPLIB nlohmann_json::nlohmann_json fmt::fmt)
+  PRIVATE PkgConfig::HTTPLIB nlohmann_json::nlohmann_json fmt::fmt)
 landsite_configure_target(landsite_server)

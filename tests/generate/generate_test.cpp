@@ -2,6 +2,8 @@
 // sizes (a Kolmogorov-Smirnov check against the truncated law), and a scenario file that reads
 // back to exactly the same numbers.
 
+#include "landsite/generate.hpp"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -9,7 +11,6 @@
 #include <nlohmann/json.hpp>
 #include <vector>
 
-#include "generate/boulder_field.hpp"
 #include "landsite/io.hpp"
 
 namespace landsite {

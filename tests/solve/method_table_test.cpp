@@ -137,7 +137,7 @@ TEST(CheckSettings, AnOptionTheMethodIgnoresIsAUsageErrorNamingBoth) {
                                 : o.name == "alternatives" || o.name == "headings" ? "2"
                                 : o.name == "zeta"                                 ? "0.5"
                                                                                    : "1";
-      ASSERT_FALSE(o.set(s, value)) << o.name;
+      ASSERT_TRUE(o.set(s, value)) << o.name;
       if (o.name == "separation") s.alternatives = 1;
       EXPECT_TRUE(check_settings(s)) << m.name << " --" << o.name;
     }

@@ -1,8 +1,10 @@
 #pragma once
-// Synthetic safety maps: boulder fields with a power-law size-frequency distribution, the
-// usual model of small-body surfaces (the cumulative number of boulders larger than r falls as
-// N(>r) ~ r^-alpha). Each boulder is a random convex polygon; the generator is seedable and
-// reproducible on every platform (its own random numbers, no std:: distributions).
+/// \file generate.hpp
+/// Synthetic safety maps (`landsite generate`, target landsite_generate): boulder fields with a
+/// power-law size-frequency distribution, the usual model of small-body surfaces (the cumulative
+/// number of boulders larger than r falls as N(>r) ~ r^-alpha). Each boulder is a random convex
+/// polygon; the generator is seedable and reproducible on every platform (its own random
+/// numbers, no std:: distributions).
 
 #include <cstdint>
 #include <optional>
