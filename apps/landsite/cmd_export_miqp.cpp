@@ -12,7 +12,6 @@
 
 #include "cli_common.hpp"
 #include "commands.hpp"
-#include "core/hazard_index.hpp"
 #include "landsite/io.hpp"
 #include "landsite/solve.hpp"
 #include "miqp/lp_export.hpp"
@@ -67,19 +66,15 @@ int run_export(ExportOptions& o) {
         fmt::format("{}: no target: the scenario has none; give --target X,Y", o.scenario_path));
     return kExitBadInput;
   }
-  const HazardIndex index(scenario->hazards);
-  const MiqpSolver solver(*scenario, index);
   // Hazards farther than the lander's radius from the region cannot touch it (docs/miqp.md
   // "Export"); --all-hazards keeps every one, the faithful size.
-  const std::vector<std::uint32_t> near = solver.hazards_within_reach();
-  const std::span<const std::uint32_t> hazards =
-      o.all_hazards ? solver.all_hazards() : std::span<const std::uint32_t>(near);
-  MiqpInstance instance;
-  solver.build(*target, o.settings, o.reference_angle_deg * kPi / 180.0, hazards, instance);
+  const MiqpExport exported = export_instance(*scenario, *target, o.settings,
+                                              o.reference_angle_deg * kPi / 180.0, o.all_hazards);
+  const MiqpInstance& instance = exported.instance;
   const std::string title =
       fmt::format("scenario {} ({}), target ({:.17g}, {:.17g}); {} of {} hazards{}",
                   o.scenario_path, scenario->name.empty() ? "unnamed" : scenario->name, target->x,
-                  target->y, hazards.size(), scenario->hazards.size(),
+                  target->y, exported.hazards, scenario->hazards.size(),
                   o.all_hazards ? "" : " (those within the lander's radius of the region)");
   const std::string text = to_cplex_lp(instance, title);
   // FORMATS.md: nothing is written unless the command succeeds in full (atomic write).
@@ -89,7 +84,7 @@ int run_export(ExportOptions& o) {
   }
   fmt::print("{}: {} variables ({} binary), {} rows of Eq. 10c, {} of Eq. 10d; {} of {} hazards\n",
              o.output, 3 + instance.binaries.size(), instance.binaries.size(), instance.rows.size(),
-             instance.pairs.size(), hazards.size(), scenario->hazards.size());
+             instance.pairs.size(), exported.hazards, scenario->hazards.size());
   return kExitOk;
 }
 

@@ -277,4 +277,18 @@ SolveResult MiqpSolver::solve(Vec2 target, const SolveSettings& settings, const 
   return result;
 }
 
+MiqpExport export_instance(const Scenario& scenario, Vec2 target, const SolveSettings& settings,
+                           double theta_ref_rad, bool all_hazards) {
+  const HazardIndex index(scenario.hazards);
+  const MiqpSolver solver(scenario, index);
+  // Hazards farther than the lander's radius from the region cannot touch it.
+  const std::vector<std::uint32_t> near = solver.hazards_within_reach();
+  const std::span<const std::uint32_t> hazards =
+      all_hazards ? solver.all_hazards() : std::span<const std::uint32_t>(near);
+  MiqpExport out;
+  solver.build(target, settings, theta_ref_rad, hazards, out.instance);
+  out.hazards = hazards.size();
+  return out;
+}
+
 }  // namespace landsite

@@ -114,4 +114,14 @@ class MiqpSolver final : public Solver {
   std::vector<ConvexPolygon> keep_out_polygons_;
 };
 
+/// What `landsite export-miqp` writes (docs/miqp.md "Export"): the whole-region instance of
+/// `scenario` at one reference angle, over every hazard (`all_hazards`) or over those within the
+/// lander's reach of the region, built as MiqpSolver::solve builds it.
+struct MiqpExport {
+  MiqpInstance instance;
+  std::size_t hazards = 0;  ///< how many of the scenario's hazards it holds
+};
+MiqpExport export_instance(const Scenario& scenario, Vec2 target, const SolveSettings& settings,
+                           double theta_ref_rad, bool all_hazards);
+
 }  // namespace landsite
