@@ -31,21 +31,24 @@ configure: deps
 	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release $(CMAKE_FLAGS)
 
 build: configure
-	cmake --build $(BUILD) -j $(JOBS)
+	./scripts/timed "build" cmake --build $(BUILD) -j $(JOBS)
 
-run: build
+# The command-line tool and the libraries it links, nothing else: a fresh machine's first landing
+# does not wait for the tests and benchmarks to compile.
+run: configure
+	./scripts/timed "build landsite" cmake --build $(BUILD) -j $(JOBS) --target landsite
 	$(BUILD)/apps/landsite/landsite solve examples/paper_map.json --svg landing.svg
 
 test: build fuzz-build
-	./scripts/check-format
-	./scripts/check-doc-paths
-	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
-	FUZZ_SEED=1 ./scripts/run-fuzzers $(FUZZ_BUILD) $(FUZZ_SMOKE_SECONDS)
+	./scripts/timed "check-format" ./scripts/check-format
+	./scripts/timed "check-doc-paths" ./scripts/check-doc-paths
+	cd $(BUILD) && ../scripts/timed "ctest" ctest --output-on-failure -j $(JOBS)
+	FUZZ_SEED=1 ./scripts/timed "fuzz smoke" ./scripts/run-fuzzers $(FUZZ_BUILD) $(FUZZ_SMOKE_SECONDS)
 
 fuzz-build: deps
 	cmake -S . -B $(FUZZ_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
 	      -DLANDSITE_FUZZ=ON -DLANDSITE_BUILD_TESTS=OFF -DLANDSITE_BUILD_BENCH=OFF $(CMAKE_FLAGS)
-	cmake --build $(FUZZ_BUILD) -j $(JOBS) --target landsite_fuzzers
+	./scripts/timed "fuzz build" cmake --build $(FUZZ_BUILD) -j $(JOBS) --target landsite_fuzzers
 
 fuzz: fuzz-build
 	./scripts/run-fuzzers $(FUZZ_BUILD) $(FUZZ_SECONDS)
@@ -53,8 +56,9 @@ fuzz: fuzz-build
 test-sanitize: deps
 	cmake -S . -B $(SAN_BUILD) -DCMAKE_BUILD_TYPE=Release \
 	      -DLANDSITE_SANITIZE=address,undefined -DLANDSITE_BUILD_BENCH=OFF $(CMAKE_FLAGS)
-	cmake --build $(SAN_BUILD) -j $(JOBS)
-	cd $(SAN_BUILD) && ctest --output-on-failure -j $(JOBS) --timeout 900 $(SAN_CTEST_FLAGS)
+	./scripts/timed "sanitizer build" cmake --build $(SAN_BUILD) -j $(JOBS)
+	cd $(SAN_BUILD) && ../scripts/timed "sanitizer ctest" \
+	  ctest --output-on-failure -j $(JOBS) --timeout 900 $(SAN_CTEST_FLAGS)
 
 bench: build
 	$(BUILD)/bench/landsite_bench
