@@ -78,6 +78,30 @@ function polygonPath(points) {
   return 'M' + parts.join('L') + 'Z';
 }
 
+// A shape of the scenario document (the shapes as given, which records index): a vertex list,
+// or {outer, holes}.
+function ringsOf(shape) {
+  return Array.isArray(shape) ? [shape] : [shape.outer, ...shape.holes];
+}
+
+function signedArea(ring) {
+  let a = 0;
+  for (let i = 0, j = ring.length - 1; i < ring.length; j = i++) {
+    a += ring[j][0] * ring[i][1] - ring[i][0] * ring[j][1];
+  }
+  return a / 2;
+}
+
+// One subpath per ring, the outer ring counter-clockwise and the holes clockwise, so that the
+// nonzero fill rule leaves the holes open where shapes overlap too.
+function shapePath(shape, transform = (ring) => ring) {
+  return ringsOf(shape).map((ring, i) => {
+    const counterClockwise = signedArea(ring) > 0;
+    const oriented = (i === 0) === counterClockwise ? ring : [...ring].reverse();
+    return polygonPath(transform(oriented));
+  }).join('');
+}
+
 function placed(points, pose) {
   const c = Math.cos(pose.theta), s = Math.sin(pose.theta);
   return points.map(([x, y]) => [c * x - s * y + pose.x, s * x + c * y + pose.y]);
@@ -85,7 +109,9 @@ function placed(points, pose) {
 
 function landerRadius(lander) {
   let r = 0;
-  for (const piece of lander) for (const [x, y] of piece) r = Math.max(r, Math.hypot(x, y));
+  for (const shape of lander) {
+    for (const [x, y] of ringsOf(shape)[0]) r = Math.max(r, Math.hypot(x, y));
+  }
   return r;
 }
 
@@ -157,7 +183,7 @@ function drawScenario() {
   region.setAttribute('y', r.min[1]);
   region.setAttribute('width', r.max[0] - r.min[0]);
   region.setAttribute('height', r.max[1] - r.min[1]);
-  $('hazards').setAttribute('d', sc.hazards.map(polygonPath).join(''));
+  $('hazards').setAttribute('d', sc.hazards.map((h) => shapePath(h)).join(''));
   $('hazards-hit').setAttribute('d', '');
   $('scenario-name').textContent =
       `${sc.name || 'unnamed scenario'}: ${sc.hazards.length} hazards`;
@@ -176,7 +202,7 @@ function drawTarget() {
 function drawFootprint(parent, pose, colour, cls, method) {
   const g = svgElement('g', { class: cls, 'data-method': method, 'data-x': pose.x,
                               'data-y': pose.y, 'data-theta': pose.theta }, parent);
-  const d = state.scenario.lander.map((piece) => polygonPath(placed(piece, pose))).join('');
+  const d = state.scenario.lander.map((shape) => shapePath(shape, (r) => placed(r, pose))).join('');
   svgElement('path', { class: 'footprint', d, fill: colour }, g);
   svgElement('circle', { class: 'circle', cx: pose.x, cy: pose.y, r: state.landerRadius }, g);
   return g;
@@ -230,7 +256,7 @@ function drawProposal(overlapPieces) {
   g.setAttribute('data-theta', p.theta);
   state.scenario.lander.forEach((piece, i) => {
     const cls = overlapPieces && overlapPieces.has(i) ? 'piece overlap' : 'piece';
-    svgElement('path', { class: cls, d: polygonPath(placed(piece, p)), 'data-piece': i }, g);
+    svgElement('path', { class: cls, d: shapePath(piece, (r) => placed(r, p)), 'data-piece': i }, g);
   });
 }
 
@@ -301,7 +327,7 @@ function showVerify(report) {
   const hazards = [...new Set(report.overlaps.map((o) => o.hazard))];
   drawProposal(pieces);
   $('hazards-hit').setAttribute('d',
-      hazards.map((h) => polygonPath(state.scenario.hazards[h])).join(''));
+      hazards.map((h) => shapePath(state.scenario.hazards[h])).join(''));
   const status = $('verify-status');
   status.dataset.safe = String(report.safe);
   const clearance = report.clearance === null ? 'no hazards' : `clearance ${fmt(report.clearance, 4)}`;

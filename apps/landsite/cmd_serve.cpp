@@ -23,8 +23,11 @@ struct ServeOptions {
   std::string scenario_path = bundled_example("paper_map.json");
   std::string host = "127.0.0.1";
   int port = 8080;
-  double time_limit_s = 10.0;
+  SolveSettings limit;  ///< only --time-limit, parsed as `landsite solve` parses it
 };
+
+// The server's cap on every solve (docs/FORMATS.md "Server API"): 10 s unless given.
+double time_limit_of(const ServeOptions& o) { return o.limit.time_limit_s.value_or(10.0); }
 
 std::string url(const std::string& host, int port) {
   const bool ipv6 = host.find(':') != std::string::npos;
@@ -40,7 +43,7 @@ int run_serve(const ServeOptions& o) {
                "and it asks no one who they are\n",
                o.host);
   }
-  server::Service service(std::move(*scenario), server::ServiceOptions{o.time_limit_s});
+  server::Service service(std::move(*scenario), server::ServiceOptions{time_limit_of(o)});
   server::HttpServer http(service);
   const auto port = http.bind(o.host, o.port);
   if (!port) {
@@ -79,9 +82,9 @@ void register_serve(CLI::App& root, int& exit_code) {
   cmd->add_option("--host", o->host, "address to listen on (other than loopback: with a warning)")
       ->check(non_empty("an address"))
       ->capture_default_str();
-  cmd->add_option("--time-limit", o->time_limit_s, "seconds per solve, at most (every request)")
-      ->check(CLI::PositiveNumber)
-      ->capture_default_str();
+  // A finite positive number, as for solve: NaN would refuse every request and let a request's
+  // own limit pass any cap.
+  add_solver_options(cmd, o->limit, {"time-limit"});
   cmd->callback([o, &exit_code] { exit_code = run_serve(*o); });
 }
 

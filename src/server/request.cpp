@@ -24,33 +24,18 @@ Unexpected usage(std::string item, std::string detail) {
   return make_error(ErrorCode::kUsage, std::move(item), std::move(detail));
 }
 
-// nlohmann's message without its "[json.exception.parse_error.101] " prefix, cut to a
-// bounded length (it quotes the last token read, which may be the whole body).
-std::string reason(const Json::exception& e) {
-  std::string what = e.what();
-  const auto start = what.find("] ");
-  if (start != std::string::npos) what.erase(0, start + 2);
-  return json::printable(what, json::kMaxReason);
-}
-
 // A key of the body as an error's item: a body may hold any bytes, of any length, and the
 // message goes back in the reply (FORMATS.md "Server API").
 std::string quoted_key(const std::string& key) { return json::printable(key); }
 
-// The body as a JSON object; a parse error keeps nlohmann's position and reason.
+// The body as a JSON object, read by the reader of every JSON input (io/json_reader.hpp): a
+// key given twice in one object is refused by name, where nlohmann alone would keep the last.
 Expected<Json> parse_object(std::string_view body) {
-  Json j;
-  try {
-    j = Json::parse(body.begin(), body.end());
-  } catch (const Json::parse_error& e) {
-    return make_error(ErrorCode::kParse, "", "malformed JSON: " + reason(e));
-  } catch (const Json::out_of_range& e) {
-    // 1e999: nlohmann refuses a number beyond the doubles while parsing.
-    return make_error(ErrorCode::kParse, "", "not a finite number: " + reason(e));
-  }
-  if (!j.is_object()) {
+  auto j = json::parse(body);
+  if (!j) return Unexpected{j.error()};
+  if (!j->is_object()) {
     return make_error(ErrorCode::kParse, "",
-                      std::string("expected a JSON object, got ") + j.type_name());
+                      std::string("expected a JSON object, got ") + j->type_name());
   }
   return j;
 }

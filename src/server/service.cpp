@@ -30,10 +30,12 @@ Reply bad_request(const Error& error) { return error_reply(400, error.message())
 
 struct Service::State {
   explicit State(Scenario s)
-      : scenario(std::move(s)), json(scenario_to_json_text(convex_pieces(scenario))) {}
+      : scenario(std::move(s)), json(scenario_to_json_text(shapes_as_given(scenario))) {}
 
   Scenario scenario;
-  std::string json;  // GET /api/scenario, written once
+  // GET /api/scenario, written once: the shapes as given, which the hazard and lander indices
+  // of every record name (FORMATS.md "Server API").
+  std::string json;
   mutable frontend::PlannerPool planners{scenario};
 };
 

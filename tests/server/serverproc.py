@@ -66,9 +66,9 @@ class Server:
         return self.process.returncode, err
 
 
-def run_cli(*args):
+def run_cli(*args, timeout=300):
     """The command line's exit code, stdout and stderr."""
-    done = subprocess.run([CLI, *args], capture_output=True, text=True, timeout=300)
+    done = subprocess.run([CLI, *args], capture_output=True, text=True, timeout=timeout)
     return done.returncode, done.stdout, done.stderr
 
 

@@ -121,8 +121,11 @@ TEST_F(ServiceTest, BadSolveRequestsAre400WithAMessageNamingTheField) {
       {R"({"target": [1, 2], "colour": "red"})", "colour: unknown option"},
       {R"({"target": "4,12"})", "target: expected an array of 2 numbers"},
       {R"({"target": [4, "12"]})", "target[1]: expected a number, got string"},
-      {R"({"target": [4, 1e999]})", "not a finite number: number overflow parsing '1e999'"},
-      {R"({"target": [4, 12], "margin": -1e999})", "not a finite number"},
+      {R"({"target": [4, 1e999]})", "target[1]: must be a finite number; '1e999' overflows"},
+      {R"({"target": [4, 12], "margin": -1e999})", "margin: must be a finite number"},
+      // nlohmann alone keeps the last of a repeated key: the request must say which it means.
+      {R"({"target": [4, 12], "margin": 0.1, "margin": 5})", "margin: this key appears twice"},
+      {R"({"target": [4, 12], "time-limit": 1e300})", "time-limit: more than the server's limit"},
       {R"({"target": [4, 12], "margin": -1})", "margin: must not be negative, not -1"},
       {R"({"target": [4, 12], "margin": [1]})", "margin: expected a number, a string or"},
       {R"({"target": [4, 12], "alternatives": 2.5})", "alternatives: '2.5' is not a whole"},
@@ -141,6 +144,12 @@ TEST_F(ServiceTest, BadSolveRequestsAre400WithAMessageNamingTheField) {
     EXPECT_EQ(r.status, 400) << c.body;
     EXPECT_NE(error_of(r).find(c.message), std::string::npos) << c.body << " -> " << r.body;
   }
+}
+
+TEST_F(ServiceTest, ARepeatedKeyInAVerifyRequestIs400) {
+  const Reply r = post("/api/verify", R"({"pose": [6.2, 8.4, 1.38], "pose": [0, 0, 0]})");
+  EXPECT_EQ(r.status, 400) << r.body;
+  EXPECT_NE(error_of(r).find("pose: this key appears twice"), std::string::npos) << r.body;
 }
 
 TEST_F(ServiceTest, AMessageQuotesAtMostAShortPieceOfTheBody) {
@@ -280,6 +289,40 @@ TEST_F(ServiceTest, AReplacedScenarioIsNeverSeenHalfReplaced) {
   replacer.join();
   EXPECT_EQ(answered, 8 * 40);
   EXPECT_EQ(mixed, 0);
+}
+
+// A convex hazard and an L-shaped one, which the loader cuts into convex pieces
+// (docs/shapes.md): three pieces in all, two shapes.
+constexpr const char* kLShapedMap = R"({
+  "region": {"min": [0, 0], "max": [20, 20]},
+  "lander": [[[-0.5, -0.5], [0.5, -0.5], [0.5, 0.5], [-0.5, 0.5]]],
+  "hazards": [
+    [[2, 2], [4, 2], [3, 4]],
+    [[10, 10], [14, 10], [14, 11], [11, 11], [11, 14], [10, 14]]
+  ]})";
+
+// GET /api/scenario serves the shapes as given: the indices of every record (verify's
+// `hazard`) are shape indices, and the page outlines hazards[hazard].
+TEST(ServiceShapesTest, TheScenarioIsServedAsGivenAndRecordsIndexIt) {
+  auto loaded = parse_scenario(kLShapedMap);
+  ASSERT_TRUE(loaded) << loaded.error().message();
+  const std::size_t pieces = loaded->scenario.hazards.size();
+  ASSERT_GT(pieces, 2U);  // the L was cut
+  Service service(loaded->scenario, ServiceOptions{5.0});
+  const Json served = Json::parse(service.handle("GET", "/api/scenario", "").body);
+  const Json given = Json::parse(kLShapedMap);
+  EXPECT_EQ(served.at("hazards"), given.at("hazards"));
+  EXPECT_EQ(served.at("lander"), given.at("lander"));
+  // A pose on the L's upright arm overlaps the L only: hazard 1 of the served document.
+  const Json report =
+      Json::parse(service.handle("POST", "/api/verify", R"({"pose": [10.5, 13, 0]})").body);
+  ASSERT_FALSE(report.at("overlaps").empty()) << report;
+  for (const Json& overlap : report.at("overlaps")) EXPECT_EQ(overlap.at("hazard"), 1) << report;
+  // Records count both (FORMATS.md "Result record").
+  const Json record =
+      Json::parse(service.handle("POST", "/api/solve", R"({"target": [10.5, 13]})").body);
+  EXPECT_EQ(record.at("hazard_shapes"), 2) << record;
+  EXPECT_EQ(record.at("hazard_pieces"), pieces) << record;
 }
 
 }  // namespace

@@ -69,15 +69,17 @@ class ApiTest(unittest.TestCase):
         json_header = {"Content-Type": "application/json"}
         cases = [
             ("/api/solve", "{", "malformed JSON"),
-            ("/api/solve", "", "malformed JSON"),
+            ("/api/solve", "", "is empty (expected a JSON object)"),
             ("/api/solve", "[1]", "expected a JSON object"),
             ("/api/solve", '{"target": [1, 2], "speed": 3}', "speed: unknown option"),
             ("/api/solve", '{"target": "1,2"}', "target: expected an array of 2 numbers"),
             ("/api/solve", '{"target": [1, 2], "margin": "wide"}', "margin: 'wide' is not"),
             ("/api/solve", '{"target": [1, 2], "alternatives": true}', "alternatives:"),
-            ("/api/solve", '{"target": [1e999, 2]}', "not a finite number"),
+            ("/api/solve", '{"target": [1e999, 2]}', "target[0]: must be a finite number"),
+            ("/api/solve", '{"target": [1, 2], "target": [3, 4]}', "target: this key appears twice"),
             ("/api/solve", '{"target": [1, 2], "margin": NaN}', "malformed JSON"),
             ("/api/solve", '{"target": [1, 2], "time-limit": 21}', "time-limit: more than"),
+            ("/api/solve", '{"target": [1, 2], "time-limit": 1e300}', "time-limit: more than"),
             ("/api/verify", '{"pose": [1, 2]}', "pose: expected an array of 3 numbers"),
             ("/api/verify", '{"pose": [1, 2, 3], "extra": 0}', "extra: unknown field"),
             ("/api/scenario", "not json", ""),
@@ -145,6 +147,18 @@ class StartupTest(unittest.TestCase):
             code, _, err = run_cli("serve", PAPER_MAP, "--port", str(port))
         self.assertEqual(code, 2)
         self.assertIn(f"127.0.0.1:{port}: cannot listen there", err)
+
+    def test_the_time_limit_must_be_finite_and_positive(self):
+        # NaN refused every request and let a request's own limit (1e300) pass the cap.
+        for value, reason in (("nan", "'nan' is not a finite number"),
+                              ("inf", "'inf' is not a finite number"),
+                              ("1e999", "'1e999' is not a finite number"),
+                              ("0", "must be positive, not 0"), ("-1", "must be positive")):
+            code, _, err = run_cli("serve", PAPER_MAP, "--port", "0", "--time-limit", value,
+                                   timeout=20)
+            self.assertEqual(code, 2, value)
+            self.assertIn("--time-limit", err)
+            self.assertIn(reason, err)
 
     def test_a_bad_scenario_file_is_an_error(self):
         code, _, err = run_cli("serve", os.path.join(tempfile.gettempdir(), "no-such-map.json"))

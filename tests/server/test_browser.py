@@ -170,6 +170,39 @@ class BrowserTest(unittest.TestCase):
         expected = self.server.post_json("/api/verify", {"pose": turned})[0]["safe"]
         self.wait_for(lambda b: status.get_attribute("data-safe") == str(expected).lower())
 
+    def test_an_overlapped_shape_is_outlined_as_given_and_holes_stay_open(self):
+        # An L-shaped hazard (cut into convex pieces by the loader) and a square with a hole:
+        # verify names hazard 1, the page outlines hazards[1] of GET /api/scenario, which must
+        # be the L as given, not one of its pieces.
+        ell = [[10, 10], [14, 10], [14, 11], [11, 11], [11, 14], [10, 14]]
+        holed = {"outer": [[15, 15], [19, 15], [19, 19], [15, 19]],
+                 "holes": [[[16, 16], [18, 16], [18, 18], [16, 18]]]}
+        scenario = {"region": {"min": [0, 0], "max": [20, 20]},
+                    "lander": [[[-0.5, -0.5], [0.5, -0.5], [0.5, 0.5], [-0.5, 0.5]]],
+                    "hazards": [[[2, 2], [4, 2], [3, 4]], ell, holed]}
+        self.server.post_json("/api/scenario", json.dumps(scenario))
+        self.browser.get(self.server.url)
+        self.wait_for(lambda b: b.find_element(By.TAG_NAME, "body").get_attribute("data-ready"))
+        hazards = self.browser.find_element(By.ID, "hazards")
+        self.assertEqual(hazards.get_attribute("d").count("M"), 4)  # four rings in all
+        inside = self.browser.execute_script("""
+            const path = document.getElementById('hazards');
+            return arguments[0].map(([x, y]) => path.isPointInFill(new DOMPoint(x, y)));""",
+                                             [[17, 17], [15.5, 17], [10.5, 13], [12, 12]])
+        self.assertEqual(inside, [False, True, True, False])  # the hole, the ring, the L, the notch
+        self.browser.execute_async_script("""
+            const done = arguments[arguments.length - 1];
+            api('/api/verify', { pose: [10.5, 13, 0] }).then(({ json }) => {
+              showVerify(json);
+              done(true);
+            });""")
+        outline = self.browser.find_element(By.ID, "hazards-hit").get_attribute("d")
+        self.assertEqual(outline.count("M"), 1, outline)
+        numbers = [float(v) for v in outline.replace("M", " ").replace("L", " ")
+                   .replace("Z", " ").split()]
+        drawn = {(numbers[i], numbers[i + 1]) for i in range(0, len(numbers), 2)}
+        self.assertEqual(drawn, {(float(x), float(y)) for x, y in ell})
+
     def test_compare_draws_every_method_and_the_picture_downloads(self):
         self.browser.find_element(By.CSS_SELECTOR, "#method option[value=compare]").click()
         self.click_world(4.0, 12.5)
