@@ -13,7 +13,7 @@ add_custom_command(
   COMMENT "Embedding web/ into the server"
   VERBATIM)
 
-add_library(landsite_server STATIC request.cpp service.cpp http_server.cpp ${landsite_web_cpp})
+add_library(landsite_server STATIC request.cpp service.cpp request_head.cpp connection.cpp http_server.cpp ${landsite_web_cpp})
 target_include_directories(landsite_server PUBLIC ${PROJECT_SOURCE_DIR}/include
                                            PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(landsite_server

@@ -1,6 +1,6 @@
 # landsite serve: the Service without sockets (GoogleTest), then the real executable over HTTP
 # (plain requests for every error status, a load test) and in headless Chromium (Selenium).
-landsite_add_test(server_tests service_test.cpp http_server_test.cpp)
+landsite_add_test(server_tests service_test.cpp http_server_test.cpp http_limits_test.cpp)
 target_link_libraries(server_tests PRIVATE landsite_server landsite_io nlohmann_json::nlohmann_json
                                            PkgConfig::HTTPLIB)
 

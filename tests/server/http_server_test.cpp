@@ -1,8 +1,6 @@
 // The HTTP binding (server/http_server.hpp) on a free loopback port: statuses httplib sets
 // itself (413), the JSON of every error, concurrent clients, and a clean stop.
 
-#include "server/http_server.hpp"
-
 #include <gtest/gtest.h>
 #include <httplib.h>
 
@@ -13,36 +11,16 @@
 #include <thread>
 #include <vector>
 
-#include "landsite/io.hpp"
-#include "support/files.hpp"
+#include "serving.hpp"
 
 namespace landsite::server {
 namespace {
 
 using Json = nlohmann::json;
 
-class HttpServerTest : public ::testing::Test {
+class HttpServerTest : public testing::ServingTest {
  protected:
-  void SetUp() override {
-    auto loaded = load_scenario(testing::example_path("paper_map.json"));
-    ASSERT_TRUE(loaded);
-    service = std::make_unique<Service>(loaded->scenario, ServiceOptions{5.0});
-    http = std::make_unique<HttpServer>(*service);
-    auto bound = http->bind("127.0.0.1", 0);
-    ASSERT_TRUE(bound) << bound.error().message();
-    port = *bound;
-    serving = std::thread([this] { http->listen(); });
-  }
-
-  void TearDown() override {
-    if (http) http->stop();
-    if (serving.joinable()) serving.join();
-  }
-
-  std::unique_ptr<Service> service;
-  std::unique_ptr<HttpServer> http;
-  std::thread serving;
-  int port = 0;
+  void SetUp() override { start(ReadLimits{}); }
 };
 
 TEST_F(HttpServerTest, AnswersEveryStatusWithJson) {

@@ -2,8 +2,10 @@
 status of FORMATS.md "Server API" (400, 404, 405, 413), on 127.0.0.1 only."""
 import json
 import os
+import select
 import socket
 import tempfile
+import time
 import unittest
 
 from serverproc import PAPER_MAP, Server, run_cli, without_time
@@ -139,14 +141,37 @@ class StartupTest(unittest.TestCase):
         self.assertIn("landsite: warning: --host 192.0.2.1: the server can be reached", err)
         self.assertIn("landsite: error: 192.0.2.1:0: cannot listen there", err)
 
+    def assert_port_in_use(self, port):
+        # A server that did start would serve until stopped: the timeout fails the test.
+        code, _, err = run_cli("serve", PAPER_MAP, "--port", str(port), timeout=20)
+        self.assertEqual(code, 2, err)
+        self.assertIn(f"landsite: error: 127.0.0.1:{port}: cannot listen there: address in use "
+                      f"(another program listens on port {port})", err)
+
     def test_a_port_in_use_is_an_error(self):
         with socket.socket() as s:
             s.bind(("127.0.0.1", 0))
             s.listen()
-            port = s.getsockname()[1]
-            code, _, err = run_cli("serve", PAPER_MAP, "--port", str(port))
-        self.assertEqual(code, 2)
-        self.assertIn(f"127.0.0.1:{port}: cannot listen there", err)
+            self.assert_port_in_use(s.getsockname()[1])
+
+    def test_a_port_shared_with_so_reuseport_is_an_error(self):
+        # Two sockets that both ask for SO_REUSEPORT may listen on one port, and the kernel
+        # splits the connections between them: the server must not ask for it.
+        with socket.socket() as s:
+            s.setsockopt(socket.SOL_SOCKET, socket.SO_REUSEPORT, 1)
+            s.bind(("127.0.0.1", 0))
+            s.listen()
+            self.assert_port_in_use(s.getsockname()[1])
+
+    def test_a_second_server_on_the_same_port_is_an_error(self):
+        first = Server(PAPER_MAP)
+        try:
+            self.assert_port_in_use(first.port)
+            record, _ = first.post_json("/api/solve", {"target": [4, 12.5]})
+            self.assertEqual(record["status"], "optimal")
+        finally:
+            code, err = first.stop()
+        self.assertEqual(code, 0, err)
 
     def test_the_time_limit_must_be_finite_and_positive(self):
         # NaN refused every request and let a request's own limit (1e300) pass the cap.
@@ -164,6 +189,60 @@ class StartupTest(unittest.TestCase):
         code, _, err = run_cli("serve", os.path.join(tempfile.gettempdir(), "no-such-map.json"))
         self.assertEqual(code, 2)
         self.assertIn("landsite: error: ", err)
+
+
+class SlowClientTest(unittest.TestCase):
+    """20 clients that send a header line a second (more than the 16 requests answered at once)
+    keep no solve waiting, and each is dropped when the head's 5 s are up (docs/serve.md
+    "Limits")."""
+
+    def test_slow_clients_keep_no_solve_waiting_and_are_dropped(self):
+        server = Server(PAPER_MAP)
+        slow = []
+        try:
+            for _ in range(20):
+                s = socket.create_connection(("127.0.0.1", server.port))
+                s.sendall(b"POST /api/solve HTTP/1.1\r\n")
+                slow.append(s)
+            start = time.monotonic()
+            time.sleep(1.0)
+            for s in slow:
+                s.sendall(b"X-Slow: 1\r\n")
+            asked = time.monotonic()
+            record, _ = server.post_json("/api/solve", {"target": [4, 12.5]})
+            self.assertLess(time.monotonic() - asked, 3.0)
+            self.assertEqual(record["status"], "optimal")
+            answers = {}
+            while time.monotonic() - start < 8.0 and len(answers) < len(slow):
+                time.sleep(1.0)
+                for i, s in enumerate(slow):
+                    if i not in answers and not self.answered(s, answers, i):
+                        s.sendall(b"X-Slow: 1\r\n")
+            dropped_at = time.monotonic() - start
+            self.assertEqual(sorted(answers), list(range(len(slow))), f"after {dropped_at:.1f} s")
+            for answer in answers.values():
+                self.assertTrue(answer.startswith(b"HTTP/1.1 408 "), answer)
+        finally:
+            for s in slow:
+                s.close()
+            code, err = server.stop()
+        self.assertEqual(code, 0, err)
+
+    @staticmethod
+    def answered(s, answers, i):
+        """True (and the answer kept) when the server has answered and closed `s`."""
+        ready, _, _ = select.select([s], [], [], 0)
+        if not ready:
+            return False
+        answer = b""
+        s.settimeout(2.0)
+        try:
+            while chunk := s.recv(4096):
+                answer += chunk
+        except OSError:
+            pass
+        answers[i] = answer
+        return True
 
 
 if __name__ == "__main__":
