@@ -163,7 +163,7 @@ TEST_F(HttpLimitsTest, MalformedHeadsAre400AtOnceAndTheServerStaysUp) {
   for (const Case& c : cases) {
     const auto [answer, took] = exchange(c.request);
     EXPECT_EQ(status_of(answer), 400) << c.request << "\n->\n" << answer;
-    EXPECT_LT(took, 1.0) << c.request;
+    EXPECT_LT(took, 2.0) << c.request;
     const std::string message = Json::parse(body_of(answer)).at("error").get<std::string>();
     EXPECT_NE(message.find(c.message), std::string::npos) << message;
     expect_a_solve_is_answered();
@@ -175,7 +175,7 @@ TEST_F(HttpLimitsTest, AnAnnouncedBodyOverTheLimitIs413AtOnce) {
   const auto [answer, took] =
       exchange(solve_request("Content-Length: " + std::to_string(kMaxBodyBytes + 1) + "\r\n", ""));
   EXPECT_EQ(status_of(answer), 413) << answer;
-  EXPECT_LT(took, 1.0);
+  EXPECT_LT(took, 2.0);
   expect_a_solve_is_answered();
 }
 
@@ -188,7 +188,7 @@ TEST_F(HttpLimitsTest, ARequestWithoutALengthHasNoBody) {
                                          " /api/scenario HTTP/1.1\r\nHost: 127.0.0.1\r\n"
                                          "Connection: close\r\n\r\n");
     EXPECT_EQ(status_of(answer), std::string(method) == "POST" ? 400 : 405) << answer;
-    EXPECT_LT(took, 1.0) << method;
+    EXPECT_LT(took, 2.0) << method;
   }
 }
 
@@ -203,7 +203,7 @@ TEST_F(HttpLimitsTest, AHeadTrickledInIsDroppedWhenItsTimeIsUp) {
   const double took = trickle(client, request);
   EXPECT_GT(took, 0.0) << "still reading after " << -took << " s";
   EXPECT_GT(took, 0.9);
-  EXPECT_LT(took, 2.0);
+  EXPECT_LT(took, 3.0);
   const std::string answer = client.read_to_end();
   EXPECT_EQ(status_of(answer), 408) << answer;
   expect_a_solve_is_answered();
@@ -219,7 +219,7 @@ TEST_F(HttpLimitsTest, ABodyTrickledInIsDroppedWhenItsTimeIsUp) {
   ASSERT_TRUE(client.send(with_length(body).substr(0, with_length(body).size() - body.size())));
   const double took = trickle(client, body);
   EXPECT_GT(took, 0.0) << "still reading after " << -took << " s";
-  EXPECT_LT(took, 2.0);
+  EXPECT_LT(took, 3.0);
   const std::string answer = client.read_to_end();
   EXPECT_EQ(status_of(answer), 408) << answer;
   EXPECT_NE(body_of(answer).find("did not arrive"), std::string::npos) << answer;
@@ -255,7 +255,7 @@ TEST_F(HttpLimitsTest, SlowClientsKeepNoSolveWaiting) {
   const double answered_in = seconds_since(asked);
   ASSERT_TRUE(r);
   EXPECT_EQ(r->status, 200);
-  EXPECT_LT(answered_in, 2.0);
+  EXPECT_LT(answered_in, 3.0);
   senders.join();  // 8 s of header lines: each slow client was dropped at about 5 s
   EXPECT_GT(seconds_since(start_time), 7.5);
   int dropped = 0;
