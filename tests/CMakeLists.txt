@@ -3,9 +3,10 @@
 # What the suites share (tests/support/): the allocation counter (its object file replaces the
 # global operator new only in binaries that call allocation_count), files (slurp, a temporary
 # folder per test, the repository root and the bundled examples), the runner of the `landsite`
-# executable, and the scenario builders.
+# executable (also as the user `nobody`, for the permission checks under root), and the scenario
+# builders.
 add_library(landsite_test_support STATIC support/alloc_counter.cpp support/files.cpp
-                                         support/process.cpp)
+                                         support/process.cpp support/unprivileged.cpp)
 target_include_directories(landsite_test_support PUBLIC ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(landsite_test_support PUBLIC GTest::gtest landsite_io)
 # The exit code of a sanitizer report (cmake/LandsiteOptions.cmake), for every suite that runs

@@ -10,6 +10,7 @@
 
 #include "cli/cli_test_support.hpp"
 #include "io/bad_scenarios.hpp"
+#include "support/unprivileged.hpp"
 
 namespace landsite::testing {
 namespace {
@@ -58,12 +59,18 @@ TEST_F(CliTest, ScenarioIsADirectory) {
 }
 
 TEST_F(CliTest, UnreadableScenarioWithoutPermission) {
-  if (::geteuid() == 0) GTEST_SKIP() << "root reads files whatever their permissions";
+  // Root reads files whatever their permissions: under root the command runs as nobody, in a
+  // folder nobody may enter but not write in (support/unprivileged.hpp).
+  open_to_others(dir_);
   const std::string file = put("secret.json", valid_scenario_text());
   std::filesystem::permissions(file, std::filesystem::perms::none);
-  expect_rejected(run_landsite({"solve", file, "--svg", path("out.svg")}), file,
+  expect_rejected(run_landsite_unprivileged({"solve", file, "--svg", path("out.svg")}), file,
                   {"ermission denied"});
   EXPECT_EQ(entries(), std::vector<std::string>{"secret.json"});
+  // The same file readable: the refusal was the permission, not the path.
+  std::filesystem::permissions(
+      file, std::filesystem::perms::owner_read | std::filesystem::perms::others_read);
+  EXPECT_EQ(run_landsite_unprivileged({"solve", file, "--json"}).exit_code, 0);
 }
 
 TEST_F(CliTest, UnreadableScenarioWhoseReadFails) {

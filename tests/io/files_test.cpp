@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "landsite/io.hpp"
+#include "support/unprivileged.hpp"
 
 namespace landsite {
 namespace {
@@ -81,14 +82,27 @@ TEST_F(FilesTest, EmptyPathIsAnError) {
   EXPECT_EQ(r.error().code, ErrorCode::kIo);
 }
 
+// What read_file said, as one line a forked child can hand back: "ok: <contents>" or
+// "<code>: <detail>".
+std::string read_outcome(const fs::path& p) {
+  const Expected<std::string> r = read_file(p);
+  return r.has_value() ? "ok: " + *r : testing::outcome_line(r.error());
+}
+
 TEST_F(FilesTest, UnreadableFileWithoutPermission) {
-  if (::geteuid() == 0) GTEST_SKIP() << "root reads files whatever their permissions";
+  // Root reads files whatever their permissions: under root the read runs as nobody, in a
+  // folder nobody may enter (support/unprivileged.hpp).
+  testing::open_to_others(dir_);
   put(dir_ / "secret.json", "{}");
   fs::permissions(dir_ / "secret.json", fs::perms::none);
-  const Expected<std::string> r = read_file(dir_ / "secret.json");
-  ASSERT_FALSE(r.has_value());
-  EXPECT_EQ(r.error().code, ErrorCode::kIo);
-  EXPECT_NE(r.error().detail.find("ermission denied"), std::string::npos) << r.error().detail;
+  const std::string denied =
+      testing::run_unprivileged([&] { return read_outcome(dir_ / "secret.json"); });
+  EXPECT_EQ(denied.rfind("io: ", 0), 0U) << denied;
+  EXPECT_NE(denied.find("ermission denied"), std::string::npos) << denied;
+  // Readable by others, the same file reads: the refusal was the permission.
+  fs::permissions(dir_ / "secret.json", fs::perms::owner_read | fs::perms::others_read);
+  EXPECT_EQ(testing::run_unprivileged([&] { return read_outcome(dir_ / "secret.json"); }),
+            "ok: {}");
 }
 
 TEST(Files, UnreadableFileWhoseReadFails) {
@@ -162,12 +176,16 @@ TEST_F(FilesTest, AtomicWriteUnderAFileFails) {
 }
 
 TEST_F(FilesTest, AtomicWriteIntoAReadOnlyFolderFailsAndKeepsTheOldFile) {
-  if (::geteuid() == 0) GTEST_SKIP() << "root writes into read-only folders";
+  // Root writes into read-only folders: under root the write runs as nobody.
   put(dir_ / "out.svg", "old");
-  fs::permissions(dir_, fs::perms::owner_read | fs::perms::owner_exec);
-  const auto err = write_file_atomically(dir_ / "out.svg", "new");
+  const fs::perms read_only = fs::perms::owner_read | fs::perms::owner_exec |
+                              fs::perms::others_read | fs::perms::others_exec;
+  fs::permissions(dir_, read_only);
+  const std::string answer = testing::run_unprivileged(
+      [&] { return testing::outcome_line(write_file_atomically(dir_ / "out.svg", "new")); });
   fs::permissions(dir_, fs::perms::owner_all);
-  ASSERT_TRUE(err.has_value());
+  EXPECT_EQ(answer.rfind("io: ", 0), 0U) << answer;
+  EXPECT_NE(answer.find("ermission denied"), std::string::npos) << answer;
   EXPECT_EQ(*read_file(dir_ / "out.svg"), "old");
   EXPECT_EQ(entries(), std::vector<std::string>{"out.svg"});
 }

@@ -21,6 +21,7 @@
 #include "gtest/gtest.h"
 #include "io/render_layout.hpp"
 #include "support/files.hpp"
+#include "support/unprivileged.hpp"
 
 namespace landsite {
 namespace {
@@ -283,17 +284,19 @@ TEST_F(RenderTest, UnwritableFolderIsAnIoError) {
     ASSERT_TRUE(sys.has_value());
     EXPECT_EQ(sys->code, ErrorCode::kIo);
   }
-  // A read-only folder (permissions do not bind the superuser, so only checked without it).
-  if (::geteuid() != 0) {
-    const fs::path ro = dir_ / "readonly";
-    fs::create_directory(ro);
-    fs::permissions(ro, fs::perms::owner_read | fs::perms::owner_exec);
-    const auto denied = render_to_file(s, o, ro / "landing.png");
-    ASSERT_TRUE(denied.has_value());
-    EXPECT_EQ(denied->code, ErrorCode::kIo);
-    fs::permissions(ro, fs::perms::owner_all);
-    EXPECT_TRUE(fs::is_empty(ro));
-  }
+  // A read-only folder. Permissions do not bind the superuser: under root the render runs as
+  // nobody (support/unprivileged.hpp).
+  const fs::path ro = dir_ / "readonly";
+  fs::create_directory(ro);
+  testing::open_to_others(dir_);
+  fs::permissions(ro, fs::perms::owner_read | fs::perms::owner_exec | fs::perms::others_read |
+                          fs::perms::others_exec);
+  const std::string denied = testing::run_unprivileged(
+      [&] { return testing::outcome_line(render_to_file(s, o, ro / "landing.png")); });
+  EXPECT_EQ(denied.rfind("io: ", 0), 0U) << denied;
+  EXPECT_NE(denied.find("ermission denied"), std::string::npos) << denied;
+  fs::permissions(ro, fs::perms::owner_all);
+  EXPECT_TRUE(fs::is_empty(ro));
 }
 
 TEST_F(RenderTest, TallRegionKeepsAPictureOfBoundedSize) {
