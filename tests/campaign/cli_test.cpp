@@ -217,12 +217,23 @@ TEST_F(CampaignCli, SigtermStopsAtAChunkBoundary) {
   const fs::path out = root_ / "stopped";
   const pid_t pid = spawn({"campaign", plan_.string(), "--out", out.string(), "--jobs", "1"});
   wait_for_chunks(out, 2);
-  ::kill(pid, SIGTERM);
+  // The signal at a known point: the run is frozen while chunks remain beyond the one in
+  // flight (one worker: at most one), SIGTERM is queued, and the handler runs as it continues.
+  ASSERT_EQ(::kill(pid, SIGSTOP), 0);
   int status = 0;
-  ::waitpid(pid, &status, 0);
+  ASSERT_EQ(::waitpid(pid, &status, WUNTRACED), pid);
+  ASSERT_TRUE(WIFSTOPPED(status)) << "the run ended before it could be stopped";
+  const std::size_t frozen_at = committed(out);
+  ASSERT_GE(frozen_at, 2U);
+  ASSERT_LE(frozen_at, 30U) << "no chunk left beyond the one in flight";
+  ASSERT_EQ(::kill(pid, SIGTERM), 0);
+  ASSERT_EQ(::kill(pid, SIGCONT), 0);
+  ASSERT_EQ(::waitpid(pid, &status, 0), pid);
   ASSERT_TRUE(WIFEXITED(status));
-  if (WEXITSTATUS(status) == 0) GTEST_SKIP() << "the run finished before the signal";
   EXPECT_EQ(WEXITSTATUS(status), 128 + SIGTERM);
+  // It stopped at the next boundary: the chunk in flight, if any, is the only one added.
+  EXPECT_GE(committed(out), frozen_at);
+  EXPECT_LE(committed(out), frozen_at + 1U);
   EXPECT_NE(slurp(root_ / "child.err").find("stopped by signal 15 at a chunk boundary"),
             std::string::npos)
       << slurp(root_ / "child.err");
