@@ -136,6 +136,7 @@ TEST(IntervalBound, IsNeverAboveTheExactAnswerAtAnyHeadingOfTheInterval) {
   HeadingSolver solver(s, index);
   std::mt19937 rng(21);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
+  int compared = 0;
   for (int i = 0; i < 40; ++i) {
     const Vec2 target{10.0 * unit(rng), 10.0 * unit(rng)};
     const double theta_m = -kPi + 2.0 * kPi * unit(rng);
@@ -147,8 +148,10 @@ TEST(IntervalBound, IsNeverAboveTheExactAnswerAtAnyHeadingOfTheInterval) {
       if (!f) continue;
       ASSERT_TRUE(b) << "a safe pose exists in the interval, so the bound must find a point";
       EXPECT_LE(b->distance, f->distance + 1e-12);
+      ++compared;
     }
   }
+  EXPECT_GT(compared, 100);  // most headings have a safe pose: not a check of nothing
 }
 
 TEST(Exact, RegionFullyCoveredByAHazardIsProvenInfeasible) {

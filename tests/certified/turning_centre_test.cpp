@@ -194,6 +194,7 @@ TEST(TurningCentre, BoundAboutAnyCentreIsNeverAboveTheExactAnswerInTheInterval) 
   std::mt19937 rng(41);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   int contact_centres = 0;
+  int compared = 0;  // headings with a safe pose, each checked against the bound
   for (int i = 0; i < 60; ++i) {
     const Vec2 target{10.0 * unit(rng), 10.0 * unit(rng)};
     const double theta_m = -kPi + 2.0 * kPi * unit(rng);
@@ -215,9 +216,11 @@ TEST(TurningCentre, BoundAboutAnyCentreIsNeverAboveTheExactAnswerInTheInterval) 
       if (!f) continue;
       ASSERT_TRUE(b) << "a safe pose exists in the interval, so the bound must find a point";
       EXPECT_LE(b->distance, f->distance + 1e-12) << "target " << i << " theta " << theta;
+      ++compared;
     }
   }
   EXPECT_GT(contact_centres, 10);
+  EXPECT_GT(compared, 40);
 }
 
 // The nearest free point to a segment target against the nearest free points to dense samples

@@ -194,6 +194,7 @@ TEST_F(DispersionCli, TinyErrorsLeaveEveryVerifiedPoseSafe) {
   const auto summary = nlohmann::json::parse(slurp(folder / "summary.json"));
   for (const std::string m : {"exact", "circle"}) {
     const auto& s = summary.at("touchdown_errors").at("per_method").at(m);
+    EXPECT_GT(counts[m].first, 0) << m;
     EXPECT_EQ(s.at("touchdowns").get<int>(), counts[m].first);
     EXPECT_DOUBLE_EQ(s.at("p_safe").get<double>(),
                      static_cast<double>(counts[m].second) / counts[m].first)
@@ -390,14 +391,17 @@ TEST_F(DispersionCli, DispersionQuickRunIsVerifiedAndOrderedInP) {
   }
   const auto summary = nlohmann::json::parse(slurp(folder / "summary.json"));
   double previous = -1.0;
+  int exact_rows = 0;
   for (const auto& row : summary.at("rows")) {
     if (row.at("method") != "exact") continue;
     if (!row.at("common_mean_offset_pct").is_number()) continue;
+    ++exact_rows;
     const double mean = row.at("common_mean_offset_pct").get<double>();
     EXPECT_GE(mean, previous - slack_pct) << row.dump();
     previous = mean;
     EXPECT_GE(row.at("min_bound").get<double>(), row.at("p_min").get<double>());
   }
+  EXPECT_GE(exact_rows, 2);  // a trend needs two levels of P
   const std::string svg = slurp(folder / "dispersion.svg");
   EXPECT_EQ(svg.rfind("<svg ", 0), 0u);
   EXPECT_NE(svg.find("exact (conforming)"), std::string::npos);

@@ -400,13 +400,16 @@ TEST(SignedDistance, EqualsEdgeToEdgeDistanceWhenApart) {
   }
   EXPECT_GT(apart, 1000);
   // Far from the origin the gap is the same as near it, to the coordinates' rounding.
+  int far_apart = 0;
   for (int t = 0; t < 500; ++t) {
     const Pair p = random_pair(rng);
     if (testing::brute_overlap(p.a, p.b)) continue;
+    ++far_apart;
     const Vec2 off{1e7, 1e7};
     EXPECT_NEAR(signed_distance(testing::shifted(p.a, off), testing::shifted(p.b, off)),
                 testing::brute_distance(p.a, p.b), 1e-8);
   }
+  EXPECT_GT(far_apart, 150);
 }
 
 TEST(SignedDistance, PenetrationDepthIsTheSmallestSeparatingTranslation) {

@@ -126,9 +126,11 @@ TEST(RobustScenario, TinyEllipsesKeepEveryCornerOfTheHazard) {
   // hazard must hold each hazard vertex at least min(A, B) inside, less the clean-up's
   // straightness tolerance (the sum is the exact one to within it, docs/certificate.md 8.1).
   std::mt19937 rng(6);
+  int hazards = 0;
   for (int t = 0; t < 3000; ++t) {
     const auto h = testing::random_far_hull(rng, 3 + t % 5);
     if (!h) continue;
+    ++hazards;
     Scenario s;
     s.region = {{-60.0, -60.0}, {60.0, 60.0}};
     s.lander = paper_lander();
@@ -140,6 +142,7 @@ TEST(RobustScenario, TinyEllipsesKeepEveryCornerOfTheHazard) {
           << "hazard " << t << ", a " << a;
     }
   }
+  EXPECT_GT(hazards, 2000);
 }
 
 TEST(ErrorBounds, RangesAreChecked) {

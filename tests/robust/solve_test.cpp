@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -141,17 +142,25 @@ TEST(RobustSolve, AnExpiredLimitTriesNothingAndSaysSo) {
 }
 
 // A limit that stops the splits' solves part way: whatever is returned is flagged, verified
-// with the true rotation, and never claimed optimal.
+// with the true rotation, and never claimed optimal. The limits are fractions of the time the
+// same solve takes unlimited on this machine (the faster of two runs), so each is reached.
 TEST(RobustSolve, AShortLimitStopsTheSplitsHonestly) {
   const Scenario s = load_example("paper_map");
   Planner planner(s);
-  for (const double limit : {1e-5, 1e-4, 1e-3}) {
-    SolveSettings settings;
-    settings.time_limit_s = limit;
-    settings.error_model = ErrorModel{0.08, 0.05, 0.3, 1.0 * kPi / 180.0};
-    settings.min_safe_probability = 0.99;
+  SolveSettings unlimited;
+  unlimited.error_model = ErrorModel{0.08, 0.05, 0.3, 1.0 * kPi / 180.0};
+  unlimited.min_safe_probability = 0.99;
+  const SolveResult full = planner.solve(*s.target, unlimited);
+  ASSERT_FALSE(full.time_limit_reached);
+  const double full_s = std::min(full.time_ms, planner.solve(*s.target, unlimited).time_ms) / 1e3;
+  std::size_t stopped = 0;
+  for (const double fraction : {1e-3, 1e-2, 0.1}) {
+    SolveSettings settings = unlimited;
+    settings.time_limit_s = fraction * full_s;
     const SolveResult r = planner.solve(*s.target, settings);
-    if (!r.time_limit_reached) continue;  // a fast machine may finish
+    EXPECT_TRUE(r.time_limit_reached) << fraction << " of " << full_s << " s";
+    if (!r.time_limit_reached) continue;
+    ++stopped;
     EXPECT_NE(r.status, Status::kOptimal);
     EXPECT_NE(r.status, Status::kInfeasible);
     if (r.pose) {
@@ -159,6 +168,7 @@ TEST(RobustSolve, AShortLimitStopsTheSplitsHonestly) {
       EXPECT_GE(r.safe_probability_bound, 0.99);
     }
   }
+  EXPECT_EQ(stopped, 3U);
 }
 
 }  // namespace
