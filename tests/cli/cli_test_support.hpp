@@ -2,13 +2,16 @@
 // Shared fixture of the command-line tests: a fresh temporary folder per test, and the checks
 // every rejected input must pass (FORMATS.md "Exit codes").
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
+#include "landsite/io.hpp"
 #include "support/process.hpp"
 
 namespace landsite::testing {
@@ -32,6 +35,21 @@ class CliTest : public ::testing::Test {
   TempDir tmp_;
   const std::filesystem::path dir_ = tmp_.path();
 };
+
+/// The scenario in `file`, loaded by the library (a failure to load fails the test).
+inline Scenario load(const std::string& file) {
+  Expected<LoadedScenario> r = load_scenario(file);
+  EXPECT_TRUE(r.has_value()) << file << ": " << (r ? "" : r.error().message());
+  return r ? std::move(r->scenario) : Scenario{};
+}
+
+/// A record's pose as the command line takes it, to full precision (17 significant digits
+/// round-trip).
+template <class Json>
+std::string pose_arg(const Json& pose) {
+  return fmt::format("{:.17g},{:.17g},{:.17g}", pose["x"].template get<double>(),
+                     pose["y"].template get<double>(), pose["theta"].template get<double>());
+}
 
 /// Exit code 2, nothing on stdout, exactly one line on stderr of the form
 /// `landsite: error: <file>: <item>: <reason>` containing each of `phrases`.

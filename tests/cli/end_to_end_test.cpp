@@ -23,22 +23,10 @@ namespace {
 
 using Json = nlohmann::ordered_json;
 
-Scenario load(const std::string& file) {
-  Expected<LoadedScenario> r = load_scenario(file);
-  EXPECT_TRUE(r.has_value()) << file << ": " << (r ? "" : r.error().message());
-  return r ? std::move(r->scenario) : Scenario{};
-}
-
 std::vector<std::string> keys_of(const Json& j) {
   std::vector<std::string> keys;
   for (const auto& [k, v] : j.items()) keys.push_back(k);
   return keys;
-}
-
-// A pose as the command line takes it, to full precision (17 significant digits round-trip).
-std::string pose_arg(const Json& pose) {
-  return fmt::format("{:.17g},{:.17g},{:.17g}", pose["x"].get<double>(), pose["y"].get<double>(),
-                     pose["theta"].get<double>());
 }
 
 // The FORMATS.md fields, in order, head every record.
@@ -126,8 +114,9 @@ TEST_F(CliTest, SolveJsonPrintsOneRecordWhosePosePassesVerify) {
   ASSERT_TRUE(s.target.has_value());
   EXPECT_EQ(j["target"][0].get<double>(), s.target->x);  // the file's own target
   EXPECT_EQ(j["target"][1].get<double>(), s.target->y);
-  // A found pose: proven optimal or at least feasible, whichever the default method claims.
-  EXPECT_TRUE(j["status"] == "optimal" || j["status"] == "feasible") << j.dump();
+  // The default method, exact, proves its pose optimal (FORMATS.md "Result records").
+  EXPECT_EQ(j["method"], "exact");
+  EXPECT_EQ(j["status"], "optimal") << j.dump();
   expect_pose_verifies(j, file);
 }
 
@@ -164,22 +153,37 @@ TEST_F(CliTest, SolveTargetsPrintsJsonLinesInFileOrder) {
   }
 }
 
-TEST_F(CliTest, SolveTargetsWithNoSafePoseExitsOne) {
-  const std::string file = put("blocked.json", blocked_scenario());
-  const std::string csv_file = put("targets.csv", "5,5\n2,8\n");
-  const ProcessResult r = run_landsite({"solve", file, "--targets", csv_file, "--json"});
+// Every target of a blocked map through `solve --targets`: exit 1, one record per target with
+// `status` and no pose.
+void expect_no_pose_records(const ProcessResult& r, const std::string& status) {
   EXPECT_EQ(r.exit_code, 1) << r.err;
   const std::vector<std::string> lines = lines_of(r.out);
   ASSERT_EQ(lines.size(), 2u) << r.out;
   for (std::size_t i = 0; i < lines.size(); ++i) {
     const Json j = Json::parse(lines[i]);
     expect_record_shape(j);
-    // No safe pose: proven infeasible or not found, whichever the method can claim.
-    EXPECT_TRUE(j["status"] == "no_solution" || j["status"] == "infeasible") << j.dump();
+    EXPECT_EQ(j["status"], status) << j.dump();
     EXPECT_TRUE(j["pose"].is_null());
     EXPECT_TRUE(j["offset"].is_null());
   }
   EXPECT_EQ(Json::parse(lines[1])["target"], Json::array({2, 8}));
+}
+
+TEST_F(CliTest, SolveTargetsWithNoSafePoseExitsOneAndExactProvesIt) {
+  // The default method, exact, searches every heading: it proves that no safe pose exists.
+  const std::string file = put("blocked.json", blocked_scenario());
+  const std::string csv_file = put("targets.csv", "5,5\n2,8\n");
+  expect_no_pose_records(run_landsite({"solve", file, "--targets", csv_file, "--json"}),
+                         "infeasible");
+}
+
+TEST_F(CliTest, SolveTargetsWithNoSafePoseExitsOneAndSweepFindsNone) {
+  // The sweep tries a finite set of headings: it finds no pose and proves nothing.
+  const std::string file = put("blocked.json", blocked_scenario());
+  const std::string csv_file = put("targets.csv", "5,5\n2,8\n");
+  expect_no_pose_records(
+      run_landsite({"solve", file, "--targets", csv_file, "--method", "sweep", "--json"}),
+      "no_solution");
 }
 
 TEST_F(CliTest, SolveWithNoSafePoseWritesNoPicture) {

@@ -169,14 +169,19 @@ TEST(ExperimentsRunTrials, KeptPlannersGiveTheResultsOfFreshOnes) {
   PlannerSet planners(s, 3);
   const auto a = run_trials(planners, first, methods, settings);
   ASSERT_TRUE(a);
-  // Built on a thread's first trial (a thread may find every trial taken: then none).
-  EXPECT_GE(planners.built(), 1U);
   const auto b = run_trials(planners, second, methods, settings);  // the same planners again
   const auto fresh = run_trials(s, second, methods, settings, 1);
   ASSERT_TRUE(b && fresh);
   for (std::size_t i = 0; i < second.size(); ++i) {
     for (std::size_t k = 0; k < methods.size(); ++k) expect_same(b->at(i, k), fresh->at(i, k), i);
   }
+  // How many of the three threads get a trial varies from run to run, so the count is checked
+  // with one slot: its thread takes every trial and builds one Planner, kept for both runs.
+  PlannerSet single(s, 1);
+  ASSERT_TRUE(run_trials(single, first, methods, settings));
+  EXPECT_EQ(single.built(), 1U);
+  ASSERT_TRUE(run_trials(single, second, methods, settings));
+  EXPECT_EQ(single.built(), 1U);
   // A slot whose thread gets no trial builds no Planner.
   PlannerSet many(s, 4);
   const auto one = run_trials(many, uniform_targets(s.region, 1, 1), methods, settings);
