@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -11,6 +12,14 @@
 
 namespace landsite::testing {
 namespace {
+
+// A record's pose as a --pose argument, every digit kept (17 significant digits round-trip).
+std::string full_pose(const nlohmann::json& pose) {
+  char text[96];
+  std::snprintf(text, sizeof text, "%.17g,%.17g,%.17g", pose["x"].get<double>(),
+                pose["y"].get<double>(), pose["theta"].get<double>());
+  return text;
+}
 
 void expect_usage_error(const std::vector<std::string>& args) {
   const ProcessResult r = run_landsite(args);
@@ -56,23 +65,18 @@ TEST(RobustCli, SolveRecordCarriesTheBoundsAndVerifyAgrees) {
   ASSERT_TRUE(j["pose"].is_object());
   EXPECT_EQ(j["dispersion"], nlohmann::json({0.2, 0.1, 45.0}));
   EXPECT_DOUBLE_EQ(j["heading_error"].get<double>(), 2.0);
-  const std::string pose = std::to_string(j["pose"]["x"].get<double>()) + "," +
-                           std::to_string(j["pose"]["y"].get<double>()) + "," +
-                           std::to_string(j["pose"]["theta"].get<double>());
-  // The printed pose is rounded to 6 digits: check it robustly with slightly smaller bounds.
+  // The pose as the record holds it (every digit): verified with the bounds it was solved for.
   const ProcessResult v =
-      run_landsite({"verify", example_path("paper_map.json"), "--pose", pose, "--dispersion",
-                    "0.19,0.09,45", "--heading-error", "1.9", "--json"});
+      run_landsite({"verify", example_path("paper_map.json"), "--pose", full_pose(j["pose"]),
+                    "--dispersion", "0.2,0.1,45", "--heading-error", "2", "--json"});
   EXPECT_EQ(v.exit_code, 0) << v.out << v.err;
   EXPECT_TRUE(nlohmann::json::parse(v.out)["robust"]["safe"].get<bool>());
   // The plain optimum is not robust.
   const ProcessResult plain = run_landsite({"solve", example_path("paper_map.json"), "--json"});
   const auto p = nlohmann::json::parse(plain.out);
-  const std::string plain_pose = std::to_string(p["pose"]["x"].get<double>()) + "," +
-                                 std::to_string(p["pose"]["y"].get<double>()) + "," +
-                                 std::to_string(p["pose"]["theta"].get<double>());
-  const ProcessResult vp = run_landsite({"verify", example_path("paper_map.json"), "--pose",
-                                         plain_pose, "--dispersion", "0.2,0.1,45", "--json"});
+  const ProcessResult vp =
+      run_landsite({"verify", example_path("paper_map.json"), "--pose", full_pose(p["pose"]),
+                    "--dispersion", "0.2,0.1,45", "--heading-error", "2", "--json"});
   EXPECT_EQ(vp.exit_code, 1) << vp.out;
 }
 
