@@ -80,6 +80,49 @@ std::string two_map_plan(const std::string& small_entry, const std::string& dem_
     "targets": {"per_map": 6, "seed": 9}, "chunk": 4})";
 }
 
+// The rows of a trials table against `landsite solve --targets` of their targets, method and
+// option set on the scenario file <map_name>.json in `dir`: the same status and pose, row by
+// row. One solve per (map, option set, method), its targets in table order.
+void expect_rows_equal_solve(const std::vector<std::string>& rows, const fs::path& dir) {
+  std::map<std::string, std::vector<std::vector<std::string>>> groups;
+  for (std::size_t i = 1; i < rows.size(); ++i) {
+    auto f = fields_of(rows[i]);
+    ASSERT_GE(f.size(), 14U) << rows[i];
+    groups[f[3] + "," + f[6] + "," + f[9]].push_back(std::move(f));
+  }
+  std::size_t compared = 0;
+  for (const auto& [key, group] : groups) {
+    SCOPED_TRACE(key);
+    const std::vector<std::string>& first = group.front();
+    std::string targets;
+    for (const auto& f : group) targets += f[7] + "," + f[8] + "\n";
+    const fs::path csv = dir / "targets.csv";
+    std::ofstream(csv) << targets;
+    std::vector<std::string> args{"solve",     (dir / (first[3] + ".json")).string(),
+                                  "--targets", csv.string(),
+                                  "--method",  first[9],
+                                  "--json"};
+    ASSERT_TRUE(first[6] == "plain" || first[6] == "margin") << first[6];
+    if (first[6] == "margin") args.insert(args.end(), {"--margin", "0.1"});
+    const ProcessResult r = run_landsite(args);
+    const auto records = lines_of(r.out);
+    ASSERT_EQ(records.size(), group.size()) << r.err;
+    for (std::size_t k = 0; k < group.size(); ++k) {
+      const auto& f = group[k];
+      const auto j = nlohmann::json::parse(records[k]);
+      EXPECT_EQ(j["status"], f[10]) << records[k];
+      ASSERT_EQ(j["pose"].is_object(), !f[11].empty()) << records[k];
+      if (!f[11].empty()) {
+        EXPECT_NEAR(j["pose"]["x"].get<double>(), std::stod(f[11]), 1e-9) << records[k];
+        EXPECT_NEAR(j["pose"]["y"].get<double>(), std::stod(f[12]), 1e-9) << records[k];
+        EXPECT_NEAR(j["pose"]["theta"].get<double>(), std::stod(f[13]), 1e-9) << records[k];
+      }
+      ++compared;
+    }
+  }
+  EXPECT_EQ(compared, rows.size() - 1);
+}
+
 TEST_F(TerrainPlan, TerrainMapsEqualLandsiteTerrainOutputAndEveryPoseIsVerified) {
   const std::string small = example_path("terrain_small.tif");
   const fs::path plan =
@@ -129,6 +172,9 @@ TEST_F(TerrainPlan, TerrainMapsEqualLandsiteTerrainOutputAndEveryPoseIsVerified)
   // Not a check of nothing: most trials of each map have a pose.
   EXPECT_GE(poses["small"], 12U);
   EXPECT_GE(poses["boulders"], 12U);
+  // Every row equals `landsite solve` on the scenario `landsite terrain` wrote: a route with
+  // no campaign code in it.
+  expect_rows_equal_solve(rows, root_);
   const auto summary = nlohmann::json::parse(slurp(root_ / "out" / "summary.json"));
   EXPECT_EQ(summary["plan"]["maps"][1]["terrain"]["input"], "dem.tif") << summary["plan"]["maps"];
 }
