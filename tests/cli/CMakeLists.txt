@@ -1,6 +1,7 @@
-# The command line through the real executable: every bad input, and the main jobs end to end.
-landsite_add_test(cli_tests bad_input_test.cpp end_to_end_test.cpp sanitizer_test.cpp
-                            shapes_cli_test.cpp)
+# The command line through the real executable: every bad input, the main jobs end to end,
+# every option with its effect.
+landsite_add_test(cli_tests bad_input_test.cpp end_to_end_test.cpp options_test.cpp
+                            sanitizer_test.cpp shapes_cli_test.cpp)
 target_link_libraries(cli_tests PRIVATE landsite_io landsite_core nlohmann_json::nlohmann_json
                                         fmt::fmt Boost::headers PkgConfig::CAIRO)
 
