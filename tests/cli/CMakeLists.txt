@@ -1,9 +1,14 @@
 # The command line through the real executable: every bad input, the main jobs end to end,
-# every option with its effect.
-landsite_add_test(cli_tests bad_input_test.cpp end_to_end_test.cpp options_test.cpp
-                            sanitizer_test.cpp shapes_cli_test.cpp)
+# every option with its effect and every error path.
+landsite_add_test(cli_tests bad_input_test.cpp end_to_end_test.cpp error_paths_test.cpp
+                            options_test.cpp sanitizer_test.cpp shapes_cli_test.cpp)
 target_link_libraries(cli_tests PRIVATE landsite_io landsite_core nlohmann_json::nlohmann_json
                                         fmt::fmt Boost::headers PkgConfig::CAIRO)
+
+# The error paths no command-line input reaches, through the library's entry points.
+landsite_add_test(library_error_paths_tests library_error_paths_test.cpp)
+target_link_libraries(library_error_paths_tests PRIVATE landsite_terrain landsite_geometry
+                      landsite_robust landsite_server landsite_generate nlohmann_json::nlohmann_json)
 
 # A sanitizer report exits LANDSITE_SANITIZER_EXIT_CODE: checked on a program with deliberate
 # defects, built with the same sanitizer flags (sanitizer_test.cpp).
