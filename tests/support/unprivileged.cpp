@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstdlib>
 #include <stdexcept>
 
 namespace landsite::testing {
@@ -50,6 +51,62 @@ std::string read_all(int fd) {
   }
 }
 
+// True when others may execute `p` (search it, for a folder).
+bool others_may_enter(const fs::path& p) {
+  std::error_code ec;
+  return (fs::status(p, ec).permissions() & fs::perms::others_exec) != fs::perms::none;
+}
+
+// True when `file` and every folder above it let others through.
+bool others_can_run(const fs::path& file) {
+  std::error_code ec;
+  fs::path p = fs::absolute(file, ec);
+  for (;;) {
+    if (!others_may_enter(p)) return false;
+    if (p == p.root_path() || !p.has_parent_path()) return true;
+    p = p.parent_path();
+  }
+}
+
+// The executable as nobody can run it: itself, or (a build under a private home folder) a copy
+// in a folder of the system's temporary folder that everyone may enter, made once and removed
+// when the test program ends.
+class ExecutableForNobody {
+ public:
+  ExecutableForNobody() {
+    const fs::path exe = landsite_exe();
+    if (others_can_run(exe)) {
+      path_ = exe.string();
+      return;
+    }
+    std::string dir = (fs::temp_directory_path() / "landsite_nobody_XXXXXX").string();
+    if (::mkdtemp(dir.data()) == nullptr) throw std::runtime_error("mkdtemp " + dir + " failed");
+    copy_dir_ = dir;
+    open_to_others(copy_dir_);
+    const fs::path copy = copy_dir_ / "landsite";
+    fs::copy_file(exe, copy);
+    fs::permissions(copy, fs::perms::owner_all | fs::perms::group_read | fs::perms::group_exec |
+                              fs::perms::others_read | fs::perms::others_exec);
+    path_ = copy.string();
+  }
+  ~ExecutableForNobody() {
+    std::error_code ec;
+    if (!copy_dir_.empty()) fs::remove_all(copy_dir_, ec);
+  }
+  ExecutableForNobody(const ExecutableForNobody&) = delete;
+  ExecutableForNobody& operator=(const ExecutableForNobody&) = delete;
+  [[nodiscard]] const std::string& path() const noexcept { return path_; }
+
+ private:
+  fs::path copy_dir_;
+  std::string path_;
+};
+
+const std::string& executable_for_nobody() {
+  static const ExecutableForNobody exe;
+  return exe.path();
+}
+
 }  // namespace
 
 bool running_as_root() { return ::geteuid() == 0; }
@@ -62,7 +119,7 @@ void open_to_others(const fs::path& dir) {
 ProcessResult run_landsite_unprivileged(const std::vector<std::string>& args, const fs::path& cwd) {
   if (!running_as_root()) return run_landsite(args, cwd);
   std::vector<std::string> all{std::string("--reuid=") + kUser, std::string("--regid=") + kGroup,
-                               "--clear-groups", "--", landsite_exe()};
+                               "--clear-groups", "--", executable_for_nobody()};
   all.insert(all.end(), args.begin(), args.end());
   ProcessResult r = run_process(kSetpriv, all, cwd);
   if (r.exit_code == kSanitizerExitCode) {
