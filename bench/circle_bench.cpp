@@ -93,8 +93,8 @@ struct Rig {
       : s(std::move(sc)),
         index(s.hazards),
         scan_index(s.hazards, HazardIndex::Mode::kScan),
-        solver(s, index),
-        scanning(s, scan_index) {}
+        solver({s, index}),
+        scanning({s, scan_index}) {}
   Scenario s;
   HazardIndex index;
   HazardIndex scan_index;

@@ -7,9 +7,8 @@
 
 namespace landsite {
 
-CircleSolver::CircleSolver(const Scenario& scenario, const HazardIndex& index)
-    : scenario_(scenario), index_(index) {
-  near_.reserve(scenario.hazards.size());
+CircleSolver::CircleSolver(const SolverInputs& in) : scenario_(in.scenario), index_(in.index) {
+  near_.reserve(scenario_.hazards.size());
 }
 
 std::optional<circle::FreeCentre> CircleSolver::nearest_centre(
@@ -94,8 +93,8 @@ double CircleSolver::hazard_distance(Vec2 p) {
   }
 }
 
-SolveResult CircleSolver::solve(Vec2 target, const SolveSettings& settings,
-                                const SolveContext& ctx) {
+SolveResult CircleSolver::solve_target(Vec2 target, const SolveSettings& settings,
+                                       const SolveContext& ctx) {
   using Clock = std::chrono::steady_clock;
   const auto start = Clock::now();
   SolveResult result;

@@ -28,21 +28,13 @@
 #include <vector>
 
 #include "circle/free_centre.hpp"
-#include "core/hazard_index.hpp"
-#include "core/solve_context.hpp"
 #include "core/solver.hpp"
-#include "landsite/scenario.hpp"
 
 namespace landsite {
 
 class CircleSolver final : public Solver {
  public:
-  /// Both must outlive the solver.
-  CircleSolver(const Scenario& scenario, const HazardIndex& index);
-
-  /// The circle method's result for `target` (see the file comment).
-  SolveResult solve(Vec2 target, const SolveSettings& settings,
-                    const SolveContext& ctx = {}) override;
+  explicit CircleSolver(const SolverInputs& in);
 
   /// The W-nearest free centre for a circle of radius r > 0, searching outward in doubling radii
   /// until one is found or the whole region is covered (then nullopt proves that no centre in
@@ -66,6 +58,10 @@ class CircleSolver final : public Solver {
   [[nodiscard]] const Stats& stats() const noexcept { return stats_; }
 
  private:
+  /// The circle method's result for `target` (see the file comment).
+  SolveResult solve_target(Vec2 target, const SolveSettings& settings,
+                           const SolveContext& ctx) override;
+
   const Scenario& scenario_;
   const HazardIndex& index_;
   std::vector<std::uint32_t> near_;

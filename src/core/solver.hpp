@@ -41,9 +41,17 @@ class Solver {
 
   /// The method's answer for `target`: every pose it holds has passed accept_if_verified
   /// (core/result.hpp), the deadline and keep-outs of `ctx` are honoured, and the status is
-  /// one of the method table's row (landsite/methods.hpp).
-  virtual SolveResult solve(Vec2 target, const SolveSettings& settings,
-                            const SolveContext& ctx) = 0;
+  /// one of the method table's row (landsite/methods.hpp). Not virtual, so that its default
+  /// context is stated once for every method (a default argument of a virtual function is the
+  /// static type's, not the override's).
+  SolveResult solve(Vec2 target, const SolveSettings& settings, const SolveContext& ctx = {}) {
+    return solve_target(target, settings, ctx);
+  }
+
+ private:
+  /// What a method implements: `solve` for one target.
+  virtual SolveResult solve_target(Vec2 target, const SolveSettings& settings,
+                                   const SolveContext& ctx) = 0;
 };
 
 /// Builds one method's solver (its workspaces sized for the scenario).

@@ -31,13 +31,14 @@ bool heap_after(const N& a, const N& b) {
 
 }  // namespace
 
-ExactSolver::ExactSolver(const Scenario& scenario, const HazardIndex& index)
-    : scenario_(scenario),
-      index_(index),
-      heading_(scenario, index),
+ExactSolver::ExactSolver(const SolverInputs& in)
+    : scenario_(in.scenario),
+      index_(in.index),
+      heading_(in.scenario, in.index),
       // Vertices that match within 1e-12 D_sr are the same up to the rounding of their
       // coordinates; anything looser is not a symmetry worth trusting.
-      symmetry_(rotational_symmetry(scenario.lander, 1e-3 * scenario.tolerance())) {
+      symmetry_(rotational_symmetry(in.scenario.lander, 1e-3 * in.scenario.tolerance())) {
+  const Scenario& scenario = scenario_;
   heading_.set_bound_slack(symmetry_.order * symmetry_.mismatch);
   // About the lander's size: most targets on a hazardous map have a safe pose that close, and
   // the obstacles that can reach it are few. (The W-norm stretches lengths by up to sqrt(q).)
@@ -51,6 +52,7 @@ ExactSolver::ExactSolver(const Scenario& scenario, const HazardIndex& index)
     placed_[h].resize(scenario.lander[h].size());
     placed_normals_[h].resize(scenario.lander[h].size());
   }
+  if (in.growth != nullptr) heading_.set_hazard_growth(in.growth->base, in.growth->shape);
 }
 
 bool ExactSolver::locally_safe(const Pose2& pose) {
@@ -250,8 +252,8 @@ void ExactSolver::search(Vec2 target, const Deadline& deadline, Outcome& out) {
   out.nodes += nodes;
 }
 
-SolveResult ExactSolver::solve(Vec2 target, const SolveSettings& settings,
-                               const SolveContext& ctx) {
+SolveResult ExactSolver::solve_target(Vec2 target, const SolveSettings& settings,
+                                      const SolveContext& ctx) {
   const auto start = Clock::now();
   tol_abs_ = settings.tolerance_or_default() * scenario_.d_sr();
   keep_outs_.clear();

@@ -42,8 +42,6 @@
 #include <optional>
 #include <vector>
 
-#include "core/hazard_index.hpp"
-#include "core/solve_context.hpp"
 #include "core/solver.hpp"
 #include "exact/heading_solver.hpp"
 #include "exact/symmetry.hpp"
@@ -52,18 +50,9 @@ namespace landsite {
 
 class ExactSolver final : public Solver {
  public:
-  /// Both must outlive the solver.
-  ExactSolver(const Scenario& scenario, const HazardIndex& index);
-
-  /// The certified nearest safe pose to `target` over every heading, F outside the keep-outs
-  /// of `ctx`, within the tolerance of `settings` and by the deadline of `ctx`.
-  SolveResult solve(Vec2 target, const SolveSettings& settings,
-                    const SolveContext& ctx = {}) override;
-
-  /// Hazard k is base[k] (+) growth: see HeadingSolver::set_hazard_growth.
-  void set_hazard_growth(std::vector<ConvexPolygon> base, std::vector<Vec2> growth) {
-    heading_.set_hazard_growth(std::move(base), std::move(growth));
-  }
+  /// The interval bound relaxes the base hazards of a grown map and adds the growth
+  /// (`in.growth`, docs/certificate.md section 8.1; HeadingSolver::set_hazard_growth).
+  explicit ExactSolver(const SolverInputs& in);
 
   /// The work that the last solve's per-interval loops counted (work_meter.hpp), for tests that
   /// count work instead of time.
@@ -78,6 +67,11 @@ class ExactSolver final : public Solver {
 
  private:
   using Clock = std::chrono::steady_clock;
+
+  /// The certified nearest safe pose to `target` over every heading, F outside the keep-outs
+  /// of `ctx`, within the tolerance of `settings` and by the deadline of `ctx`.
+  SolveResult solve_target(Vec2 target, const SolveSettings& settings,
+                           const SolveContext& ctx) override;
 
   struct Node {
     double lower;       // B(I), a proven lower bound for the interval

@@ -9,11 +9,11 @@ namespace landsite {
 
 using Clock = std::chrono::steady_clock;
 
-SweepSolver::SweepSolver(const Scenario& scenario, const HazardIndex& index)
-    : scenario_(scenario), heading_(scenario, index) {}
+SweepSolver::SweepSolver(const SolverInputs& in)
+    : scenario_(in.scenario), heading_(in.scenario, in.index) {}
 
-SolveResult SweepSolver::solve(Vec2 target, const SolveSettings& settings,
-                               const SolveContext& ctx) {
+SolveResult SweepSolver::solve_target(Vec2 target, const SolveSettings& settings,
+                                      const SolveContext& ctx) {
   const auto start = Clock::now();
   SolveResult result;
   result.method = Method::kSweep;

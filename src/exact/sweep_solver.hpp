@@ -7,8 +7,6 @@
 #include <chrono>
 #include <vector>
 
-#include "core/hazard_index.hpp"
-#include "core/solve_context.hpp"
 #include "core/solver.hpp"
 #include "exact/heading_solver.hpp"
 
@@ -16,11 +14,13 @@ namespace landsite {
 
 class SweepSolver final : public Solver {
  public:
-  SweepSolver(const Scenario& scenario, const HazardIndex& index);
-  SolveResult solve(Vec2 target, const SolveSettings& settings,
-                    const SolveContext& ctx = {}) override;
+  explicit SweepSolver(const SolverInputs& in);
 
  private:
+  /// The best of the sweep's headings for `target` (see the file comment).
+  SolveResult solve_target(Vec2 target, const SolveSettings& settings,
+                           const SolveContext& ctx) override;
+
   const Scenario& scenario_;
   HeadingSolver heading_;
   std::vector<ConvexPolygon> keep_outs_;  // the polygons of the running solve's keep-outs

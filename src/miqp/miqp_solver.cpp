@@ -35,14 +35,14 @@ Clock::time_point verification_deadline(Clock::time_point start, Clock::time_poi
 
 }  // namespace
 
-MiqpSolver::MiqpSolver(const Scenario& scenario, const HazardIndex& index)
-    : scenario_(scenario),
-      index_(index),
-      geometry_(preprocess(scenario)),
-      heading_(scenario, index) {
-  all_hazards_.resize(scenario.hazards.size());
+MiqpSolver::MiqpSolver(const SolverInputs& in)
+    : scenario_(in.scenario),
+      index_(in.index),
+      geometry_(preprocess(in.scenario)),
+      heading_(in.scenario, in.index) {
+  all_hazards_.resize(scenario_.hazards.size());
   for (std::uint32_t k = 0; k < all_hazards_.size(); ++k) all_hazards_[k] = k;
-  near_.reserve(scenario.hazards.size());
+  near_.reserve(scenario_.hazards.size());
 }
 
 int MiqpSolver::reference_count(const MiqpSettings& settings) noexcept {
@@ -147,7 +147,8 @@ bool MiqpSolver::repair_reference_headings(Vec2 target, const MiqpSettings& sett
   return result.pose.has_value();
 }
 
-SolveResult MiqpSolver::solve(Vec2 target, const SolveSettings& settings, const SolveContext& ctx) {
+SolveResult MiqpSolver::solve_target(Vec2 target, const SolveSettings& settings,
+                                     const SolveContext& ctx) {
   const auto start = Clock::now();
   SolveResult result;
   result.method = settings.method;
@@ -280,7 +281,7 @@ SolveResult MiqpSolver::solve(Vec2 target, const SolveSettings& settings, const 
 MiqpExport export_instance(const Scenario& scenario, Vec2 target, const SolveSettings& settings,
                            double theta_ref_rad, bool all_hazards) {
   const HazardIndex index(scenario.hazards);
-  const MiqpSolver solver(scenario, index);
+  const MiqpSolver solver(SolverInputs{scenario, index});
   // Hazards farther than the lander's radius from the region cannot touch it.
   const std::vector<std::uint32_t> near = solver.hazards_within_reach();
   const std::span<const std::uint32_t> hazards =

@@ -22,8 +22,6 @@
 #include <span>
 #include <vector>
 
-#include "core/hazard_index.hpp"
-#include "core/solve_context.hpp"
 #include "core/solver.hpp"
 #include "exact/heading_solver.hpp"
 #include "miqp/branch_and_bound.hpp"
@@ -34,14 +32,8 @@ namespace landsite {
 /// Set up once per scenario (Alg. 1 and the workspaces); solve many targets. Not thread-safe.
 class MiqpSolver final : public Solver {
  public:
-  /// Both must outlive the solver. Runs Alg. 1 once.
-  MiqpSolver(const Scenario& scenario, const HazardIndex& index);
-
-  /// Preconditions: settings.method is kFine or kCoarse (anything else gives no_solution).
-  /// Keep-outs of `ctx` are more pairs: the point F outside each keep-out polygon
-  /// (formulation.hpp keep_out_geometry); the repair honours them too.
-  SolveResult solve(Vec2 target, const SolveSettings& settings,
-                    const SolveContext& ctx = {}) override;
+  /// Runs Alg. 1 once.
+  explicit MiqpSolver(const SolverInputs& in);
 
   /// The Alg. 2 options that `solve` uses at one reference angle over `position_box`.
   [[nodiscard]] FormulationOptions formulation_options(Vec2 target, const SolveSettings& settings,
@@ -79,6 +71,12 @@ class MiqpSolver final : public Solver {
   [[nodiscard]] const MiqpGeometry& geometry() const noexcept { return geometry_; }
 
  private:
+  /// Preconditions: settings.method is kFine or kCoarse (anything else gives no_solution).
+  /// Keep-outs of `ctx` are more pairs: the point F outside each keep-out polygon
+  /// (formulation.hpp keep_out_geometry); the repair honours them too.
+  SolveResult solve_target(Vec2 target, const SolveSettings& settings,
+                           const SolveContext& ctx) override;
+
   struct Candidate {
     double cost;
     Vec3 z;

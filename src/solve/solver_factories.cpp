@@ -14,24 +14,9 @@
 namespace landsite {
 namespace {
 
-std::unique_ptr<Solver> make_sweep(const SolverInputs& in) {
-  return std::make_unique<SweepSolver>(in.scenario, in.index);
-}
-
-// The exact method's interval bound uses the growth of a grown map (docs/certificate.md 8.1).
-std::unique_ptr<Solver> make_exact(const SolverInputs& in) {
-  auto solver = std::make_unique<ExactSolver>(in.scenario, in.index);
-  if (in.growth != nullptr) solver->set_hazard_growth(in.growth->base, in.growth->shape);
-  return solver;
-}
-
-// Fine and coarse are one solver, which reads the search set from the settings' method.
-std::unique_ptr<Solver> make_miqp(const SolverInputs& in) {
-  return std::make_unique<MiqpSolver>(in.scenario, in.index);
-}
-
-std::unique_ptr<Solver> make_circle(const SolverInputs& in) {
-  return std::make_unique<CircleSolver>(in.scenario, in.index);
+template <class MethodSolver>
+std::unique_ptr<Solver> make(const SolverInputs& in) {
+  return std::make_unique<MethodSolver>(in);
 }
 
 struct FactoryRow {
@@ -41,11 +26,12 @@ struct FactoryRow {
 };
 
 constexpr auto kFactories = std::to_array<FactoryRow>({
-    {Method::kSweep, make_sweep, Method::kSweep},
-    {Method::kExact, make_exact, Method::kExact},
-    {Method::kFine, make_miqp, Method::kFine},
-    {Method::kCoarse, make_miqp, Method::kFine},  // one MIQP set-up (Alg. 1) for both
-    {Method::kCircle, make_circle, Method::kCircle},
+    {Method::kSweep, make<SweepSolver>, Method::kSweep},
+    {Method::kExact, make<ExactSolver>, Method::kExact},
+    // Fine and coarse are one solver, which reads the search set from the settings' method.
+    {Method::kFine, make<MiqpSolver>, Method::kFine},
+    {Method::kCoarse, make<MiqpSolver>, Method::kFine},  // one MIQP set-up (Alg. 1) for both
+    {Method::kCircle, make<CircleSolver>, Method::kCircle},
 });
 static_assert(kFactories.size() == kMethodCount, "every Method needs its solver factory");
 

@@ -46,8 +46,8 @@ TEST_P(ExactAgainstSweep, NeverWorseThanTheSweepAndTheBoundNeverAboveIt) {
       random_map(c.seed, 16, 10.0, 0.3, 1.6, c.lopsided ? lopsided_lander() : paper_lander());
   if (c.weighted) s.weights = {1.0, 2.5};
   const HazardIndex index(s.hazards);
-  ExactSolver exact(s, index);
-  SweepSolver sweep(s, index);
+  ExactSolver exact({s, index});
+  SweepSolver sweep({s, index});
   HeadingSolver single(s, index);
   std::mt19937 rng(c.seed);
   std::uniform_real_distribution<double> coord(0.5, 9.5);
@@ -178,7 +178,7 @@ TEST(Exact, AFootReachingOverTheRegionEdgeStandsOutsideAHazardThatFillsTheRegion
   s.lander = {polygon({{1.0, -0.1}, {1.2, -0.1}, {1.2, 0.1}, {1.0, 0.1}})};
   s.hazards = {polygon({{0.0, 0.0}, {4.0, 0.0}, {4.0, 4.0}, {0.0, 4.0}})};
   const HazardIndex index(s.hazards);
-  ExactSolver solver(s, index);
+  ExactSolver solver({s, index});
   const SolveResult r = solver.solve({2.0, 2.0}, SolveSettings{});
   ASSERT_EQ(r.status, Status::kOptimal);
   ASSERT_TRUE(r.pose);
@@ -336,8 +336,8 @@ TEST(Symmetry, SearchingOnePeriodGivesTheSameOptimumAsTheWholeCircle) {
     Scenario broken = s;
     broken.lander.push_back(polygon({{0.0, 0.0}, {0.01, 0.0}, {0.0, 0.01}}));  // inside the body
     const HazardIndex index(s.hazards);
-    ExactSolver symmetric(s, index);
-    ExactSolver whole(broken, index);
+    ExactSolver symmetric({s, index});
+    ExactSolver whole({broken, index});
     ASSERT_EQ(symmetric.symmetry().order, 4);
     ASSERT_EQ(whole.symmetry().order, 1);
     const SolveResult a = symmetric.solve(*s.target, SolveSettings{});

@@ -81,7 +81,7 @@ bool circle_free(const Scenario& s, Vec2 p, double r, double tol) {
 class CircleRig {
  public:
   explicit CircleRig(Scenario s, HazardIndex::Mode mode = HazardIndex::Mode::kTree)
-      : s_(std::move(s)), index_(s_.hazards, mode), solver_(s_, index_) {}
+      : s_(std::move(s)), index_(s_.hazards, mode), solver_({s_, index_}) {}
   // As the Planner does: the settings' time limit is the context's deadline.
   SolveResult solve(Vec2 target, const SolveSettings& st) {
     return solver_.solve(target, st, SolveContext{Deadline::after(st.time_limit_or_default()), {}});
@@ -455,7 +455,7 @@ TEST(CircleRandom, RecordsDoNotDependOnSolveOrder) {
 TEST(CircleRandom, WarmKernelSolveDoesNotAllocate) {
   const Scenario s = random_scenario(3, 12, {1.0, 4.0});
   HazardIndex index(s.hazards);
-  CircleSolver solver(s, index);
+  CircleSolver solver({s, index});
   const Vec2 target = s.hazards.front().vertex_centroid();
   const auto first = solver.nearest_centre(target, s.lander_radius());
   const long before = test::allocation_count();

@@ -142,7 +142,7 @@ TEST(HeadingSolverDeadline, PastItsDeadlineASolveStopsWithinOneReadingOfWork) {
 TEST(ExactDeadline, AnExpiredDeadlineAnswersAtOnceWithTheTrivialBoundAndTheFlag) {
   const Scenario s = paper_map_with_large_hazard();
   const HazardIndex index(s.hazards);
-  ExactSolver solver(s, index);
+  ExactSolver solver({s, index});
   std::int64_t readings = 0;
   const SolveResult r = solver.solve(*s.target, SolveSettings{},
                                      SolveContext{Deadline::after_readings(readings), {}});
@@ -161,7 +161,7 @@ TEST(ExactDeadline, AnExpiredDeadlineAnswersAtOnceWithTheTrivialBoundAndTheFlag)
 void expect_honest_stops(const Scenario& s, Vec2 target, const std::vector<int>& stops,
                          double optimum_above) {
   const HazardIndex index(s.hazards);
-  ExactSolver solver(s, index);
+  ExactSolver solver({s, index});
   int feasible = 0;
   for (const int n : stops) {
     SCOPED_TRACE("readings " + std::to_string(n));
@@ -209,7 +209,7 @@ TEST(ExactDeadline, AStopBetweenIntervalsGivesAValidBoundUpToTheCertifiedAnswer)
   // answer is the certified one). The optimum lies within the tolerance above the bound.
   const Scenario s = testing::random_map(9, 40);
   const HazardIndex index(s.hazards);
-  ExactSolver solver(s, index);
+  ExactSolver solver({s, index});
   const SolveResult certified = solver.solve(*s.target, SolveSettings{});
   ASSERT_EQ(certified.status, Status::kOptimal);
   const std::vector<int> stops = every(1, 400, 3);
@@ -225,7 +225,7 @@ TEST(ExactDeadline, AStopBetweenIntervalsGivesAValidBoundUpToTheCertifiedAnswer)
 TEST(ExactDeadline, KeepOutsAreHonouredByAStoppedSearch) {
   const Scenario s = testing::random_map(9, 40);
   const HazardIndex index(s.hazards);
-  ExactSolver solver(s, index);
+  ExactSolver solver({s, index});
   const SolveResult first = solver.solve(*s.target, SolveSettings{});
   ASSERT_TRUE(first.pose.has_value());
   const double radius = 2.0 * s.lander_radius();
@@ -244,7 +244,7 @@ TEST(ExactDeadline, KeepOutsAreHonouredByAStoppedSearch) {
 TEST(SweepDeadline, AnExpiredDeadlineSolvesNoHeading) {
   const Scenario s = paper_map_with_large_hazard();
   const HazardIndex index(s.hazards);
-  SweepSolver sweep(s, index);
+  SweepSolver sweep({s, index});
   SolveSettings settings;
   settings.method = Method::kSweep;
   std::int64_t readings = 0;
@@ -258,7 +258,7 @@ TEST(SweepDeadline, AnExpiredDeadlineSolvesNoHeading) {
 TEST(SweepDeadline, AStopMidSweepGivesAVerifiedPoseOfTheHeadingsDone) {
   const Scenario s = testing::random_map(9, 40);
   const HazardIndex index(s.hazards);
-  SweepSolver sweep(s, index);
+  SweepSolver sweep({s, index});
   SolveSettings settings;
   settings.method = Method::kSweep;
   settings.headings = 36;

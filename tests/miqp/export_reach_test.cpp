@@ -42,9 +42,9 @@ TEST(ExportReach, EveryDroppedHazardIsOutOfReachOfEveryPoseInTheRegion) {
     const Scenario s = ring_map(rng);
     const HazardIndex index(s.hazards);
     const HazardIndex scan(s.hazards, HazardIndex::Mode::kScan);
-    const MiqpSolver solver(s, index);
+    const MiqpSolver solver({s, index});
     const std::vector<std::uint32_t> kept = solver.hazards_within_reach();
-    EXPECT_EQ(kept, MiqpSolver(s, scan).hazards_within_reach());
+    EXPECT_EQ(kept, MiqpSolver({s, scan}).hazards_within_reach());
     EXPECT_TRUE(std::is_sorted(kept.begin(), kept.end()));
     // The map of the dropped hazards only.
     Scenario dropped = s;
@@ -78,7 +78,7 @@ TEST(ExportReach, HazardsTouchingTheBorderStripAreKept) {
   s.hazards.push_back(test::polygon({{x + 0.9 * r, y}, {x + 3 * r, y - r}, {x + 3 * r, y + r}}));
   s.hazards.push_back(test::polygon({{x + 1.1 * r, y}, {x + 3 * r, y - r}, {x + 3 * r, y + r}}));
   const HazardIndex index(s.hazards);
-  const MiqpSolver solver(s, index);
+  const MiqpSolver solver({s, index});
   const std::vector<std::uint32_t> kept = solver.hazards_within_reach();
   const auto n = static_cast<std::uint32_t>(s.hazards.size());
   EXPECT_TRUE(std::binary_search(kept.begin(), kept.end(), n - 2));
