@@ -3,8 +3,6 @@
 #include <fmt/core.h>
 
 #include <algorithm>
-#include <charconv>
-#include <cmath>
 #include <filesystem>
 #include <system_error>
 #include <vector>
@@ -12,27 +10,6 @@
 #include "landsite/frontend.hpp"
 
 namespace landsite::cli {
-
-std::optional<std::vector<double>> parse_numbers(std::string_view text) {
-  std::vector<double> values;
-  std::size_t start = 0;
-  while (start <= text.size()) {
-    const std::size_t comma = std::min(text.find(',', start), text.size());
-    std::string_view field = text.substr(start, comma - start);
-    while (!field.empty() && field.front() == ' ') field.remove_prefix(1);
-    while (!field.empty() && field.back() == ' ') field.remove_suffix(1);
-    if (!field.empty() && field.front() == '+') field.remove_prefix(1);
-    double v = 0.0;
-    const auto [end, ec] = std::from_chars(field.data(), field.data() + field.size(), v);
-    if (field.empty() || ec != std::errc() || end != field.data() + field.size() ||
-        !std::isfinite(v)) {
-      return std::nullopt;
-    }
-    values.push_back(v);
-    start = comma + 1;
-  }
-  return values;
-}
 
 std::string bundled_example(std::string_view name) {
   namespace fs = std::filesystem;

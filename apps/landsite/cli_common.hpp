@@ -14,6 +14,7 @@
 #include "landsite/expected.hpp"
 #include "landsite/geometry.hpp"
 #include "landsite/io.hpp"
+#include "landsite/options.hpp"  // parse_numbers
 #include "landsite/solve.hpp"
 
 namespace landsite::cli {
@@ -61,8 +62,6 @@ bool finish_solver_options(std::span<const Method> methods, const SolveSettings&
 
 /// "X,Y" -> point; nullopt unless exactly two finite numbers.
 std::optional<Vec2> parse_point(std::string_view text);
-/// Comma-separated finite numbers (surrounding spaces allowed); nullopt on anything else.
-std::optional<std::vector<double>> parse_numbers(std::string_view text);
 /// "X,Y,THETA" (theta in radians) -> pose; nullopt unless exactly three finite numbers.
 std::optional<Pose2> parse_pose(std::string_view text);
 

@@ -8,7 +8,6 @@
 #include <fmt/core.h>
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <cstdint>
 #include <memory>
@@ -38,22 +37,10 @@ struct GenerateOptions {
   DemSettings dem_settings;
 };
 
-// "a,b,c,..." -> exactly `count` finite numbers, or nothing.
+// "a,b,c,..." -> exactly `count` finite numbers (parse_numbers), or nothing.
 std::optional<std::vector<double>> numbers(const std::string& text, std::size_t count) {
-  std::vector<double> out;
-  std::size_t start = 0;
-  while (start <= text.size()) {
-    const std::size_t comma = std::min(text.find(',', start), text.size());
-    double v = 0.0;
-    const char* first = text.data() + start;
-    const char* last = text.data() + comma;
-    while (first < last && *first == ' ') ++first;
-    const auto [end, ec] = std::from_chars(first, last, v);
-    if (first == last || ec != std::errc() || end != last || !std::isfinite(v)) return {};
-    out.push_back(v);
-    start = comma + 1;
-  }
-  if (out.size() != count) return {};
+  auto out = parse_numbers(text);
+  if (!out || out->size() != count) return std::nullopt;
   return out;
 }
 

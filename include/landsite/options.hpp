@@ -34,6 +34,13 @@ struct OptionInfo {
   }
 };
 
+/// A finite number, the whole text (a leading '+' and surrounding spaces allowed); nullopt
+/// otherwise. How every front end reads a number given as text.
+std::optional<double> parse_number(std::string_view text);
+/// Comma-separated finite numbers, each read as parse_number reads it; nullopt when any field
+/// is not one (an empty field included).
+std::optional<std::vector<double>> parse_numbers(std::string_view text);
+
 /// Every solve option except `method`, which selects the row of the method table.
 std::span<const OptionInfo> solve_options() noexcept;
 /// The option of that name (without dashes); nullptr otherwise.

@@ -8,15 +8,7 @@
 #include <vector>
 
 namespace landsite {
-namespace {
 
-std::string flag_name(std::string_view name) { return "--" + std::string(name); }
-
-Unexpected usage(std::string_view name, std::string detail) {
-  return make_error(ErrorCode::kUsage, flag_name(name), std::move(detail));
-}
-
-// A finite number, the whole text (leading '+' and surrounding spaces allowed).
 std::optional<double> parse_number(std::string_view text) {
   while (!text.empty() && text.front() == ' ') text.remove_prefix(1);
   while (!text.empty() && text.back() == ' ') text.remove_suffix(1);
@@ -27,6 +19,26 @@ std::optional<double> parse_number(std::string_view text) {
     return {};
   }
   return v;
+}
+
+std::optional<std::vector<double>> parse_numbers(std::string_view text) {
+  std::vector<double> values;
+  for (std::string_view rest = text;;) {
+    const std::size_t comma = rest.find(',');
+    const auto v = parse_number(rest.substr(0, comma));
+    if (!v) return std::nullopt;
+    values.push_back(*v);
+    if (comma == std::string_view::npos) return values;
+    rest.remove_prefix(comma + 1);
+  }
+}
+
+namespace {
+
+std::string flag_name(std::string_view name) { return "--" + std::string(name); }
+
+Unexpected usage(std::string_view name, std::string detail) {
+  return make_error(ErrorCode::kUsage, flag_name(name), std::move(detail));
 }
 
 enum class Range { kPositive, kNonNegative, kAny, kUnit };
@@ -161,19 +173,12 @@ Expected<void> set_constraint_form(SolveSettings& s, std::string_view t) {
 // the expected form, "A,B[,ANGLE_DEG]").
 Expected<void> read_list(std::string_view name, std::string_view text, std::size_t lo,
                          std::size_t hi, std::string_view shape, std::vector<double>& out) {
-  out.clear();
-  for (std::string_view rest = text;;) {
-    const std::size_t comma = rest.find(',');
-    const auto v = parse_number(rest.substr(0, comma));
-    if (!v) break;
-    out.push_back(*v);
-    if (comma == std::string_view::npos) {
-      if (out.size() >= lo && out.size() <= hi) return {};
-      break;
-    }
-    rest.remove_prefix(comma + 1);
+  auto values = parse_numbers(text);
+  if (!values || values->size() < lo || values->size() > hi) {
+    return usage(name, "'" + std::string(text) + "' is not " + std::string(shape));
   }
-  return usage(name, "'" + std::string(text) + "' is not " + std::string(shape));
+  out = std::move(*values);
+  return {};
 }
 
 constexpr double kRadPerDeg = kPi / 180.0;

@@ -3,8 +3,10 @@
 
 #include <gtest/gtest.h>
 
+#include <optional>
 #include <set>
 #include <string>
+#include <vector>
 
 #include "landsite/landsite.hpp"
 #include "support/maps.hpp"
@@ -103,6 +105,21 @@ TEST(OptionTable, BadValuesNameTheOption) {
   // Nothing was stored by a refused value.
   EXPECT_EQ(options_set(s).contains(SolveOption::kTimeLimit), false);
   EXPECT_FALSE(s.headings.has_value());
+}
+
+// The number reader of every front end (the option table, the command line's points and
+// poses): a field is a finite decimal, a leading '+' and spaces around it allowed.
+TEST(OptionTable, NumberListsAcceptEveryFieldOrNone) {
+  const std::optional<std::vector<double>> read = parse_numbers(" 1.5, +2 ,-3e2,0");
+  ASSERT_TRUE(read.has_value());
+  EXPECT_EQ(*read, (std::vector<double>{1.5, 2.0, -300.0, 0.0}));
+  EXPECT_EQ(parse_numbers("7"), (std::vector<double>{7.0}));
+  for (const char* bad : {"", " ", "1,", ",1", "1,,2", "1;2", "1,two", "1,inf", "nan", "1e999",
+                          "0x10", "1 2", "++1", "1,2 ,+"}) {
+    EXPECT_FALSE(parse_numbers(bad).has_value()) << "'" << bad << "'";
+  }
+  EXPECT_EQ(parse_number(" +0.25 "), 0.25);
+  EXPECT_FALSE(parse_number("0.25m").has_value());
 }
 
 TEST(CheckSettings, AnOptionTheMethodIgnoresIsAUsageErrorNamingBoth) {
