@@ -715,7 +715,7 @@ PYBIND11_MODULE(landsite, m) {
   m.def(
       "render_to_file",
       [](const Scenario& s, const RenderOptions& options, const std::filesystem::path& path) {
-        if (const auto error = render_to_file(s, options, path)) raise_error(*error);
+        if (const auto error = render_to_file(s, options, path); !error) raise_error(error.error());
       },
       "scenario"_a, "options"_a, "path"_a,
       "Writes an SVG, PNG or PDF picture chosen by the extension, atomically. Raises OSError "
@@ -753,12 +753,13 @@ PYBIND11_MODULE(landsite, m) {
                                               : input.string());
         const std::string text = scenario_to_json_text(vectorised->scenario);
         if (hazard_raster) {
-          if (auto err = write_mask_geotiff(*hazard_raster, vectorised->decision)) {
-            raise_error(*err, hazard_raster->string());
+          if (auto err = write_mask_geotiff(*hazard_raster, vectorised->decision); !err) {
+            raise_error(err.error(), hazard_raster->string());
           }
         }
         if (output) {
-          if (auto err = write_file_atomically(*output, text)) raise_error(*err, output->string());
+          if (auto err = write_file_atomically(*output, text); !err)
+            raise_error(err.error(), output->string());
         }
         const TerrainReport& r = vectorised->report;
         py::dict counts;

@@ -55,8 +55,8 @@ int run_convert(const ConvertOptions& o) {
     }
     text = scenario_to_json_text(loaded->scenario);
   }
-  if (auto err = write_file_atomically(o.output, text)) {
-    report_error(o.output, *err);
+  if (auto err = write_file_atomically(o.output, text); !err) {
+    report_error(o.output, err.error());
     return kExitBadInput;
   }
   return kExitOk;

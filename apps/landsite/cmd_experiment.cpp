@@ -93,8 +93,8 @@ int run_grid_command(const GridOptions& o) {
     if (!point_or_report("--target", o.target, p)) return kExitBadInput;
     config.target = p;
   }
-  if (auto err = ex::check_output_folder(o.out)) {
-    report_error("--out", *err);
+  if (auto err = ex::check_output_folder(o.out); !err) {
+    report_error("--out", err.error());
     return kExitBadInput;
   }
   const auto scenario = load_scenario_or_report(o.scenario_path);
@@ -104,10 +104,13 @@ int run_grid_command(const GridOptions& o) {
     report_error(o.scenario_path, trial.error());
     return kExitBadInput;
   }
-  if (auto err = ex::write_folder_atomically(o.out, [&](const fs::path& dir) {
-        return ex::write_grid_files(*scenario, config, *trial, dir);
-      })) {
-    report_error("--out", *err);
+  if (auto err = ex::write_folder_atomically(o.out,
+                                             [&](const fs::path& dir) {
+                                               return ex::write_grid_files(*scenario, config,
+                                                                           *trial, dir);
+                                             });
+      !err) {
+    report_error("--out", err.error());
     return kExitBadInput;
   }
   print_offsets(*trial);
@@ -140,8 +143,8 @@ int run_table1_command(const Table1Options& o) {
   config.jobs = o.jobs;
   if (!point_or_report("--dense", o.dense, config.dense)) return kExitBadInput;
   if (!point_or_report("--large", o.large, config.large)) return kExitBadInput;
-  if (auto err = ex::check_output_folder(o.out)) {
-    report_error("--out", *err);
+  if (auto err = ex::check_output_folder(o.out); !err) {
+    report_error("--out", err.error());
     return kExitBadInput;
   }
   const auto scenario = load_scenario_or_report(o.scenario_path);
@@ -151,10 +154,13 @@ int run_table1_command(const Table1Options& o) {
     report_error(o.scenario_path, table.error());
     return kExitBadInput;
   }
-  if (auto err = ex::write_folder_atomically(o.out, [&](const fs::path& dir) {
-        return ex::write_table1_files(*scenario, config, *table, dir);
-      })) {
-    report_error("--out", *err);
+  if (auto err = ex::write_folder_atomically(o.out,
+                                             [&](const fs::path& dir) {
+                                               return ex::write_table1_files(*scenario, config,
+                                                                             *table, dir);
+                                             });
+      !err) {
+    report_error("--out", err.error());
     return kExitBadInput;
   }
   for (const ex::PickedTrial& t : table->trials) {
@@ -191,8 +197,8 @@ std::string link_prefix(const fs::path& doc, const fs::path& to) {
 int run_paper_command(const PaperOptions& o) {
   const auto methods = methods_or_report(o.methods);
   if (!methods) return kExitBadInput;
-  if (auto err = ex::check_output_folder(o.out)) {
-    report_error("--out", *err);
+  if (auto err = ex::check_output_folder(o.out); !err) {
+    report_error("--out", err.error());
     return kExitBadInput;
   }
   if (!o.doc.empty()) {
@@ -238,17 +244,20 @@ int run_paper_command(const PaperOptions& o) {
     report_error("", run.error());
     return kExitBadInput;
   }
-  if (auto err = ex::write_folder_atomically(o.out, [&](const fs::path& dir) {
-        return ex::write_paper_files(*map, *grid_map, config, *run, dir);
-      })) {
-    report_error("--out", *err);
+  if (auto err = ex::write_folder_atomically(o.out,
+                                             [&](const fs::path& dir) {
+                                               return ex::write_paper_files(*map, *grid_map, config,
+                                                                            *run, dir);
+                                             });
+      !err) {
+    report_error("--out", err.error());
     return kExitBadInput;
   }
   if (!o.doc.empty()) {
     const std::string md =
         ex::results_markdown(*map, *grid_map, config, *run, link_prefix(o.doc, o.out));
-    if (auto err = write_file_atomically(o.doc, md)) {
-      report_error(o.doc, *err);
+    if (auto err = write_file_atomically(o.doc, md); !err) {
+      report_error(o.doc, err.error());
       return kExitBadInput;
     }
   }
@@ -300,8 +309,8 @@ bool dispersion_config_or_report(const DispersionOptions& o, ex::DispersionConfi
   config.samples = o.samples;
   config.jobs = o.jobs;
   if (model) config.model = *model;
-  if (auto err = ex::check_dispersion_config(config)) {
-    report_usage(err->message());
+  if (auto err = ex::check_dispersion_config(config); !err) {
+    report_usage(err.error().message());
     return false;
   }
   return true;
@@ -311,8 +320,8 @@ int run_dispersion_command(const CLI::App& cmd, DispersionOptions& o) {
   if (o.quick) apply_quick(cmd, o);
   ex::DispersionConfig config;
   if (!dispersion_config_or_report(o, config)) return kExitBadInput;
-  if (auto err = ex::check_output_folder(o.out)) {
-    report_error("--out", *err);
+  if (auto err = ex::check_output_folder(o.out); !err) {
+    report_error("--out", err.error());
     return kExitBadInput;
   }
   if (!o.doc.empty() && !fs::is_regular_file(o.doc)) {
@@ -332,10 +341,13 @@ int run_dispersion_command(const CLI::App& cmd, DispersionOptions& o) {
     report_error(o.scenario_path, run.error());
     return kExitBadInput;
   }
-  if (auto err = ex::write_folder_atomically(o.out, [&](const fs::path& dir) {
-        return ex::write_dispersion_files(*scenario, config, *run, dir);
-      })) {
-    report_error("--out", *err);
+  if (auto err = ex::write_folder_atomically(o.out,
+                                             [&](const fs::path& dir) {
+                                               return ex::write_dispersion_files(*scenario, config,
+                                                                                 *run, dir);
+                                             });
+      !err) {
+    report_error("--out", err.error());
     return kExitBadInput;
   }
   if (!o.doc.empty()) {
@@ -346,8 +358,9 @@ int run_dispersion_command(const CLI::App& cmd, DispersionOptions& o) {
     }
     const std::string section =
         ex::dispersion_markdown(*scenario, config, *run, link_prefix(o.doc, o.out));
-    if (auto err = write_file_atomically(o.doc, ex::splice_dispersion_section(*old, section))) {
-      report_error(o.doc, *err);
+    if (auto err = write_file_atomically(o.doc, ex::splice_dispersion_section(*old, section));
+        !err) {
+      report_error(o.doc, err.error());
       return kExitBadInput;
     }
   }

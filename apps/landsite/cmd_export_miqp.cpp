@@ -78,8 +78,8 @@ int run_export(ExportOptions& o) {
                   o.all_hazards ? "" : " (those within the lander's radius of the region)");
   const std::string text = to_cplex_lp(instance, title);
   // FORMATS.md: nothing is written unless the command succeeds in full (atomic write).
-  if (auto err = write_file_atomically(o.output, text)) {
-    report_error(o.output, *err);
+  if (auto err = write_file_atomically(o.output, text); !err) {
+    report_error(o.output, err.error());
     return kExitBadInput;
   }
   fmt::print("{}: {} variables ({} binary), {} rows of Eq. 10c, {} of Eq. 10d; {} of {} hazards\n",

@@ -70,8 +70,8 @@ int run_generate_dem(GenerateOptions& o) {
     report_usage(fmt::format("--{}: {}", option, e.detail));
     return kExitBadInput;
   }
-  if (auto err = write_dem_geotiff(o.dem, dem->grid)) {
-    report_error(o.dem, *err);
+  if (auto err = write_dem_geotiff(o.dem, dem->grid); !err) {
+    report_error(o.dem, err.error());
     return kExitBadInput;
   }
   fmt::print("{}: {} x {} cells of {:g}, {} craters, {} boulders, seed {}\n", o.dem, s.width,
@@ -130,8 +130,8 @@ int run_generate(GenerateOptions& o) {
     fmt::print("{}", text);
     return kExitOk;
   }
-  if (auto err = write_file_atomically(o.output, text)) {
-    report_error(o.output, *err);
+  if (auto err = write_file_atomically(o.output, text); !err) {
+    report_error(o.output, err.error());
     return kExitBadInput;
   }
   fmt::print("{}: {} hazards on [{:g}, {:g}] x [{:g}, {:g}], seed {}\n", o.output,

@@ -76,8 +76,8 @@ int run_montecarlo(MonteCarloOptions& o) {
   if (!o.settings.min_safe_probability) o.settings.error_model.reset();
   if (!finish_solver_options(*methods, o.settings)) return kExitBadInput;
   // Checked before the trials run: a bad --out is found in milliseconds, not after minutes.
-  if (auto err = experiments::check_output_folder(o.out)) {
-    report_error("--out", *err);
+  if (auto err = experiments::check_output_folder(o.out); !err) {
+    report_error("--out", err.error());
     return kExitBadInput;
   }
   const auto scenario = load_scenario_or_report(o.scenario_path);
@@ -99,10 +99,13 @@ int run_montecarlo(MonteCarloOptions& o) {
     report_error("", run.error());
     return kExitBadInput;
   }
-  if (auto err = experiments::write_folder_atomically(o.out, [&](const std::filesystem::path& dir) {
-        return experiments::write_monte_carlo_files(*scenario, config, *run, dir);
-      })) {
-    report_error("--out", *err);
+  if (auto err = experiments::write_folder_atomically(o.out,
+                                                      [&](const std::filesystem::path& dir) {
+                                                        return experiments::write_monte_carlo_files(
+                                                            *scenario, config, *run, dir);
+                                                      });
+      !err) {
+    report_error("--out", err.error());
     return kExitBadInput;
   }
   if (!o.quiet) {

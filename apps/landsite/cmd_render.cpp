@@ -43,8 +43,8 @@ int run_render(const RenderCommandOptions& o) {
   const auto scenario = load_scenario_or_report(o.scenario_path);
   if (!scenario) return kExitBadInput;
   if (!ro.target) ro.target = scenario->target;
-  if (auto err = render_to_file(*scenario, ro, o.output)) {
-    report_error(o.output, *err);
+  if (auto err = render_to_file(*scenario, ro, o.output); !err) {
+    report_error(o.output, err.error());
     return kExitBadInput;
   }
   return kExitOk;

@@ -105,15 +105,16 @@ int run_solve(SolveOptions& o) {
     ro.target = last->target;
     ro.poses.push_back(
         {*last->pose, std::string(to_string(last->method)), true, method_info(last->method).rgb});
-    if (auto err = render_to_file(planner.scenario(), ro, o.svg_path)) {
-      report_error(o.svg_path, *err);
+    if (auto err = render_to_file(planner.scenario(), ro, o.svg_path); !err) {
+      report_error(o.svg_path, err.error());
       return kExitBadInput;
     }
   }
   if (!o.geojson_path.empty() && exit_code == kExitOk) {
     if (auto err =
-            write_file_atomically(o.geojson_path, result_to_geojson(*last, planner.scenario()))) {
-      report_error(o.geojson_path, *err);
+            write_file_atomically(o.geojson_path, result_to_geojson(*last, planner.scenario()));
+        !err) {
+      report_error(o.geojson_path, err.error());
       return kExitBadInput;
     }
   }

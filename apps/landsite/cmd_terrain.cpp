@@ -152,19 +152,19 @@ int run_terrain_command(TerrainOptions& o) {
   const std::string text = scenario_to_json_text(result->scenario);
   // The scenario last: a reader that finds it finds the raster and the picture beside it.
   if (!o.hazard_raster.empty()) {
-    if (auto err = write_mask_geotiff(o.hazard_raster, result->decision)) {
-      report_error(o.hazard_raster, *err);
+    if (auto err = write_mask_geotiff(o.hazard_raster, result->decision); !err) {
+      report_error(o.hazard_raster, err.error());
       return kExitBadInput;
     }
   }
   if (svg) {
-    if (auto err = write_file_atomically(o.svg, *svg)) {
-      report_error(o.svg, *err);
+    if (auto err = write_file_atomically(o.svg, *svg); !err) {
+      report_error(o.svg, err.error());
       return kExitBadInput;
     }
   }
-  if (auto err = write_file_atomically(o.output, text)) {
-    report_error(o.output, *err);
+  if (auto err = write_file_atomically(o.output, text); !err) {
+    report_error(o.output, err.error());
     return kExitBadInput;
   }
   const double write_s =

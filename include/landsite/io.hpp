@@ -124,7 +124,6 @@ Expected<std::string> read_file(const std::filesystem::path& path);
 
 /// Writes a whole file atomically (temporary file then rename), so that a failed command
 /// leaves nothing half-written.
-std::optional<Error> write_file_atomically(const std::filesystem::path& path,
-                                           std::string_view contents);
+Expected<void> write_file_atomically(const std::filesystem::path& path, std::string_view contents);
 
 }  // namespace landsite

@@ -33,10 +33,10 @@ std::vector<std::filesystem::path> raster_files(const std::filesystem::path& pat
 
 /// Writes heights as a Float32 GeoTIFF (NaN as nodata) with a local metric CRS, atomically
 /// (a temporary file in the same folder, then rename).
-std::optional<Error> write_dem_geotiff(const std::filesystem::path& path, const ElevationGrid& dem);
+Expected<void> write_dem_geotiff(const std::filesystem::path& path, const ElevationGrid& dem);
 
 /// Writes a hazard decision as a Byte GeoTIFF on the same grid (1 hazard, 0 safe), atomically.
-std::optional<Error> write_mask_geotiff(const std::filesystem::path& path, const HazardMask& mask);
+Expected<void> write_mask_geotiff(const std::filesystem::path& path, const HazardMask& mask);
 
 /// What `landsite terrain` and the Python `terrain` are asked for.
 struct TerrainJob {

@@ -36,7 +36,7 @@ struct RenderOptions {
 /// atomically (nothing is left behind on failure). Errors: kUsage for another extension or a bad
 /// option (the item names the option), kIo when the file cannot be written; as for the other
 /// files, the caller names the path.
-std::optional<Error> render_to_file(const Scenario& scenario, const RenderOptions& options,
-                                    const std::filesystem::path& path);
+Expected<void> render_to_file(const Scenario& scenario, const RenderOptions& options,
+                              const std::filesystem::path& path);
 
 }  // namespace landsite

@@ -50,15 +50,15 @@ struct HandoutStats {
 /// after that rank got its answer. A rank stopped by a signal stops the whole job (g_stop_signal
 /// of run.hpp is set to SIGTERM). `idle` is called about every
 /// millisecond while no request waits. Returns the first error of `commit`.
-std::optional<Error> serve_chunks(
+Expected<void> serve_chunks(
     const Cluster& cluster, const std::function<std::optional<std::size_t>()>& next,
-    const std::function<std::optional<Error>(std::size_t chunk, const std::string& rows)>& commit,
+    const std::function<Expected<void>(std::size_t chunk, const std::string& rows)>& commit,
     const std::function<void()>& idle, HandoutStats& stats);
 
 /// Ranks other than 0: asks for chunks, runs them with `run`, sends the rows back, until rank 0
 /// says stop. `stopping` is polled before each request and sent along.
-std::optional<Error> work_for_rank0(const Cluster& cluster,
-                                    const std::function<Expected<std::string>(std::size_t)>& run,
-                                    const std::function<bool()>& stopping);
+Expected<void> work_for_rank0(const Cluster& cluster,
+                              const std::function<Expected<std::string>(std::size_t)>& run,
+                              const std::function<bool()>& stopping);
 
 }  // namespace landsite::campaign

@@ -64,13 +64,13 @@ bool agree(const Cluster& cluster, bool ok) {
   return value != 0;
 }
 
-std::optional<Error> serve_chunks(
+Expected<void> serve_chunks(
     const Cluster& cluster, const std::function<std::optional<std::size_t>()>& next,
-    const std::function<std::optional<Error>(std::size_t, const std::string&)>& commit,
+    const std::function<Expected<void>(std::size_t, const std::string&)>& commit,
     const std::function<void()>& idle, HandoutStats& stats) {
-  if (!cluster.mpi) return std::nullopt;
+  if (!cluster.mpi) return {};
   int active = cluster.size - 1;
-  std::optional<Error> first_error;
+  Expected<void> committed;  // the first failed commit stops the hand-out
   std::vector<char> buffer;
   while (active > 0) {
     int flag = 0;
@@ -101,23 +101,23 @@ std::optional<Error> serve_chunks(
     int none = 0;
     if (stopping != 0) g_stop_signal.compare_exchange_strong(none, SIGTERM);
     std::int64_t assign = -1;
-    if (!first_error) {
+    if (committed.has_value()) {
       if (const auto id = next()) assign = static_cast<std::int64_t>(*id);
     }
     if (assign >= 0) ++stats.chunks;
     MPI_Send(&assign, 1, MPI_INT64_T, status.MPI_SOURCE, kAssign, MPI_COMM_WORLD);
     if (assign < 0) --active;
-    if (done >= 0 && !first_error) {
+    if (done >= 0 && committed.has_value()) {
       const std::string rows(buffer.data() + kHeader, buffer.size() - kHeader);
-      first_error = commit(static_cast<std::size_t>(done), rows);
+      committed = commit(static_cast<std::size_t>(done), rows);
     }
   }
-  return first_error;
+  return committed;
 }
 
-std::optional<Error> work_for_rank0(const Cluster& cluster,
-                                    const std::function<Expected<std::string>(std::size_t)>& run,
-                                    const std::function<bool()>& stopping) {
+Expected<void> work_for_rank0(const Cluster& cluster,
+                              const std::function<Expected<std::string>(std::size_t)>& run,
+                              const std::function<bool()>& stopping) {
   std::int64_t done = -1;
   std::string rows;
   double waited = 0.0;
@@ -138,11 +138,11 @@ std::optional<Error> work_for_rank0(const Cluster& cluster,
     if (done >= 0) {
       waited = std::chrono::duration<double>(std::chrono::steady_clock::now() - sent).count();
     }
-    if (assign < 0) return std::nullopt;
+    if (assign < 0) return {};
     auto result = run(static_cast<std::size_t>(assign));
     if (!result) {
       (void)cluster;
-      return result.error();
+      return Unexpected{result.error()};
     }
     rows = std::move(*result);
     done = assign;

@@ -16,17 +16,17 @@ void leave_cluster(const Cluster& /*cluster*/) {}
 
 bool agree(const Cluster& /*cluster*/, bool ok) { return ok; }
 
-std::optional<Error> serve_chunks(
+Expected<void> serve_chunks(
     const Cluster& /*cluster*/, const std::function<std::optional<std::size_t>()>& /*next*/,
-    const std::function<std::optional<Error>(std::size_t, const std::string&)>& /*commit*/,
+    const std::function<Expected<void>(std::size_t, const std::string&)>& /*commit*/,
     const std::function<void()>& /*idle*/, HandoutStats& /*stats*/) {
-  return std::nullopt;  // no other rank to serve
+  return {};  // no other rank to serve
 }
 
-std::optional<Error> work_for_rank0(
-    const Cluster& /*cluster*/, const std::function<Expected<std::string>(std::size_t)>& /*run*/,
-    const std::function<bool()>& /*stopping*/) {
-  return Error{ErrorCode::kUsage, "", "this build has no MPI"};
+Expected<void> work_for_rank0(const Cluster& /*cluster*/,
+                              const std::function<Expected<std::string>(std::size_t)>& /*run*/,
+                              const std::function<bool()>& /*stopping*/) {
+  return make_error(ErrorCode::kUsage, "", "this build has no MPI");
 }
 
 }  // namespace landsite::campaign

@@ -260,11 +260,12 @@ std::string campaign_summary_json(const Plan& plan, const CampaignResults& resul
   return doc.dump(2) + "\n";
 }
 
-std::optional<Error> write_campaign_outputs(const Plan& plan, const CampaignResults& results,
-                                            const RunInfo& run, const fs::path& dir) {
-  if (auto err = write_file_atomically(dir / "trials.csv", results.trials_csv)) return err;
+Expected<void> write_campaign_outputs(const Plan& plan, const CampaignResults& results,
+                                      const RunInfo& run, const fs::path& dir) {
+  if (auto err = write_file_atomically(dir / "trials.csv", results.trials_csv); !err) return err;
   if (auto err =
-          write_file_atomically(dir / "summary.json", campaign_summary_json(plan, results, run))) {
+          write_file_atomically(dir / "summary.json", campaign_summary_json(plan, results, run));
+      !err) {
     return err;
   }
   // Figures: each method's no-pose rate and mean offset per cell, with 95% intervals.
@@ -296,12 +297,14 @@ std::optional<Error> write_campaign_outputs(const Plan& plan, const CampaignResu
   }
   if (auto err = ex::write_interval_plot_png(dir / "no_pose.png",
                                              "Trials without a safe pose per cell (95% Wilson)",
-                                             "trials without a pose, %", labels, rates)) {
+                                             "trials without a pose, %", labels, rates);
+      !err) {
     return err;
   }
   if (auto err = ex::write_interval_plot_png(dir / "offsets.png",
                                              "Mean offset per cell, trials with a pose (95%)",
-                                             "mean offset |FL|, % of D_sr", labels, offsets)) {
+                                             "mean offset |FL|, % of D_sr", labels, offsets);
+      !err) {
     return err;
   }
 

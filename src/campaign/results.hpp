@@ -60,7 +60,7 @@ std::string campaign_summary_json(const Plan& plan, const CampaignResults& resul
 
 /// Writes trials.csv, summary.json, offsets.png, no_pose.png and report.md into the store's
 /// folder (each file atomically).
-std::optional<Error> write_campaign_outputs(const Plan& plan, const CampaignResults& results,
-                                            const RunInfo& run, const std::filesystem::path& dir);
+Expected<void> write_campaign_outputs(const Plan& plan, const CampaignResults& results,
+                                      const RunInfo& run, const std::filesystem::path& dir);
 
 }  // namespace landsite::campaign

@@ -129,24 +129,25 @@ class WorkQueue {
   void push(std::size_t id) { todo_.push_back(id); }
   std::optional<std::size_t> next() {
     const std::lock_guard lock(mutex_);
-    if (g_stop_signal.load() != 0 || failed_ || todo_.empty()) return std::nullopt;
+    if (g_stop_signal.load() != 0 || !outcome_.has_value() || todo_.empty()) return std::nullopt;
     const std::size_t id = todo_.front();
     todo_.pop_front();
     return id;
   }
   void fail(Error e) {
     const std::lock_guard lock(mutex_);
-    if (!failed_) failed_ = std::move(e);
+    if (outcome_.has_value()) outcome_ = Unexpected{std::move(e)};
   }
-  std::optional<Error> failure() {
+  /// Success, or the first failure.
+  Expected<void> outcome() {
     const std::lock_guard lock(mutex_);
-    return failed_;
+    return outcome_;
   }
 
  private:
   std::mutex mutex_;
   std::deque<std::size_t> todo_;
-  std::optional<Error> failed_;
+  Expected<void> outcome_;
 };
 
 Expected<RunOutcome> run_other_rank(const Plan& plan, const std::vector<Chunk>& chunks,
@@ -155,8 +156,9 @@ Expected<RunOutcome> run_other_rank(const Plan& plan, const std::vector<Chunk>& 
   ChunkRunner runner(plan, options.jobs);
   if (auto err = work_for_rank0(
           cluster, [&](std::size_t id) { return runner.run(chunks.at(id)); },
-          [] { return g_stop_signal.load() != 0; })) {
-    return Unexpected{*err};
+          [] { return g_stop_signal.load() != 0; });
+      !err) {
+    return Unexpected{err.error()};
   }
   return RunOutcome{};
 }
@@ -194,14 +196,14 @@ Expected<RunOutcome> run_campaign(const Plan& plan, const RunOptions& options,
   // Commits are timed: rank 0 writes every chunk, which bounds a job's throughput
   // (docs/campaigns.md "A model for more nodes").
   std::atomic<std::int64_t> commit_ns{0};
-  const auto commit = [&](std::size_t id, const std::string& rows) -> std::optional<Error> {
+  const auto commit = [&](std::size_t id, const std::string& rows) -> Expected<void> {
     const auto started = Clock::now();
-    auto err = store->commit(id, rows);
+    auto committed = store->commit(id, rows);
     commit_ns +=
         std::chrono::duration_cast<std::chrono::nanoseconds>(Clock::now() - started).count();
-    if (err) return err;
+    if (!committed.has_value()) return committed;
     progress.add(chunks[id].targets);
-    return std::nullopt;
+    return {};
   };
   // Rank 0 works too: on this thread alone, or beside the hand-out under MPI.
   const auto local_worker = [&] {
@@ -209,7 +211,7 @@ Expected<RunOutcome> run_campaign(const Plan& plan, const RunOptions& options,
     while (const auto id = queue.next()) {
       auto rows = runner.run(chunks[*id]);
       if (!rows) return queue.fail(rows.error());
-      if (auto err = commit(*id, *rows)) return queue.fail(*err);
+      if (auto err = commit(*id, *rows); !err) return queue.fail(err.error());
     }
   };
   HandoutStats handout;
@@ -221,12 +223,12 @@ Expected<RunOutcome> run_campaign(const Plan& plan, const RunOptions& options,
         cluster, [&] { return queue.next(); },
         [&](std::size_t id, const std::string& rows) { return commit(id, rows); },
         [&] { progress.tick(); }, handout);
-    if (served) queue.fail(*served);
+    if (!served.has_value()) queue.fail(served.error());
     worker.join();
   }
-  if (auto err = queue.failure()) {
+  if (auto err = queue.outcome(); !err) {
     progress.finish("failed");
-    return Unexpected{*err};
+    return Unexpected{err.error()};
   }
 
   RunOutcome outcome;
@@ -251,8 +253,8 @@ Expected<RunOutcome> run_campaign(const Plan& plan, const RunOptions& options,
   info.handout_chunks = handout.timed;
   info.handout_wait_s = handout.wait_s;
   info.commit_s = 1e-9 * static_cast<double>(commit_ns.load());
-  if (auto err = write_campaign_outputs(plan, *results, info, store->dir())) {
-    return Unexpected{*err};
+  if (auto err = write_campaign_outputs(plan, *results, info, store->dir()); !err) {
+    return Unexpected{err.error()};
   }
   outcome.wall_s = progress.elapsed_s();
   progress.finish("finished");

@@ -54,7 +54,8 @@ Expected<CampaignStore> CampaignStore::open(const fs::path& dir, const Plan& pla
       if (!fs::is_directory(parent, ec)) return usage(dir, "its parent folder does not exist");
       if (!fs::create_directory(dir, ec)) return usage(dir, "cannot be created: " + ec.message());
     }
-    if (auto err = write_file_atomically(dir / "plan.json", plan_text)) return Unexpected{*err};
+    if (auto err = write_file_atomically(dir / "plan.json", plan_text); !err)
+      return Unexpected{err.error()};
     const nlohmann::ordered_json j{{"format", 1},
                                    {"plan_hash", plan.hash},
                                    {"plan_name", plan.name},
@@ -64,8 +65,8 @@ Expected<CampaignStore> CampaignStore::open(const fs::path& dir, const Plan& pla
     // campaign.json last: a folder without it is not a campaign yet, and may be started again.
     fs::create_directory(dir / "chunks", ec);
     if (ec) return usage(dir, "cannot create chunks/: " + ec.message());
-    if (auto err = write_file_atomically(dir / kCampaignFile, j.dump(2) + "\n")) {
-      return Unexpected{*err};
+    if (auto err = write_file_atomically(dir / kCampaignFile, j.dump(2) + "\n"); !err) {
+      return Unexpected{err.error()};
     }
   }
   fs::create_directory(dir / "chunks", ec);
@@ -81,7 +82,7 @@ bool CampaignStore::has_chunk(std::size_t id, std::size_t rows) const {
   return text && static_cast<std::size_t>(std::count(text->begin(), text->end(), '\n')) == rows;
 }
 
-std::optional<Error> CampaignStore::commit(std::size_t id, const std::string& text) const {
+Expected<void> CampaignStore::commit(std::size_t id, const std::string& text) const {
   return write_file_atomically(chunk_path(id), text);
 }
 
@@ -89,7 +90,7 @@ Expected<std::string> CampaignStore::read_chunk(std::size_t id) const {
   return read_file(chunk_path(id));
 }
 
-std::optional<Error> CampaignStore::write_progress(const std::string& json) const {
+Expected<void> CampaignStore::write_progress(const std::string& json) const {
   return write_file_atomically(dir_ / "progress.json", json);
 }
 

@@ -29,11 +29,11 @@ class CampaignStore {
   /// Whether chunk `id` was committed with `rows` rows (a file with another count is redone).
   [[nodiscard]] bool has_chunk(std::size_t id, std::size_t rows) const;
   /// Commits a chunk atomically.
-  [[nodiscard]] std::optional<Error> commit(std::size_t id, const std::string& text) const;
+  [[nodiscard]] Expected<void> commit(std::size_t id, const std::string& text) const;
   /// The text of a committed chunk.
   [[nodiscard]] Expected<std::string> read_chunk(std::size_t id) const;
   /// Writes progress.json (atomically).
-  [[nodiscard]] std::optional<Error> write_progress(const std::string& json) const;
+  [[nodiscard]] Expected<void> write_progress(const std::string& json) const;
 
  private:
   explicit CampaignStore(std::filesystem::path dir) : dir_(std::move(dir)) {}

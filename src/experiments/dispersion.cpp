@@ -97,34 +97,35 @@ DispersionRow summarize_row(const DispersionRun& run, std::size_t k, std::size_t
 
 }  // namespace
 
-std::optional<Error> check_dispersion_config(const DispersionConfig& config) {
-  if (config.targets == 0) return Error{ErrorCode::kUsage, "--targets", "must be at least 1"};
-  if (config.methods.empty()) return Error{ErrorCode::kUsage, "--methods", "none given"};
+Expected<void> check_dispersion_config(const DispersionConfig& config) {
+  if (config.targets == 0) return make_error(ErrorCode::kUsage, "--targets", "must be at least 1");
+  if (config.methods.empty()) return make_error(ErrorCode::kUsage, "--methods", "none given");
   if (config.probabilities.empty()) {
-    return Error{ErrorCode::kUsage, "--probabilities", "none given"};
+    return make_error(ErrorCode::kUsage, "--probabilities", "none given");
   }
   for (std::size_t k = 0; k < config.probabilities.size(); ++k) {
     const double p = config.probabilities[k];
     if (!(p > 0.0 && p < 1.0)) {
-      return Error{ErrorCode::kUsage, "--probabilities", fmt::format("{} is not in (0, 1)", p)};
+      return make_error(ErrorCode::kUsage, "--probabilities",
+                        fmt::format("{} is not in (0, 1)", p));
     }
     if (k > 0 && !(p > config.probabilities[k - 1])) {
-      return Error{ErrorCode::kUsage, "--probabilities", "must increase"};
+      return make_error(ErrorCode::kUsage, "--probabilities", "must increase");
     }
   }
-  if (auto why = check_model(config.model)) return Error{ErrorCode::kUsage, "--sigma", *why};
+  if (auto why = check_model(config.model)) return make_error(ErrorCode::kUsage, "--sigma", *why);
   const ErrorModel& e = config.model;
   if (!(e.sx > 0.0 || e.sy > 0.0 || e.sigma_heading_rad > 0.0)) {
-    return Error{ErrorCode::kUsage, "--sigma", "the error model has no error"};
+    return make_error(ErrorCode::kUsage, "--sigma", "the error model has no error");
   }
-  if (config.samples == 0) return Error{ErrorCode::kUsage, "--samples", "must be at least 1"};
-  if (config.jobs == 0) return Error{ErrorCode::kUsage, "--jobs", "must be at least 1"};
-  return std::nullopt;
+  if (config.samples == 0) return make_error(ErrorCode::kUsage, "--samples", "must be at least 1");
+  if (config.jobs == 0) return make_error(ErrorCode::kUsage, "--jobs", "must be at least 1");
+  return {};
 }
 
 Expected<DispersionRun> run_dispersion(const Scenario& scenario, const DispersionConfig& config,
                                        const ProgressFn& progress) {
-  if (auto err = check_dispersion_config(config)) return Unexpected{*err};
+  if (auto err = check_dispersion_config(config); !err) return Unexpected{err.error()};
   DispersionRun run;
   run.load_average = load_average();
   const auto start = std::chrono::steady_clock::now();
@@ -379,20 +380,21 @@ std::string splice_dispersion_section(const std::string& document, const std::st
   return document.substr(0, begin) + section + document.substr(after);
 }
 
-std::optional<Error> write_dispersion_files(const Scenario& scenario,
-                                            const DispersionConfig& config,
-                                            const DispersionRun& run,
-                                            const std::filesystem::path& folder) {
-  if (auto err = write_file_atomically(folder / "dispersion.csv", dispersion_csv(config, run))) {
+Expected<void> write_dispersion_files(const Scenario& scenario, const DispersionConfig& config,
+                                      const DispersionRun& run,
+                                      const std::filesystem::path& folder) {
+  if (auto err = write_file_atomically(folder / "dispersion.csv", dispersion_csv(config, run));
+      !err) {
     return err;
   }
   if (auto err =
-          write_file_atomically(folder / "summary.json", dispersion_json(scenario, config, run))) {
+          write_file_atomically(folder / "summary.json", dispersion_json(scenario, config, run));
+      !err) {
     return err;
   }
   const auto svg = dispersion_svg(config, run);
-  if (!svg) return svg.error();
-  if (auto err = write_file_atomically(folder / "dispersion.svg", *svg)) return err;
+  if (!svg) return Unexpected{svg.error()};
+  if (auto err = write_file_atomically(folder / "dispersion.svg", *svg); !err) return err;
   return write_file_atomically(folder / "report.md",
                                dispersion_markdown(scenario, config, run, ""));
 }

@@ -70,7 +70,7 @@ struct DispersionRun {
 
 /// Checks the configuration (kUsage): at least one target, method and P, every P in (0, 1) and
 /// increasing, a valid model with some error, at least one sample and one job.
-std::optional<Error> check_dispersion_config(const DispersionConfig& config);
+Expected<void> check_dispersion_config(const DispersionConfig& config);
 
 /// Runs every P: run_trials on the targets with --min-safe-probability P, then assess on each
 /// pose with `samples` samples and seed `seed`.
@@ -95,9 +95,8 @@ inline constexpr const char* kDispersionEnd = "<!-- landsite experiment dispersi
 std::string splice_dispersion_section(const std::string& document, const std::string& section);
 
 /// Writes dispersion.csv, summary.json, dispersion.svg and report.md into `folder`.
-std::optional<Error> write_dispersion_files(const Scenario& scenario,
-                                            const DispersionConfig& config,
-                                            const DispersionRun& run,
-                                            const std::filesystem::path& folder);
+Expected<void> write_dispersion_files(const Scenario& scenario, const DispersionConfig& config,
+                                      const DispersionRun& run,
+                                      const std::filesystem::path& folder);
 
 }  // namespace landsite::experiments

@@ -19,8 +19,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-Error io_error(const fs::path& path, std::string detail) {
-  return Error{ErrorCode::kIo, path.string(), std::move(detail)};
+Unexpected io_error(const fs::path& path, std::string detail) {
+  return make_error(ErrorCode::kIo, path.string(), std::move(detail));
 }
 
 // The parent folder of `dir` as given ("out" -> ".").
@@ -47,33 +47,33 @@ bool exchange(const fs::path& a, const fs::path& b) {
 
 }  // namespace
 
-std::optional<Error> check_output_folder(const fs::path& dir) {
-  if (dir.empty()) return Error{ErrorCode::kUsage, "", "no output folder given"};
+Expected<void> check_output_folder(const fs::path& dir) {
+  if (dir.empty()) return make_error(ErrorCode::kUsage, "", "no output folder given");
   const fs::path name = name_of(dir);
   if (name.empty() || name == "." || name == "..") {
-    return Error{ErrorCode::kUsage, dir.string(), "name a folder to create, not '.' or '..'"};
+    return make_error(ErrorCode::kUsage, dir.string(), "name a folder to create, not '.' or '..'");
   }
   std::error_code ec;
   const fs::path parent = parent_of(dir);
   if (!fs::is_directory(parent, ec)) {
-    return Error{ErrorCode::kIo, dir.string(),
-                 "the folder '" + parent.string() + "' it would be created in does not exist"};
+    return make_error(ErrorCode::kIo, dir.string(),
+                      "the folder '" + parent.string() + "' it would be created in does not exist");
   }
   const fs::file_status st = fs::symlink_status(dir, ec);
-  if (!fs::exists(st)) return std::nullopt;
+  if (!fs::exists(st)) return {};
   if (!fs::is_directory(st)) {
-    return Error{ErrorCode::kUsage, dir.string(), "exists and is not a folder"};
+    return make_error(ErrorCode::kUsage, dir.string(), "exists and is not a folder");
   }
-  if (fs::is_empty(dir, ec) && !ec) return std::nullopt;
-  if (fs::exists(dir / kMarkerFile, ec)) return std::nullopt;
-  return Error{ErrorCode::kUsage, dir.string(),
-               "exists, is not empty and was not written by landsite: refusing to replace it "
-               "(choose another folder or remove it)"};
+  if (fs::is_empty(dir, ec) && !ec) return {};
+  if (fs::exists(dir / kMarkerFile, ec)) return {};
+  return make_error(ErrorCode::kUsage, dir.string(),
+                    "exists, is not empty and was not written by landsite: refusing to replace it "
+                    "(choose another folder or remove it)");
 }
 
-std::optional<Error> write_folder_atomically(
-    const fs::path& dir, const std::function<std::optional<Error>(const fs::path&)>& fill) {
-  if (auto err = check_output_folder(dir)) return err;
+Expected<void> write_folder_atomically(const fs::path& dir,
+                                       const std::function<Expected<void>(const fs::path&)>& fill) {
+  if (auto err = check_output_folder(dir); !err) return err;
   const fs::path parent = parent_of(dir);
   const fs::path target = parent / name_of(dir);
 
@@ -95,18 +95,20 @@ std::optional<Error> write_folder_atomically(
     }
   }
   if (fresh.empty()) return io_error(dir, "cannot create a temporary folder beside it");
-  const auto discard = [&fresh](Error e) {
+  const auto discard = [&fresh](Unexpected e) {
     std::error_code ignored;
     fs::remove_all(fresh, ignored);
     return e;
   };
 
-  if (auto err = fill(fresh)) return discard(*err);
+  if (auto filled = fill(fresh); !filled) return discard(Unexpected{filled.error()});
   if (auto err = write_file_atomically(
           fresh / kMarkerFile,
-          "Written by landsite. The whole folder is replaced when the command runs again.\n")) {
-    err->item = (dir / kMarkerFile).string();
-    return discard(*err);
+          "Written by landsite. The whole folder is replaced when the command runs again.\n");
+      !err) {
+    Error e = err.error();
+    e.item = (dir / kMarkerFile).string();
+    return discard(Unexpected{std::move(e)});
   }
 
   std::error_code ec;
@@ -115,13 +117,13 @@ std::optional<Error> write_folder_atomically(
       return discard(io_error(
           dir, std::string("cannot move the results into place: ") + std::strerror(errno)));
     }
-    return std::nullopt;
+    return {};
   }
   // Re-checked here: the folder may have changed while the trials ran.
-  if (auto err = check_output_folder(dir)) return discard(*err);
+  if (auto err = check_output_folder(dir); !err) return discard(Unexpected{err.error()});
   if (exchange(fresh, target)) {
     fs::remove_all(fresh, ec);  // `fresh` now names the old contents
-    return std::nullopt;
+    return {};
   }
   // No atomic exchange on this file system: move the old folder aside first. For a moment
   // `dir` does not exist; it never holds a mixture of old and new files.
@@ -136,7 +138,7 @@ std::optional<Error> write_folder_atomically(
     return discard(io_error(dir, std::string("cannot replace the folder: ") + std::strerror(err)));
   }
   fs::remove_all(old, ec);
-  return std::nullopt;
+  return {};
 }
 
 std::string load_average() {

@@ -21,16 +21,16 @@ inline constexpr const char* kMarkerFile = ".landsite-output";
 /// Checks, before any work is done, that `dir` can be written as a whole: its parent is an
 /// existing folder, and `dir` does not exist, or is an empty folder, or holds kMarkerFile.
 /// Fails (kUsage or kIo, item = the path) otherwise.
-std::optional<Error> check_output_folder(const std::filesystem::path& dir);
+Expected<void> check_output_folder(const std::filesystem::path& dir);
 
 /// Writes a folder as a whole: creates a new folder beside `dir`, calls `fill` with its path
 /// (`fill` writes the files and returns an error or nothing), adds kMarkerFile, and only then
 /// puts the new folder in place of `dir` (an atomic exchange where the file system offers one,
 /// renameat2 RENAME_EXCHANGE; otherwise two renames) and deletes the old contents. On any
 /// failure the new folder is removed and `dir` is left untouched.
-std::optional<Error> write_folder_atomically(
+Expected<void> write_folder_atomically(
     const std::filesystem::path& dir,
-    const std::function<std::optional<Error>(const std::filesystem::path&)>& fill);
+    const std::function<Expected<void>(const std::filesystem::path&)>& fill);
 
 /// One line naming the machine, for reports: CPU model, logical cores, architecture, operating
 /// system and compiler (from /proc/cpuinfo, /etc/os-release, uname and the compiler itself).

@@ -30,8 +30,8 @@ const SolveResult* result_of(const PickedTrial& t, Method m) {
 }
 
 // One picture of a trial: every method's footprint (true rotation) and enclosing circle.
-std::optional<Error> draw_trial(const Scenario& scenario, const PickedTrial& t,
-                                const std::string& title, const fs::path& path) {
+Expected<void> draw_trial(const Scenario& scenario, const PickedTrial& t, const std::string& title,
+                          const fs::path& path) {
   RenderOptions ro;
   ro.target = t.target;
   ro.title = title;
@@ -164,16 +164,18 @@ std::string grid_markdown(const Scenario& scenario, const PickedTrial& t,
   return md;
 }
 
-std::optional<Error> write_grid_files(const Scenario& scenario, const GridConfig& config,
-                                      const PickedTrial& trial, const fs::path& folder) {
+Expected<void> write_grid_files(const Scenario& scenario, const GridConfig& config,
+                                const PickedTrial& trial, const fs::path& folder) {
   if (auto err = draw_trial(scenario, trial,
                             fmt::format("Conforming footprint and circle, L = ({:g}, {:g})",
                                         trial.target.x, trial.target.y),
-                            folder / "grid.png")) {
+                            folder / "grid.png");
+      !err) {
     return err;
   }
   if (auto err = write_file_atomically(folder / "results.jsonl",
-                                       records_jsonl(scenario, std::span(&trial, 1)))) {
+                                       records_jsonl(scenario, std::span(&trial, 1)));
+      !err) {
     return err;
   }
   std::string md = fmt::format(
@@ -283,18 +285,20 @@ std::string table1_markdown(const Table1& table, const std::string& image_prefix
   return md;
 }
 
-std::optional<Error> write_table1_files(const Scenario& scenario, const Table1Config& config,
-                                        const Table1& table, const fs::path& folder) {
+Expected<void> write_table1_files(const Scenario& scenario, const Table1Config& config,
+                                  const Table1& table, const fs::path& folder) {
   for (const PickedTrial& t : table.trials) {
     if (auto err = draw_trial(
             scenario, t,
             fmt::format("Table 1, trial {}: L = ({:.3f}, {:.3f})", t.label, t.target.x, t.target.y),
-            folder / fmt::format("trial_{}.png", t.label))) {
+            folder / fmt::format("trial_{}.png", t.label));
+        !err) {
       return err;
     }
   }
   if (auto err =
-          write_file_atomically(folder / "results.jsonl", records_jsonl(scenario, table.trials))) {
+          write_file_atomically(folder / "results.jsonl", records_jsonl(scenario, table.trials));
+      !err) {
     return err;
   }
   std::string md = fmt::format(

@@ -56,9 +56,8 @@ std::string grid_markdown(const Scenario& scenario, const PickedTrial& trial,
                           const std::string& image_prefix);
 
 /// Writes grid.png, results.jsonl (result records) and report.md into `folder`.
-std::optional<Error> write_grid_files(const Scenario& scenario, const GridConfig& config,
-                                      const PickedTrial& trial,
-                                      const std::filesystem::path& folder);
+Expected<void> write_grid_files(const Scenario& scenario, const GridConfig& config,
+                                const PickedTrial& trial, const std::filesystem::path& folder);
 
 /// Paper Table 1: two fixed targets and one found by search.
 struct Table1Config {
@@ -91,7 +90,7 @@ Expected<Table1> run_table1(const Scenario& scenario, const Table1Config& config
 std::string table1_markdown(const Table1& table, const std::string& image_prefix);
 
 /// Writes trial_N.png, results.jsonl and report.md into `folder`.
-std::optional<Error> write_table1_files(const Scenario& scenario, const Table1Config& config,
-                                        const Table1& table, const std::filesystem::path& folder);
+Expected<void> write_table1_files(const Scenario& scenario, const Table1Config& config,
+                                  const Table1& table, const std::filesystem::path& folder);
 
 }  // namespace landsite::experiments

@@ -48,8 +48,9 @@ Expected<std::vector<Figure>> write_monte_carlo_figures(const Scenario& scenario
   for (HistogramPanel& p : offset_panels) p.bins = shared;
   if (auto err = write_histograms_png(folder / "offsets.png",
                                       "Offset from the target per method (cf. paper Fig. 9)",
-                                      offset_panels)) {
-    return Unexpected{*err};
+                                      offset_panels);
+      !err) {
+    return Unexpected{err.error()};
   }
   figures.push_back({"offsets.png", "Offsets per method (cf. the paper's Fig. 9)."});
 
@@ -91,8 +92,9 @@ Expected<std::vector<Figure>> write_monte_carlo_figures(const Scenario& scenario
     const std::string file = fmt::format("paired_{}_{}.png", a, b);
     if (auto err = write_histograms_png(
             folder / file, fmt::format("{} against {}, trial by trial (cf. paper Fig. 10)", a, b),
-            panels)) {
-      return Unexpected{*err};
+            panels);
+        !err) {
+      return Unexpected{err.error()};
     }
     figures.push_back(
         {file, fmt::format("{} against {} per trial (cf. the paper's Fig. 10).", a, b)});
@@ -126,8 +128,9 @@ Expected<std::vector<Figure>> write_monte_carlo_figures(const Scenario& scenario
       panels.push_back(std::move(p));
     }
     if (auto err = write_histograms_png(folder / "gaps.png",
-                                        "Gap to the certified optimum (method exact)", panels)) {
-      return Unexpected{*err};
+                                        "Gap to the certified optimum (method exact)", panels);
+        !err) {
+      return Unexpected{err.error()};
     }
     figures.push_back({"gaps.png", "Each method's gap to the certified optimum."});
   }
@@ -145,8 +148,9 @@ Expected<std::vector<Figure>> write_monte_carlo_figures(const Scenario& scenario
   }
   if (!groups.empty()) {
     if (auto err = write_target_map_png(folder / "failures.png", scenario,
-                                        "Targets that got no pose (cf. paper Sec. IV.D)", groups)) {
-      return Unexpected{*err};
+                                        "Targets that got no pose (cf. paper Sec. IV.D)", groups);
+        !err) {
+      return Unexpected{err.error()};
     }
     figures.push_back({"failures.png", "Where each method returned no pose."});
   }
@@ -249,7 +253,8 @@ Expected<std::string> draw_telling_trials(const Scenario& scenario, const TrialG
       }
     }
     const std::string file = fmt::format("trial_{:04d}.png", t.trial);
-    if (auto err = render_to_file(scenario, ro, folder / file)) return Unexpected{*err};
+    if (auto err = render_to_file(scenario, ro, folder / file); !err)
+      return Unexpected{err.error()};
     drawn_md += fmt::format("### Trial {}: {}\n\nL = ({:.4f}, {:.4f}); {}.\n\n![trial {}]({})\n\n",
                             t.trial, t.why, ro.target->x, ro.target->y, offsets, t.trial, file);
   }

@@ -18,26 +18,26 @@ std::string method_name(Method m) { return std::string(to_string(m)); }
 
 }  // namespace
 
-std::optional<Error> write_monte_carlo_files(const Scenario& scenario,
-                                             const MonteCarloConfig& config,
-                                             const MonteCarloRun& run, const fs::path& folder) {
+Expected<void> write_monte_carlo_files(const Scenario& scenario, const MonteCarloConfig& config,
+                                       const MonteCarloRun& run, const fs::path& folder) {
   if (auto err = write_file_atomically(
-          folder / "trials.csv",
-          trials_csv(run.grid, run.touchdowns ? &*run.touchdowns : nullptr))) {
+          folder / "trials.csv", trials_csv(run.grid, run.touchdowns ? &*run.touchdowns : nullptr));
+      !err) {
     return err;
   }
   if (auto err =
-          write_file_atomically(folder / "summary.json", summary_json(scenario, config, run))) {
+          write_file_atomically(folder / "summary.json", summary_json(scenario, config, run));
+      !err) {
     return err;
   }
   auto figures = write_monte_carlo_figures(scenario, run.grid, run.summary, folder);
-  if (!figures) return figures.error();
+  if (!figures) return Unexpected{figures.error()};
 
   // Fig. 8: the most telling trials, every method's footprint and its enclosing circle.
   const std::vector<TellingTrial> telling =
       telling_trials(run.grid, run.summary, config.drawn_trials);
   const auto drawn = draw_telling_trials(scenario, run.grid, telling, folder);
-  if (!drawn) return drawn.error();
+  if (!drawn) return Unexpected{drawn.error()};
   const std::string& drawn_md = *drawn;
 
   std::string md;

@@ -13,9 +13,8 @@ namespace landsite::experiments {
 
 /// Writes trials.csv, summary.json, the figures and report.md into `folder` (an existing
 /// folder, normally the new one of write_folder_atomically).
-std::optional<Error> write_monte_carlo_files(const Scenario& scenario,
-                                             const MonteCarloConfig& config,
-                                             const MonteCarloRun& run,
-                                             const std::filesystem::path& folder);
+Expected<void> write_monte_carlo_files(const Scenario& scenario, const MonteCarloConfig& config,
+                                       const MonteCarloRun& run,
+                                       const std::filesystem::path& folder);
 
 }  // namespace landsite::experiments

@@ -309,21 +309,22 @@ Expected<PaperRun> run_paper(const Scenario& map, const Scenario& grid_map,
   return run;
 }
 
-std::optional<Error> write_paper_files(const Scenario& map, const Scenario& grid_map,
-                                       const PaperConfig& config, const PaperRun& run,
-                                       const fs::path& folder) {
+Expected<void> write_paper_files(const Scenario& map, const Scenario& grid_map,
+                                 const PaperConfig& config, const PaperRun& run,
+                                 const fs::path& folder) {
   for (const char* sub : {"montecarlo", "grid", "table1"}) {
     std::error_code ec;
     fs::create_directory(folder / sub, ec);
-    if (ec) return Error{ErrorCode::kIo, (folder / sub).string(), "cannot create: " + ec.message()};
+    if (ec)
+      return make_error(ErrorCode::kIo, (folder / sub).string(), "cannot create: " + ec.message());
   }
-  if (auto err = write_monte_carlo_files(map, run.mc_config, run.mc, folder / "montecarlo")) {
+  if (auto err = write_monte_carlo_files(map, run.mc_config, run.mc, folder / "montecarlo"); !err) {
     return err;
   }
-  if (auto err = write_grid_files(grid_map, run.grid_config, run.grid, folder / "grid")) {
+  if (auto err = write_grid_files(grid_map, run.grid_config, run.grid, folder / "grid"); !err) {
     return err;
   }
-  if (auto err = write_table1_files(map, run.table1_config, run.table1, folder / "table1")) {
+  if (auto err = write_table1_files(map, run.table1_config, run.table1, folder / "table1"); !err) {
     return err;
   }
   return write_file_atomically(folder / "results.md",

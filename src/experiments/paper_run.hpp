@@ -47,9 +47,9 @@ Expected<PaperRun> run_paper(const Scenario& map, const Scenario& grid_map,
 
 /// Writes montecarlo/, grid/ and table1/ (each as the single commands would) and results.md
 /// (links relative to `folder`) into `folder`.
-std::optional<Error> write_paper_files(const Scenario& map, const Scenario& grid_map,
-                                       const PaperConfig& config, const PaperRun& run,
-                                       const std::filesystem::path& folder);
+Expected<void> write_paper_files(const Scenario& map, const Scenario& grid_map,
+                                 const PaperConfig& config, const PaperRun& run,
+                                 const std::filesystem::path& folder);
 
 /// The results document; figures are linked as `prefix + "montecarlo/offsets.png"` etc.
 std::string results_markdown(const Scenario& map, const Scenario& grid_map,

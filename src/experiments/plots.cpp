@@ -48,30 +48,52 @@ cairo_status_t append_to_string(void* closure, const unsigned char* data, unsign
 }
 
 // Encodes the surface as PNG in memory, then writes the file atomically.
-std::optional<Error> save_png(cairo_surface_t* surface, const std::filesystem::path& path) {
+Expected<void> save_png(cairo_surface_t* surface, const std::filesystem::path& path) {
   cairo_surface_flush(surface);
   std::string png;
   const cairo_status_t status = cairo_surface_write_to_png_stream(surface, &append_to_string, &png);
   if (status != CAIRO_STATUS_SUCCESS) {
-    return Error{ErrorCode::kIo, path.string(),
-                 std::string("cannot encode the picture: ") + cairo_status_to_string(status)};
+    return make_error(ErrorCode::kIo, path.string(),
+                      std::string("cannot encode the picture: ") + cairo_status_to_string(status));
   }
-  if (auto err = write_file_atomically(path, png)) {
-    err->item = path.string();
-    return err;
+  if (auto err = write_file_atomically(path, png); !err) {
+    Error e = err.error();
+    e.item = path.string();
+    return Unexpected{std::move(e)};
   }
-  return std::nullopt;
+  return {};
 }
 
 // The drawing's error state, else the PNG written: every figure ends so.
-std::optional<Error> finish_png(cairo_t* cr, cairo_surface_t* surface,
-                                const std::filesystem::path& path) {
+Expected<void> finish_png(cairo_t* cr, cairo_surface_t* surface,
+                          const std::filesystem::path& path) {
   if (cairo_status(cr) != CAIRO_STATUS_SUCCESS) {
-    return Error{ErrorCode::kIo, path.string(),
-                 std::string("cannot draw: ") + cairo_status_to_string(cairo_status(cr))};
+    return make_error(ErrorCode::kIo, path.string(),
+                      std::string("cannot draw: ") + cairo_status_to_string(cairo_status(cr)));
   }
   return save_png(surface, path);
 }
+
+// A white RGB picture with the sans-serif face selected, as every figure starts; `finish`
+// writes it (finish_png).
+class PngCanvas {
+ public:
+  PngCanvas(int width_px, int height_px)
+      : surface_(cairo_image_surface_create(CAIRO_FORMAT_RGB24, width_px, height_px)),
+        owner_(cairo_create(surface_.get())) {
+    cairo_set_source_rgb(cr(), 1.0, 1.0, 1.0);
+    cairo_paint(cr());
+    cairo_select_font_face(cr(), "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
+  }
+  [[nodiscard]] cairo_t* cr() const noexcept { return owner_.get(); }
+  [[nodiscard]] Expected<void> finish(const std::filesystem::path& path) const {
+    return finish_png(owner_.get(), surface_.get(), path);
+  }
+
+ private:
+  SurfacePtr surface_;
+  ContextPtr owner_;
+};
 
 struct Rect {
   double x, y, w, h;
@@ -213,35 +235,31 @@ std::vector<std::size_t> bin_counts(std::span<const double> values, const BinSpe
   return counts;
 }
 
-std::optional<Error> write_histograms_png(const std::filesystem::path& path,
-                                          const std::string& title,
-                                          std::span<const HistogramPanel> panels, int width_px) {
-  if (panels.empty()) return Error{ErrorCode::kUsage, path.string(), "a figure needs a panel"};
+Expected<void> write_histograms_png(const std::filesystem::path& path, const std::string& title,
+                                    std::span<const HistogramPanel> panels, int width_px) {
+  if (panels.empty()) return make_error(ErrorCode::kUsage, path.string(), "a figure needs a panel");
   const double panel_h = 300.0;
   const double title_h = title.empty() ? 8.0 : 40.0;
   const int height_px =
       static_cast<int>(title_h + panel_h * static_cast<double>(panels.size()) + 8.0);
-  SurfacePtr surface(cairo_image_surface_create(CAIRO_FORMAT_RGB24, width_px, height_px));
-  ContextPtr cr(cairo_create(surface.get()));
-  cairo_set_source_rgb(cr.get(), 1.0, 1.0, 1.0);
-  cairo_paint(cr.get());
-  cairo_select_font_face(cr.get(), "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
+  const PngCanvas canvas(width_px, height_px);
+  cairo_t* cr = canvas.cr();
   if (!title.empty()) {
-    cairo_set_font_size(cr.get(), 17.0);
-    set_rgb(cr.get(), 0x000000);
-    text_at(cr.get(), 0.5 * width_px, 27.0, title, Align::kCentre);
+    cairo_set_font_size(cr, 17.0);
+    set_rgb(cr, 0x000000);
+    text_at(cr, 0.5 * width_px, 27.0, title, Align::kCentre);
   }
   for (std::size_t i = 0; i < panels.size(); ++i) {
     const Rect area{0.0, title_h + panel_h * static_cast<double>(i), static_cast<double>(width_px),
                     panel_h};
-    draw_histogram(cr.get(), area, panels[i]);
+    draw_histogram(cr, area, panels[i]);
   }
-  return finish_png(cr.get(), surface.get(), path);
+  return canvas.finish(path);
 }
 
-std::optional<Error> write_target_map_png(const std::filesystem::path& path,
-                                          const Scenario& scenario, const std::string& title,
-                                          std::span<const MarkedTargets> groups, int width_px) {
+Expected<void> write_target_map_png(const std::filesystem::path& path, const Scenario& scenario,
+                                    const std::string& title, std::span<const MarkedTargets> groups,
+                                    int width_px) {
   const Box2 view = scenario.region.inflated(0.02 * scenario.d_sr());
   const double margin = 20.0;
   const double title_h = title.empty() ? margin : 44.0;
@@ -252,12 +270,8 @@ std::optional<Error> write_target_map_png(const std::filesystem::path& path,
   const auto to_px = [&](Vec2 p) {
     return Vec2{margin + (p.x - view.min.x) * scale, title_h + (view.max.y - p.y) * scale};
   };
-  SurfacePtr surface(cairo_image_surface_create(CAIRO_FORMAT_RGB24, width_px, height_px));
-  ContextPtr owner(cairo_create(surface.get()));
-  cairo_t* cr = owner.get();
-  cairo_set_source_rgb(cr, 1.0, 1.0, 1.0);
-  cairo_paint(cr);
-  cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
+  const PngCanvas canvas(width_px, height_px);
+  cairo_t* cr = canvas.cr();
 
   cairo_save(cr);
   cairo_rectangle(cr, margin, title_h, width_px - 2.0 * margin, plot_h);
@@ -319,21 +333,21 @@ std::optional<Error> write_target_map_png(const std::filesystem::path& path,
     cairo_text_extents(cr, label.c_str(), &ext);
     x += 15.0 + ext.x_advance + 25.0;
   }
-  return finish_png(cr, surface.get(), path);
+  return canvas.finish(path);
 }
 
-std::optional<Error> write_interval_plot_png(const std::filesystem::path& path,
-                                             const std::string& title, const std::string& y_label,
-                                             std::span<const std::string> categories,
-                                             std::span<const IntervalSeries> series, int width_px) {
+Expected<void> write_interval_plot_png(const std::filesystem::path& path, const std::string& title,
+                                       const std::string& y_label,
+                                       std::span<const std::string> categories,
+                                       std::span<const IntervalSeries> series, int width_px) {
   const std::size_t n = categories.size();
   if (n == 0 || series.empty()) {
-    return Error{ErrorCode::kUsage, path.string(), "a plot needs a category and a series"};
+    return make_error(ErrorCode::kUsage, path.string(), "a plot needs a category and a series");
   }
   double top = 0.0;
   for (const IntervalSeries& s : series) {
     if (s.value.size() != n || s.lo.size() != n || s.hi.size() != n) {
-      return Error{ErrorCode::kUsage, path.string(), "a series needs one value per category"};
+      return make_error(ErrorCode::kUsage, path.string(), "a series needs one value per category");
     }
     for (std::size_t i = 0; i < n; ++i) {
       for (double v : {s.value[i], s.hi[i]}) {
@@ -357,12 +371,8 @@ std::optional<Error> write_interval_plot_png(const std::filesystem::path& path,
            spread * (static_cast<double>(s) - 0.5 * static_cast<double>(series.size() - 1));
   };
 
-  SurfacePtr surface(cairo_image_surface_create(CAIRO_FORMAT_RGB24, width_px, height_px));
-  ContextPtr owner(cairo_create(surface.get()));
-  cairo_t* cr = owner.get();
-  cairo_set_source_rgb(cr, 1.0, 1.0, 1.0);
-  cairo_paint(cr);
-  cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
+  const PngCanvas canvas(width_px, height_px);
+  cairo_t* cr = canvas.cr();
   set_rgb(cr, 0x000000);
   cairo_set_font_size(cr, 17.0);
   text_at(cr, 0.5 * width_px, 28.0, title, Align::kCentre);
@@ -451,7 +461,7 @@ std::optional<Error> write_interval_plot_png(const std::filesystem::path& path,
     cairo_text_extents(cr, ser.label.c_str(), &ext);
     x += 15.0 + ext.x_advance + 25.0;
   }
-  return finish_png(cr, surface.get(), path);
+  return canvas.finish(path);
 }
 
 namespace {

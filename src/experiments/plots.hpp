@@ -49,10 +49,8 @@ struct HistogramPanel {
 
 /// Writes a PNG figure (atomically) with the panels stacked vertically under `title`.
 /// Fails (kUsage) with no panels, (kIo) when the file cannot be written.
-std::optional<Error> write_histograms_png(const std::filesystem::path& path,
-                                          const std::string& title,
-                                          std::span<const HistogramPanel> panels,
-                                          int width_px = 900);
+Expected<void> write_histograms_png(const std::filesystem::path& path, const std::string& title,
+                                    std::span<const HistogramPanel> panels, int width_px = 900);
 
 /// A group of targets marked on the map.
 struct MarkedTargets {
@@ -63,10 +61,9 @@ struct MarkedTargets {
 
 /// Writes a PNG map of the scenario (region and hazards) with each group's targets as small
 /// crosses and a legend: where the trials of each method failed (paper Sec. IV.D).
-std::optional<Error> write_target_map_png(const std::filesystem::path& path,
-                                          const Scenario& scenario, const std::string& title,
-                                          std::span<const MarkedTargets> groups,
-                                          int width_px = 800);
+Expected<void> write_target_map_png(const std::filesystem::path& path, const Scenario& scenario,
+                                    const std::string& title, std::span<const MarkedTargets> groups,
+                                    int width_px = 800);
 
 /// One series of an interval plot: a value and its confidence interval per category (NaN: none).
 struct IntervalSeries {
@@ -82,11 +79,10 @@ struct IntervalSeries {
 /// category, joined by lines; the y axis starts at 0 and covers every interval end. Compares
 /// campaign cells (docs/campaigns.md). Fails (kUsage) with no categories or series of another
 /// length, (kIo) when the file cannot be written.
-std::optional<Error> write_interval_plot_png(const std::filesystem::path& path,
-                                             const std::string& title, const std::string& y_label,
-                                             std::span<const std::string> categories,
-                                             std::span<const IntervalSeries> series,
-                                             int width_px = 900);
+Expected<void> write_interval_plot_png(const std::filesystem::path& path, const std::string& title,
+                                       const std::string& y_label,
+                                       std::span<const std::string> categories,
+                                       std::span<const IntervalSeries> series, int width_px = 900);
 
 /// One curve of a line plot: points (x[i], y[i]) joined in order; a non-finite y leaves a gap.
 struct LineSeries {

@@ -249,7 +249,8 @@ Expected<std::vector<ConvexPolygon>> convex_pieces(const CleanShape& shape) {
   // numbers, triangulate the shape itself. Rounding of the sheared coordinates could only flip
   // nearly collinear triples: each triangle is oriented again from the shape's own
   // coordinates, and the area check below confirms the cover.
-  std::optional<Error> last;
+  // Why the last try failed (every shear may also collide).
+  Error last{ErrorCode::kInvalid, "", "could not be triangulated"};
   for (const double shear : {0.0, 0.3819660112501051, -0.2360679774997897}) {
     VertexTable table;
     table.shear = shear;
@@ -280,7 +281,7 @@ Expected<std::vector<ConvexPolygon>> convex_pieces(const CleanShape& shape) {
     }
     return merge_triangles(*tris, table.points, turn_eps);
   }
-  return Unexpected{last ? *last : Error{ErrorCode::kInvalid, "", "could not be triangulated"}};
+  return Unexpected{std::move(last)};
 }
 
 Expected<std::vector<ConvexPolygon>> decompose(const Shape& shape) {

@@ -156,9 +156,9 @@ void TempFile::close_descriptor() noexcept {
   fd_ = -1;
 }
 
-std::optional<Error> TempFile::commit() {
+Expected<void> TempFile::commit() {
   const auto fail = [](int err) {
-    return Error{ErrorCode::kIo, "", "cannot be written: " + errno_text(err)};
+    return make_error(ErrorCode::kIo, "", "cannot be written: " + errno_text(err));
   };
   if (committed_) return fail(EINVAL);
   if (write_errno_ != 0) return fail(write_errno_);
@@ -170,13 +170,12 @@ std::optional<Error> TempFile::commit() {
   if (fd.close_now() != 0) return fail(errno);
   if (::rename(path_.c_str(), destination_.c_str()) != 0) return fail(errno);
   committed_ = true;
-  return std::nullopt;
+  return {};
 }
 
-std::optional<Error> write_file_atomically(const std::filesystem::path& path,
-                                           std::string_view contents) {
+Expected<void> write_file_atomically(const std::filesystem::path& path, std::string_view contents) {
   Expected<TempFile> file = TempFile::create_beside(path);
-  if (!file) return file.error();
+  if (!file) return Unexpected{file.error()};
   file->write(contents.data(), contents.size());
   return file->commit();
 }

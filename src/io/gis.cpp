@@ -59,18 +59,18 @@ bool geojson_states_crs(const std::filesystem::path& path) {
   return !root || !root->is_object() || root->contains("crs");
 }
 
-std::optional<Error> check_crs(OGRLayerH layer, GDALDatasetH ds,
-                               const std::filesystem::path& path) {
+Expected<void> check_crs(OGRLayerH layer, GDALDatasetH ds, const std::filesystem::path& path) {
   OGRSpatialReferenceH srs = OGR_L_GetSpatialRef(layer);
-  if (srs == nullptr || !OSRIsGeographic(srs)) return std::nullopt;
+  if (srs == nullptr || !OSRIsGeographic(srs)) return {};
   const std::string driver = GDALGetDriverShortName(GDALGetDatasetDriver(ds));
-  if (driver == "GeoJSON" && !geojson_states_crs(path)) return std::nullopt;
+  if (driver == "GeoJSON" && !geojson_states_crs(path)) return {};
   const char* name = OSRGetName(srs);
-  return Error{ErrorCode::kInvalid, "",
-               fmt::format("the layer's CRS ({}) is geographic (degrees); hazard maps must be in "
-                           "a projected or body-fixed metric CRS. Reproject it, e.g. ogr2ogr "
-                           "-t_srs EPSG:32633 out.gpkg {} (pick the CRS of your map)",
-                           name != nullptr ? name : "unnamed", path.filename().string())};
+  return make_error(
+      ErrorCode::kInvalid, "",
+      fmt::format("the layer's CRS ({}) is geographic (degrees); hazard maps must be in "
+                  "a projected or body-fixed metric CRS. Reproject it, e.g. ogr2ogr "
+                  "-t_srs EPSG:32633 out.gpkg {} (pick the CRS of your map)",
+                  name != nullptr ? name : "unnamed", path.filename().string()));
 }
 
 }  // namespace
@@ -99,7 +99,9 @@ Expected<std::vector<LayerShape>> read_gis_layer(const std::filesystem::path& pa
     return invalid("", layer_name.empty() ? std::string("has no layer")
                                           : fmt::format("has no layer '{}'", layer_name));
   }
-  if (std::optional<Error> e = check_crs(layer, ds.get(), path)) return Unexpected{*e};
+  if (Expected<void> crs = check_crs(layer, ds.get(), path); !crs) {
+    return Unexpected{crs.error()};
+  }
   std::vector<LayerShape> out;
   OGR_L_ResetReading(layer);
   for (;;) {

@@ -76,7 +76,8 @@ class PathTrackingBuilder {
   bool key(string_t& k) {
     if (containers_.back()->contains(k)) {
       frames_.back().key = k;
-      error_ = Error{ErrorCode::kParse, path(), "this key appears twice in the same object"};
+      outcome_ =
+          Unexpected{Error{ErrorCode::kParse, path(), "this key appears twice in the same object"}};
       return false;
     }
     frames_.back().key = std::move(k);
@@ -87,22 +88,25 @@ class PathTrackingBuilder {
                    const nlohmann::json::exception& ex) {
     if (ex.id == 406) {
       // out_of_range.406: a number too large for a double; name the value that held it.
-      error_ = Error{ErrorCode::kInvalid, path(),
-                     fmt::format("must be a finite number; '{}' overflows a double ({})",
-                                 printable(last_token, 40), line_and_column(text_, position))};
+      outcome_ = Unexpected{
+          Error{ErrorCode::kInvalid, path(),
+                fmt::format("must be a finite number; '{}' overflows a double ({})",
+                            printable(last_token, 40), line_and_column(text_, position))}};
     } else if (complete_) {
-      error_ = Error{ErrorCode::kParse, line_and_column(text_, position),
-                     "malformed JSON: unexpected characters after the end of the JSON value"};
+      outcome_ = Unexpected{
+          Error{ErrorCode::kParse, line_and_column(text_, position),
+                "malformed JSON: unexpected characters after the end of the JSON value"}};
     } else {
       const std::string where = path();
-      error_ = Error{ErrorCode::kParse, line_and_column(text_, position),
-                     "malformed JSON: " + reason_of(ex.what()) +
-                         (where.empty() ? std::string() : " (in " + where + ")")};
+      outcome_ = Unexpected{Error{ErrorCode::kParse, line_and_column(text_, position),
+                                  "malformed JSON: " + reason_of(ex.what()) +
+                                      (where.empty() ? std::string() : " (in " + where + ")")}};
     }
     return false;
   }
 
-  [[nodiscard]] const std::optional<Error>& error() const noexcept { return error_; }
+  /// The first error met (a duplicate key, an overflowing number, malformed text), if any.
+  [[nodiscard]] const Expected<void>& outcome() const noexcept { return outcome_; }
 
  private:
   struct Frame {
@@ -180,7 +184,7 @@ class PathTrackingBuilder {
   std::vector<Json*> containers_;
   std::vector<Frame> frames_;
   bool complete_ = false;
-  std::optional<Error> error_;
+  Expected<void> outcome_;
 };
 
 }  // namespace
@@ -278,7 +282,7 @@ Expected<Json> parse(std::string_view text, std::string_view expected) {
     PathTrackingBuilder builder(root, text);
     const bool ok = Json::sax_parse(text, &builder, nlohmann::json::input_format_t::json,
                                     /*strict=*/true, /*ignore_comments=*/false);
-    if (builder.error()) return Unexpected{*builder.error()};
+    if (!builder.outcome().has_value()) return Unexpected{builder.outcome().error()};
     if (!ok) return make_error(ErrorCode::kParse, "", "malformed JSON");
     // nlohmann's lexer takes a NUL byte for the end of the input: a value parsed in full may
     // still be followed by one (and anything after it), which JSON text never contains.

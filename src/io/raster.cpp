@@ -55,28 +55,30 @@ Unexpected invalid(std::string detail) {
   return make_error(ErrorCode::kInvalid, "", std::move(detail));
 }
 
-std::optional<Error> check_crs(GDALDatasetH ds) {
+Expected<void> check_crs(GDALDatasetH ds) {
   OGRSpatialReferenceH srs = GDALGetSpatialRef(ds);
   if (srs && OSRIsGeographic(srs)) {
-    return Error{ErrorCode::kInvalid, "crs",
-                 "is geographic (degrees), so cell sizes are not lengths; reproject the raster "
-                 "to a metric map projection first (for example gdalwarp -t_srs with a local "
-                 "transverse Mercator or equirectangular projection)"};
+    return make_error(ErrorCode::kInvalid, "crs",
+                      "is geographic (degrees), so cell sizes are not lengths; reproject the "
+                      "raster to a metric map projection first (for example gdalwarp -t_srs "
+                      "with a local transverse Mercator or equirectangular projection)");
   }
-  return std::nullopt;
+  return {};
 }
 
 template <class Fill>
-std::optional<Error> write_geotiff(const std::filesystem::path& path, const GridGeometry& g,
-                                   GDALDataType type, std::optional<double> nodata, Fill&& fill) {
-  const auto fail = [](std::string detail) { return Error{ErrorCode::kIo, "", std::move(detail)}; };
+Expected<void> write_geotiff(const std::filesystem::path& path, const GridGeometry& g,
+                             GDALDataType type, std::optional<double> nodata, Fill&& fill) {
+  const auto fail = [](std::string detail) {
+    return make_error(ErrorCode::kIo, "", std::move(detail));
+  };
   QuietGdal quiet;
   GDALDriverH driver = GDALGetDriverByName("GTiff");
   if (!driver) return fail("GDAL has no GeoTIFF driver");
   // GDAL writes the file by name: the temporary file is created (ours alone), closed, and
   // rewritten by GDAL; the destructor removes it on every failure.
   Expected<TempFile> file = TempFile::create_beside(path);
-  if (!file) return file.error();
+  if (!file) return Unexpected{file.error()};
   file->close_descriptor();
   const std::filesystem::path& temp = file->path();
   char** options = nullptr;
@@ -147,7 +149,7 @@ Expected<ElevationGrid> read_dataset(const char* name) {
                                   "positive width; resample it first (gdalwarp)",
                                   gt[1], gt[5]));
   }
-  if (auto err = check_crs(ds.h)) return Unexpected{*err};
+  if (auto crs = check_crs(ds.h); !crs) return Unexpected{crs.error()};
 
   ElevationGrid out{GridGeometry{w, h, gt[0], gt[3], gt[1], gt[5]}, {}};
   out.heights.resize(out.geometry.cells());
@@ -201,13 +203,12 @@ Expected<ElevationGrid> read_raster_bytes(std::span<const unsigned char> bytes) 
   return out;
 }
 
-std::optional<Error> write_dem_geotiff(const std::filesystem::path& path,
-                                       const ElevationGrid& dem) {
+Expected<void> write_dem_geotiff(const std::filesystem::path& path, const ElevationGrid& dem) {
   return write_geotiff(path, dem.geometry, GDT_Float32, std::nan(""),
                        [&](std::size_t k) { return static_cast<float>(dem.heights[k]); });
 }
 
-std::optional<Error> write_mask_geotiff(const std::filesystem::path& path, const HazardMask& mask) {
+Expected<void> write_mask_geotiff(const std::filesystem::path& path, const HazardMask& mask) {
   return write_geotiff(path, mask.geometry, GDT_Byte, std::nullopt,
                        [&](std::size_t k) { return mask.hazard[k]; });
 }

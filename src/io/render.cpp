@@ -309,14 +309,14 @@ Expected<PictureLayout> picture_layout(const Scenario& scenario, const RenderOpt
   return layout;
 }
 
-std::optional<Error> render_to_file(const Scenario& scenario, const RenderOptions& options,
-                                    const std::filesystem::path& path) {
+Expected<void> render_to_file(const Scenario& scenario, const RenderOptions& options,
+                              const std::filesystem::path& path) {
   const auto format = format_of(path);
-  if (!format) return format.error();
+  if (!format) return Unexpected{format.error()};
   const auto layout = picture_layout(scenario, options);
-  if (!layout) return layout.error();
+  if (!layout) return Unexpected{layout.error()};
   auto tmp = TempFile::create_beside(path);
-  if (!tmp) return tmp.error();
+  if (!tmp) return Unexpected{tmp.error()};
   TempFile& file = *tmp;
 
   const double w = layout->width_px;
@@ -334,10 +334,10 @@ std::optional<Error> render_to_file(const Scenario& scenario, const RenderOption
           cairo_image_surface_create(CAIRO_FORMAT_ARGB32, layout->width_px, layout->height_px));
       break;
   }
-  const auto cairo_failure = [&](cairo_status_t status) {
-    if (file.write_errno() != 0) return *file.commit();  // the write's error
-    return Error{ErrorCode::kIo, "",
-                 std::string("cannot draw the picture: ") + cairo_status_to_string(status)};
+  const auto cairo_failure = [&](cairo_status_t status) -> Expected<void> {
+    if (file.write_errno() != 0) return file.commit();  // the write's error
+    return make_error(ErrorCode::kIo, "",
+                      std::string("cannot draw the picture: ") + cairo_status_to_string(status));
   };
   if (cairo_surface_status(surface.get()) != CAIRO_STATUS_SUCCESS) {
     return cairo_failure(cairo_surface_status(surface.get()));

@@ -50,25 +50,24 @@ Expected<std::vector<Vec2>> read_ring(const Json& j, const std::string& item) {
 }
 
 // What the text and the value paths check alike once the numbers are read.
-std::optional<Error> check_region(const Box2& region) {
+Expected<void> check_region(const Box2& region) {
   for (int axis = 0; axis < 2; ++axis) {
     const double lo = axis == 0 ? region.min.x : region.min.y;
     const double hi = axis == 0 ? region.max.x : region.max.y;
     if (!(lo < hi)) {
       return invalid("region", fmt::format("min must be smaller than max in both axes ({}: min {} "
                                            ">= max {})",
-                                           axis == 0 ? 'x' : 'y', lo, hi))
-          .error;
+                                           axis == 0 ? 'x' : 'y', lo, hi));
     }
   }
-  return std::nullopt;
+  return {};
 }
 
 // Paper Eq. 1: Q must be positive definite on (x, y) for the offset to be a distance.
-std::optional<Error> check_weights(Vec2 w) {
-  if (!(w.x > 0.0)) return invalid("weights[0]", fmt::format("must be > 0, got {}", w.x)).error;
-  if (!(w.y > 0.0)) return invalid("weights[1]", fmt::format("must be > 0, got {}", w.y)).error;
-  return std::nullopt;
+Expected<void> check_weights(Vec2 w) {
+  if (!(w.x > 0.0)) return invalid("weights[0]", fmt::format("must be > 0, got {}", w.x));
+  if (!(w.y > 0.0)) return invalid("weights[1]", fmt::format("must be > 0, got {}", w.y));
+  return {};
 }
 
 // {"file": PATH, "layer": NAME}: every polygon of a GIS layer (FORMATS.md "GIS layers"), the
@@ -192,7 +191,7 @@ Expected<LoadedScenario> from_dom(const Json& root, const LoadOptions& options) 
   if (!region_max) return Unexpected{region_max.error()};
   s.region.min = *region_min;
   s.region.max = *region_max;
-  if (std::optional<Error> e = check_region(s.region)) return Unexpected{std::move(*e)};
+  if (Expected<void> e = check_region(s.region); !e) return Unexpected{e.error()};
 
   const auto lander = root.find("lander");
   if (lander == root.end()) return invalid("lander", "missing (required: a list of polygons)");
@@ -222,7 +221,7 @@ Expected<LoadedScenario> from_dom(const Json& root, const LoadOptions& options) 
   if (const auto it = root.find("weights"); it != root.end()) {
     const Expected<Vec2> w = read_pair(*it, "weights");
     if (!w) return Unexpected{w.error()};
-    if (std::optional<Error> e = check_weights(*w)) return Unexpected{std::move(*e)};
+    if (Expected<void> e = check_weights(*w); !e) return Unexpected{e.error()};
     s.weights = *w;
   }
 
@@ -231,24 +230,23 @@ Expected<LoadedScenario> from_dom(const Json& root, const LoadOptions& options) 
 }
 
 // The value path: the checks read_pair and read_ring make on the text, on doubles.
-std::optional<Error> check_pair(Vec2 p, const std::string& item) {
+Expected<void> check_pair(Vec2 p, const std::string& item) {
   if (Expected<double> x = json::check_number(p.x, item + "[0]", kMaxCoordinate); !x)
-    return x.error();
+    return Unexpected{x.error()};
   if (Expected<double> y = json::check_number(p.y, item + "[1]", kMaxCoordinate); !y)
-    return y.error();
-  return std::nullopt;
+    return Unexpected{y.error()};
+  return {};
 }
 
-std::optional<Error> check_ring(const std::vector<Vec2>& ring, const std::string& item) {
+Expected<void> check_ring(const std::vector<Vec2>& ring, const std::string& item) {
   if (ring.size() > kMaxShapeVertices) {
     return invalid(item, fmt::format("has {} vertices; at most {} are accepted", ring.size(),
-                                     kMaxShapeVertices))
-        .error;
+                                     kMaxShapeVertices));
   }
   for (std::size_t i = 0; i < ring.size(); ++i) {
-    if (std::optional<Error> e = check_pair(ring[i], json::element_path(item, i))) return e;
+    if (Expected<void> e = check_pair(ring[i], json::element_path(item, i)); !e) return e;
   }
-  return std::nullopt;
+  return {};
 }
 
 // A list as the text writer writes it: a shape without holes as a vertex list, one with holes
@@ -260,12 +258,11 @@ Expected<ShapeList> shape_list_of(std::vector<Shape> shapes, const std::string& 
     const std::string where = json::element_path(item, i);
     Shape& shape = shapes[i];
     const bool plain = shape.holes.empty();
-    std::optional<Error> e =
-        check_ring(shape.outer, plain ? where : json::member_path(where, "outer"));
-    for (std::size_t k = 0; !e && k < shape.holes.size(); ++k) {
+    Expected<void> e = check_ring(shape.outer, plain ? where : json::member_path(where, "outer"));
+    for (std::size_t k = 0; e.has_value() && k < shape.holes.size(); ++k) {
       e = check_ring(shape.holes[k], json::element_path(json::member_path(where, "holes"), k));
     }
-    if (e) return Unexpected{std::move(*e)};
+    if (!e.has_value()) return Unexpected{e.error()};
     if (auto added = add_shape(std::move(shape), where, plain, options, list); !added) {
       return Unexpected{added.error()};
     }
@@ -279,12 +276,10 @@ Expected<LoadedScenario> scenario_from_shapes(ScenarioShapes in, const LoadOptio
   LoadedScenario out;
   Scenario& s = out.scenario;
   s.name = std::move(in.name);
-  if (std::optional<Error> e = check_pair(in.region.min, "region.min"))
-    return Unexpected{std::move(*e)};
-  if (std::optional<Error> e = check_pair(in.region.max, "region.max"))
-    return Unexpected{std::move(*e)};
+  if (Expected<void> e = check_pair(in.region.min, "region.min"); !e) return Unexpected{e.error()};
+  if (Expected<void> e = check_pair(in.region.max, "region.max"); !e) return Unexpected{e.error()};
   s.region = in.region;
-  if (std::optional<Error> e = check_region(s.region)) return Unexpected{std::move(*e)};
+  if (Expected<void> e = check_region(s.region); !e) return Unexpected{e.error()};
 
   Expected<ShapeList> pieces = shape_list_of(std::move(in.lander), "lander", options);
   if (!pieces) return Unexpected{pieces.error()};
@@ -300,13 +295,12 @@ Expected<LoadedScenario> scenario_from_shapes(ScenarioShapes in, const LoadOptio
   s.hazard_shape_of = std::move(obstacles->shape_of);
 
   if (in.target) {
-    if (std::optional<Error> e = check_pair(*in.target, "target")) return Unexpected{std::move(*e)};
+    if (Expected<void> e = check_pair(*in.target, "target"); !e) return Unexpected{e.error()};
     s.target = *in.target;
   }
   if (in.weights) {
-    if (std::optional<Error> e = check_pair(*in.weights, "weights"))
-      return Unexpected{std::move(*e)};
-    if (std::optional<Error> e = check_weights(*in.weights)) return Unexpected{std::move(*e)};
+    if (Expected<void> e = check_pair(*in.weights, "weights"); !e) return Unexpected{e.error()};
+    if (Expected<void> e = check_weights(*in.weights); !e) return Unexpected{e.error()};
     s.weights = *in.weights;
   }
 

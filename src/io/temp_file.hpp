@@ -39,7 +39,7 @@ class TempFile {
 
   /// Flushes the file to disk and renames it over the destination; the error of a failed write,
   /// flush or rename otherwise (the file is then removed).
-  std::optional<Error> commit();
+  Expected<void> commit();
 
  private:
   TempFile(std::filesystem::path path, std::filesystem::path destination, int fd) noexcept;

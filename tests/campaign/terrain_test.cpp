@@ -56,7 +56,9 @@ ElevationGrid boulder_dem(double height) {
 
 class TerrainPlan : public ::testing::Test {
  protected:
-  void SetUp() override { ASSERT_FALSE(write_dem_geotiff(root_ / "dem.tif", boulder_dem(1.0))); }
+  void SetUp() override {
+    ASSERT_TRUE(write_dem_geotiff(root_ / "dem.tif", boulder_dem(1.0)).has_value());
+  }
   // ogr2ogr OUT IN [args]: a file made by GDAL itself.
   void ogr2ogr(const fs::path& out, const fs::path& in, const std::string& args) {
     const std::string cmd = std::string(LANDSITE_OGR2OGR) + " -q -overwrite " + args + " '" +
@@ -250,7 +252,7 @@ TEST_F(TerrainPlan, HashCoversTheRasterItsSidecarsAndItsOptions) {
   tmp_.write("plan2.json", one_map_plan(R"("terrain": {"input": "dem.tif", "max-slope": 11})"));
   EXPECT_NE(hash_of(root_ / "plan2.json"), before);
   // Other heights in the same file name: another plan.
-  ASSERT_FALSE(write_dem_geotiff(root_ / "dem.tif", boulder_dem(1.5)));
+  ASSERT_TRUE(write_dem_geotiff(root_ / "dem.tif", boulder_dem(1.5)).has_value());
   const std::string changed = hash_of(plan);
   EXPECT_NE(changed, before);
   // A sidecar GDAL reads with the raster (its .aux.xml): another plan.
@@ -271,7 +273,7 @@ TEST_F(TerrainPlan, ResumeRefusesAFolderMadeBeforeTheRasterChanged) {
   ASSERT_EQ(run_landsite({"campaign", plan.string(), "--out", out.string(), "--resume", "--quiet"})
                 .exit_code,
             0);
-  ASSERT_FALSE(write_dem_geotiff(root_ / "dem.tif", boulder_dem(1.5)));
+  ASSERT_TRUE(write_dem_geotiff(root_ / "dem.tif", boulder_dem(1.5)).has_value());
   const ProcessResult r =
       run_landsite({"campaign", plan.string(), "--out", out.string(), "--resume"});
   EXPECT_EQ(r.exit_code, 2);

@@ -105,12 +105,12 @@ TEST(DispersionDocument, TheSectionIsAppendedOnceAndReplacedInPlace) {
 
 TEST(DispersionConfig, BadConfigurationsAreUsageErrors) {
   DispersionConfig good;
-  EXPECT_FALSE(check_dispersion_config(good));
+  EXPECT_TRUE(check_dispersion_config(good).has_value());
   const auto bad = [&](auto change) {
     DispersionConfig c;
     change(c);
     const auto err = check_dispersion_config(c);
-    return err && err->code == ErrorCode::kUsage;
+    return !err.has_value() && err.error().code == ErrorCode::kUsage;
   };
   EXPECT_TRUE(bad([](DispersionConfig& c) { c.targets = 0; }));
   EXPECT_TRUE(bad([](DispersionConfig& c) { c.probabilities = {0.9, 0.9}; }));

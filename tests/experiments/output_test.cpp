@@ -180,8 +180,9 @@ TEST_F(ExperimentsFolder, MonteCarloFilesAreAllWritten) {
   const auto run = run_monte_carlo(s, config);
   ASSERT_TRUE(run.has_value());
   const fs::path out = root_ / "mc";
-  ASSERT_FALSE(write_folder_atomically(
-      out, [&](const fs::path& dir) { return write_monte_carlo_files(s, config, *run, dir); }));
+  ASSERT_TRUE(write_folder_atomically(out, [&](const fs::path& dir) {
+                return write_monte_carlo_files(s, config, *run, dir);
+              }).has_value());
   for (const char* f : {"trials.csv", "summary.json", "report.md", "offsets.png",
                         "paired_sweep_circle.png", kMarkerFile}) {
     EXPECT_TRUE(fs::is_regular_file(out / f)) << f;
@@ -198,25 +199,25 @@ TEST_F(ExperimentsFolder, MonteCarloFilesAreAllWritten) {
 
 TEST_F(ExperimentsFolder, AFailedFillLeavesNothing) {
   const fs::path out = root_ / "out";
-  const auto err = write_folder_atomically(out, [](const fs::path& dir) -> std::optional<Error> {
+  const auto err = write_folder_atomically(out, [](const fs::path& dir) -> Expected<void> {
     std::ofstream(dir / "half.txt") << "half";
-    return Error{ErrorCode::kIo, "x", "simulated failure"};
+    return make_error(ErrorCode::kIo, "x", "simulated failure");
   });
-  ASSERT_TRUE(err.has_value());
-  EXPECT_EQ(err->detail, "simulated failure");
+  ASSERT_FALSE(err.has_value());
+  EXPECT_EQ(err.error().detail, "simulated failure");
   EXPECT_TRUE(names().empty());
 }
 
 TEST_F(ExperimentsFolder, AFailedFillKeepsThePreviousResults) {
   const fs::path out = root_ / "out";
-  ASSERT_FALSE(write_folder_atomically(out, [](const fs::path& dir) -> std::optional<Error> {
-    std::ofstream(dir / "old.txt") << "old";
-    return std::nullopt;
-  }));
-  ASSERT_TRUE(write_folder_atomically(out, [](const fs::path& dir) -> std::optional<Error> {
-    std::ofstream(dir / "new.txt") << "new";
-    return Error{ErrorCode::kIo, "", "simulated failure"};
-  }));
+  ASSERT_TRUE(write_folder_atomically(out, [](const fs::path& dir) -> Expected<void> {
+                std::ofstream(dir / "old.txt") << "old";
+                return {};
+              }).has_value());
+  ASSERT_FALSE(write_folder_atomically(out, [](const fs::path& dir) -> Expected<void> {
+                 std::ofstream(dir / "new.txt") << "new";
+                 return make_error(ErrorCode::kIo, "", "simulated failure");
+               }).has_value());
   EXPECT_EQ(slurp(out / "old.txt"), "old");
   EXPECT_FALSE(fs::exists(out / "new.txt"));
   EXPECT_EQ(names(), std::vector<std::string>{"out"});
@@ -225,13 +226,13 @@ TEST_F(ExperimentsFolder, AFailedFillKeepsThePreviousResults) {
 TEST_F(ExperimentsFolder, ARunReplacesItsOwnEarlierFolderWhole) {
   const fs::path out = root_ / "out";
   const auto write = [&](const char* name) {
-    return write_folder_atomically(out, [name](const fs::path& dir) -> std::optional<Error> {
+    return write_folder_atomically(out, [name](const fs::path& dir) -> Expected<void> {
       std::ofstream(dir / name) << name;
-      return std::nullopt;
+      return {};
     });
   };
-  ASSERT_FALSE(write("first.txt"));
-  ASSERT_FALSE(write("second.txt"));
+  ASSERT_TRUE(write("first.txt").has_value());
+  ASSERT_TRUE(write("second.txt").has_value());
   EXPECT_FALSE(fs::exists(out / "first.txt"));  // replaced, not merged
   EXPECT_EQ(slurp(out / "second.txt"), "second.txt");
   EXPECT_EQ(names(), std::vector<std::string>{"out"});
@@ -242,28 +243,28 @@ TEST_F(ExperimentsFolder, ForeignFoldersAndFilesAreNeverReplaced) {
   fs::create_directories(foreign);
   std::ofstream(foreign / "thesis.tex") << "precious";
   const auto err = check_output_folder(foreign);
-  ASSERT_TRUE(err.has_value());
-  EXPECT_EQ(err->code, ErrorCode::kUsage);
+  ASSERT_FALSE(err.has_value());
+  EXPECT_EQ(err.error().code, ErrorCode::kUsage);
   bool called = false;
-  EXPECT_TRUE(write_folder_atomically(foreign, [&](const fs::path&) -> std::optional<Error> {
-    called = true;
-    return std::nullopt;
-  }));
+  EXPECT_FALSE(write_folder_atomically(foreign, [&](const fs::path&) -> Expected<void> {
+                 called = true;
+                 return {};
+               }).has_value());
   EXPECT_FALSE(called);
   EXPECT_EQ(slurp(foreign / "thesis.tex"), "precious");
 
   std::ofstream(root_ / "file") << "x";
-  EXPECT_TRUE(check_output_folder(root_ / "file").has_value());
-  EXPECT_TRUE(check_output_folder(root_ / "missing" / "out").has_value());
-  EXPECT_TRUE(check_output_folder("").has_value());
-  EXPECT_TRUE(check_output_folder(root_ / "..").has_value());
+  EXPECT_FALSE(check_output_folder(root_ / "file").has_value());
+  EXPECT_FALSE(check_output_folder(root_ / "missing" / "out").has_value());
+  EXPECT_FALSE(check_output_folder("").has_value());
+  EXPECT_FALSE(check_output_folder(root_ / "..").has_value());
   // An empty folder may be used.
   fs::create_directories(root_ / "empty");
-  EXPECT_FALSE(check_output_folder(root_ / "empty").has_value());
-  EXPECT_FALSE(write_folder_atomically(root_ / "empty", [](const fs::path& dir) {
-    std::ofstream(dir / "a") << "a";
-    return std::optional<Error>{};
-  }));
+  EXPECT_TRUE(check_output_folder(root_ / "empty").has_value());
+  EXPECT_TRUE(write_folder_atomically(root_ / "empty", [](const fs::path& dir) {
+                std::ofstream(dir / "a") << "a";
+                return Expected<void>{};
+              }).has_value());
   EXPECT_TRUE(fs::exists(root_ / "empty" / "a"));
 }
 
@@ -280,11 +281,13 @@ TEST(ExperimentsPlots, IntervalPlotWritesAPngAndChecksItsSeries) {
   const std::vector<IntervalSeries> series{
       {"exact", 0x2ca02c, {1.0, 2.0, kNaN}, {0.5, 1.5, kNaN}, {1.5, 2.5, kNaN}},
       {"circle", 0x9467bd, {2.0, 4.0, 8.0}, {1.0, 3.0, 6.0}, {3.0, 5.0, 10.0}}};
-  ASSERT_FALSE(write_interval_plot_png(dir / "cells.png", "cells", "rate, %", cells, series));
+  ASSERT_TRUE(
+      write_interval_plot_png(dir / "cells.png", "cells", "rate, %", cells, series).has_value());
   EXPECT_EQ(slurp(dir / "cells.png").substr(0, 8), "\x89PNG\r\n\x1a\n");
   const std::vector<IntervalSeries> short_series{{"exact", 0x2ca02c, {1.0}, {0.5}, {1.5}}};
-  EXPECT_TRUE(write_interval_plot_png(dir / "bad.png", "cells", "rate", cells, short_series));
-  EXPECT_TRUE(write_interval_plot_png(dir / "bad.png", "cells", "rate", {}, series));
+  EXPECT_FALSE(
+      write_interval_plot_png(dir / "bad.png", "cells", "rate", cells, short_series).has_value());
+  EXPECT_FALSE(write_interval_plot_png(dir / "bad.png", "cells", "rate", {}, series).has_value());
   EXPECT_FALSE(fs::exists(dir / "bad.png"));
   fs::remove_all(dir);
 }

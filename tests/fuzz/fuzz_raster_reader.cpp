@@ -55,8 +55,8 @@ void check_grid(const ElevationGrid& g) {
 
 void check_round_trip(const ElevationGrid& g) {
   const std::filesystem::path& file = scratch_file();
-  const std::optional<Error> written = write_dem_geotiff(file, g);
-  FUZZ_CHECK(!written.has_value());
+  const Expected<void> written = write_dem_geotiff(file, g);
+  FUZZ_CHECK(written.has_value());
   const Expected<ElevationGrid> back = read_raster(file);
   FUZZ_CHECK(back.has_value());
   const GridGeometry& a = g.geometry;

@@ -110,24 +110,24 @@ TEST(Files, EndlessDeviceIsRefusedBeforeReading) {
 
 TEST_F(FilesTest, AtomicWriteCreatesAndReplacesLeavingNoTemporary) {
   const fs::path out = dir_ / "out.svg";
-  ASSERT_FALSE(write_file_atomically(out, "first").has_value());
+  ASSERT_TRUE(write_file_atomically(out, "first").has_value());
   EXPECT_EQ(*read_file(out), "first");
-  ASSERT_FALSE(write_file_atomically(out, "second, longer").has_value());
+  ASSERT_TRUE(write_file_atomically(out, "second, longer").has_value());
   EXPECT_EQ(*read_file(out), "second, longer");
   EXPECT_EQ(entries(), std::vector<std::string>{"out.svg"});
 }
 
 TEST_F(FilesTest, AtomicWriteOfEmptyAndBinaryContents) {
   const std::string bytes("\0\x01\xff\n", 4);
-  ASSERT_FALSE(write_file_atomically(dir_ / "b.bin", bytes).has_value());
+  ASSERT_TRUE(write_file_atomically(dir_ / "b.bin", bytes).has_value());
   EXPECT_EQ(*read_file(dir_ / "b.bin"), bytes);
-  ASSERT_FALSE(write_file_atomically(dir_ / "e.txt", "").has_value());
+  ASSERT_TRUE(write_file_atomically(dir_ / "e.txt", "").has_value());
   EXPECT_EQ(*read_file(dir_ / "e.txt"), "");
 }
 
 TEST_F(FilesTest, AtomicWriteRespectsTheUmask) {
   const ::mode_t old = ::umask(022);
-  ASSERT_FALSE(write_file_atomically(dir_ / "m.txt", "x").has_value());
+  ASSERT_TRUE(write_file_atomically(dir_ / "m.txt", "x").has_value());
   ::umask(old);
   struct stat st {};
   ASSERT_EQ(::stat((dir_ / "m.txt").c_str(), &st), 0);
@@ -136,18 +136,19 @@ TEST_F(FilesTest, AtomicWriteRespectsTheUmask) {
 
 TEST_F(FilesTest, AtomicWriteIntoAMissingFolderFailsAndCreatesNothing) {
   const auto err = write_file_atomically(dir_ / "missing" / "out.svg", "x");
-  ASSERT_TRUE(err.has_value());
-  EXPECT_EQ(err->code, ErrorCode::kIo);
-  EXPECT_NE(err->detail.find("No such file or directory"), std::string::npos) << err->detail;
+  ASSERT_FALSE(err.has_value());
+  EXPECT_EQ(err.error().code, ErrorCode::kIo);
+  EXPECT_NE(err.error().detail.find("No such file or directory"), std::string::npos)
+      << err.error().detail;
   EXPECT_TRUE(entries().empty());
 }
 
 TEST_F(FilesTest, AtomicWriteOntoADirectoryFailsAndLeavesItAlone) {
   fs::create_directories(dir_ / "sub");
   const auto err = write_file_atomically(dir_ / "sub", "x");
-  ASSERT_TRUE(err.has_value());
-  EXPECT_EQ(err->code, ErrorCode::kIo);
-  EXPECT_EQ(err->detail, "is a directory, not a file");
+  ASSERT_FALSE(err.has_value());
+  EXPECT_EQ(err.error().code, ErrorCode::kIo);
+  EXPECT_EQ(err.error().detail, "is a directory, not a file");
   EXPECT_EQ(entries(), std::vector<std::string>{"sub"});
   EXPECT_TRUE(fs::is_empty(dir_ / "sub"));
 }
@@ -155,8 +156,8 @@ TEST_F(FilesTest, AtomicWriteOntoADirectoryFailsAndLeavesItAlone) {
 TEST_F(FilesTest, AtomicWriteUnderAFileFails) {
   put(dir_ / "plain", "x");
   const auto err = write_file_atomically(dir_ / "plain" / "out.svg", "x");
-  ASSERT_TRUE(err.has_value());
-  EXPECT_EQ(err->code, ErrorCode::kIo);
+  ASSERT_FALSE(err.has_value());
+  EXPECT_EQ(err.error().code, ErrorCode::kIo);
   EXPECT_EQ(*read_file(dir_ / "plain"), "x");
   EXPECT_EQ(entries(), std::vector<std::string>{"plain"});
 }
@@ -167,7 +168,7 @@ TEST_F(FilesTest, AtomicWriteIntoAReadOnlyFolderFailsAndKeepsTheOldFile) {
   fs::permissions(dir_, fs::perms::owner_read | fs::perms::owner_exec);
   const auto err = write_file_atomically(dir_ / "out.svg", "new");
   fs::permissions(dir_, fs::perms::owner_all);
-  ASSERT_TRUE(err.has_value());
+  ASSERT_FALSE(err.has_value());
   EXPECT_EQ(*read_file(dir_ / "out.svg"), "old");
   EXPECT_EQ(entries(), std::vector<std::string>{"out.svg"});
 }
@@ -187,9 +188,9 @@ TEST_F(FilesTest, AtomicWriteToAFullDeviceFailsAndLeavesNothing) {
   const auto err = write_file_atomically(dir_ / "big.svg", std::string(5000, 'x'));
   ::setrlimit(RLIMIT_FSIZE, &old_limit);
   ::sigaction(SIGXFSZ, &old_action, nullptr);
-  ASSERT_TRUE(err.has_value());
-  EXPECT_EQ(err->code, ErrorCode::kIo);
-  EXPECT_NE(err->detail.find("cannot be written"), std::string::npos) << err->detail;
+  ASSERT_FALSE(err.has_value());
+  EXPECT_EQ(err.error().code, ErrorCode::kIo);
+  EXPECT_NE(err.error().detail.find("cannot be written"), std::string::npos) << err.error().detail;
   EXPECT_TRUE(entries().empty()) << "left behind: " << entries().front();
 }
 

@@ -119,7 +119,7 @@ TEST_F(RenderTest, PngIsWrittenAndShowsWhatWasDrawn) {
   const Scenario s = make_scenario();
   const RenderOptions o = options_with_pose(s);
   const fs::path out = dir_ / "landing.png";
-  ASSERT_FALSE(render_to_file(s, o, out).has_value());
+  ASSERT_TRUE(render_to_file(s, o, out).has_value());
   const auto layout = picture_layout(s, o);
   ASSERT_TRUE(layout.has_value());
 
@@ -165,7 +165,7 @@ TEST_F(RenderTest, YAxisPointsUp) {
   Scenario upper = s;
   upper.hazards = {poly({{1.0, 8.0}, {3.0, 8.0}, {3.0, 9.5}, {1.0, 9.5}})};
   const fs::path out = dir_ / "upper.png";
-  ASSERT_FALSE(render_to_file(upper, RenderOptions{}, out).has_value());
+  ASSERT_TRUE(render_to_file(upper, RenderOptions{}, out).has_value());
   const auto plain = picture_layout(upper, RenderOptions{});
   ASSERT_TRUE(plain.has_value());
   const Image img(out);
@@ -183,7 +183,7 @@ TEST_F(RenderTest, CircleRadiusOptionAndColours) {
   o.poses.push_back({Pose2{{14.0, 5.0}, 0.0}, "", true, 0xd62f1f});
   o.poses.push_back({Pose2{{9.0, 5.0}, kPi / 2}, "second", false, 0x2fa84f});
   const fs::path out = dir_ / "two.png";
-  ASSERT_FALSE(render_to_file(s, o, out).has_value());
+  ASSERT_TRUE(render_to_file(s, o, out).has_value());
   const auto layout = picture_layout(s, o);
   ASSERT_TRUE(layout.has_value());
   const Image img(out);
@@ -198,8 +198,8 @@ TEST_F(RenderTest, CircleRadiusOptionAndColours) {
 TEST_F(RenderTest, SvgAndPdfAreCompleteDocuments) {
   const Scenario s = make_scenario();
   const RenderOptions o = options_with_pose(s);
-  ASSERT_FALSE(render_to_file(s, o, dir_ / "landing.svg").has_value());
-  ASSERT_FALSE(render_to_file(s, o, dir_ / "landing.PDF").has_value());
+  ASSERT_TRUE(render_to_file(s, o, dir_ / "landing.svg").has_value());
+  ASSERT_TRUE(render_to_file(s, o, dir_ / "landing.PDF").has_value());
   const std::string svg = slurp(dir_ / "landing.svg");
   EXPECT_EQ(svg.rfind("<?xml", 0), 0U);
   EXPECT_NE(svg.find("<svg"), std::string::npos);
@@ -217,7 +217,7 @@ TEST_F(RenderTest, OverwritesAnExistingFileWhole) {
   const Scenario s = make_scenario();
   const fs::path out = dir_ / "landing.svg";
   { std::ofstream(out) << std::string(1 << 20, 'x'); }
-  ASSERT_FALSE(render_to_file(s, options_with_pose(s), out).has_value());
+  ASSERT_TRUE(render_to_file(s, options_with_pose(s), out).has_value());
   const std::string svg = slurp(out);
   EXPECT_EQ(svg.rfind("<?xml", 0), 0U);
   EXPECT_EQ(svg.find('x' + std::string(100, 'x')), std::string::npos);
@@ -230,11 +230,11 @@ TEST_F(RenderTest, BadExtensionIsAUsageErrorAndWritesNothing) {
       {"landing.bmp", "'.bmp'"}, {"landing", "no extension"}, {"landing.svg.txt", "'.txt'"}};
   for (const auto& [name, words] : cases) {
     const auto err = render_to_file(s, options_with_pose(s), dir_ / name);
-    ASSERT_TRUE(err.has_value()) << name;
-    EXPECT_EQ(err->code, ErrorCode::kUsage);
+    ASSERT_FALSE(err.has_value()) << name;
+    EXPECT_EQ(err.error().code, ErrorCode::kUsage);
     // The caller names the file; the error says what is wrong with it.
-    EXPECT_TRUE(err->item.empty()) << err->item;
-    EXPECT_NE(err->detail.find(words), std::string::npos) << err->detail;
+    EXPECT_TRUE(err.error().item.empty()) << err.error().item;
+    EXPECT_NE(err.error().detail.find(words), std::string::npos) << err.error().detail;
   }
   EXPECT_TRUE(entries().empty());
 }
@@ -251,8 +251,8 @@ TEST_F(RenderTest, BadOptionsAreUsageErrorsAndWriteNothing) {
   bad_target.target = Vec2{kInf, 0.0};
   for (const RenderOptions& o : {narrow, nan_pose, bad_radius, bad_target}) {
     const auto err = render_to_file(s, o, dir_ / "landing.png");
-    ASSERT_TRUE(err.has_value());
-    EXPECT_EQ(err->code, ErrorCode::kUsage) << err->message();
+    ASSERT_FALSE(err.has_value());
+    EXPECT_EQ(err.error().code, ErrorCode::kUsage) << err.error().message();
   }
   EXPECT_TRUE(entries().empty());
 }
@@ -262,26 +262,26 @@ TEST_F(RenderTest, UnwritableFolderIsAnIoError) {
   const RenderOptions o = options_with_pose(s);
   // A folder that does not exist; a "folder" that is a file.
   const auto missing = render_to_file(s, o, dir_ / "no" / "such" / "landing.png");
-  ASSERT_TRUE(missing.has_value());
-  EXPECT_EQ(missing->code, ErrorCode::kIo);
-  EXPECT_NE(missing->detail.find("such"), std::string::npos) << missing->detail;
+  ASSERT_FALSE(missing.has_value());
+  EXPECT_EQ(missing.error().code, ErrorCode::kIo);
+  EXPECT_NE(missing.error().detail.find("such"), std::string::npos) << missing.error().detail;
   { std::ofstream(dir_ / "plain") << "x"; }
   const auto not_dir = render_to_file(s, o, dir_ / "plain" / "landing.svg");
-  ASSERT_TRUE(not_dir.has_value());
-  EXPECT_EQ(not_dir->code, ErrorCode::kIo);
+  ASSERT_FALSE(not_dir.has_value());
+  EXPECT_EQ(not_dir.error().code, ErrorCode::kIo);
   EXPECT_EQ(slurp(dir_ / "plain"), "x");
   // The destination is a folder: the rename fails and the temporary file is removed.
   fs::create_directory(dir_ / "taken.png");
   const auto is_dir = render_to_file(s, o, dir_ / "taken.png");
-  ASSERT_TRUE(is_dir.has_value());
-  EXPECT_EQ(is_dir->code, ErrorCode::kIo);
+  ASSERT_FALSE(is_dir.has_value());
+  EXPECT_EQ(is_dir.error().code, ErrorCode::kIo);
   EXPECT_TRUE(fs::is_empty(dir_ / "taken.png"));
   EXPECT_EQ(entries().size(), 2U);  // "plain" and "taken.png" only
   // A folder nobody may write in: /sys refuses even the superuser.
   if (fs::is_directory("/sys")) {
     const auto sys = render_to_file(s, o, "/sys/landsite-render-test.png");
-    ASSERT_TRUE(sys.has_value());
-    EXPECT_EQ(sys->code, ErrorCode::kIo);
+    ASSERT_FALSE(sys.has_value());
+    EXPECT_EQ(sys.error().code, ErrorCode::kIo);
   }
   // A read-only folder (permissions do not bind the superuser, so only checked without it).
   if (::geteuid() != 0) {
@@ -289,8 +289,8 @@ TEST_F(RenderTest, UnwritableFolderIsAnIoError) {
     fs::create_directory(ro);
     fs::permissions(ro, fs::perms::owner_read | fs::perms::owner_exec);
     const auto denied = render_to_file(s, o, ro / "landing.png");
-    ASSERT_TRUE(denied.has_value());
-    EXPECT_EQ(denied->code, ErrorCode::kIo);
+    ASSERT_FALSE(denied.has_value());
+    EXPECT_EQ(denied.error().code, ErrorCode::kIo);
     fs::permissions(ro, fs::perms::owner_all);
     EXPECT_TRUE(fs::is_empty(ro));
   }
@@ -303,7 +303,7 @@ TEST_F(RenderTest, TallRegionKeepsAPictureOfBoundedSize) {
   ASSERT_TRUE(layout.has_value());
   EXPECT_LE(layout->plot_size_px.y, kMaxPlotAspect * 800 + 1e-9);
   EXPECT_LT(layout->height_px, 5 * 800);
-  ASSERT_FALSE(render_to_file(s, {}, dir_ / "tall.png").has_value());
+  ASSERT_TRUE(render_to_file(s, {}, dir_ / "tall.png").has_value());
 }
 
 TEST_F(RenderTest, FarFromOriginScenario) {
@@ -316,7 +316,7 @@ TEST_F(RenderTest, FarFromOriginScenario) {
   RenderOptions o;
   o.target = Vec2{10.0, 8.0} + off;
   const fs::path out = dir_ / "far.png";
-  ASSERT_FALSE(render_to_file(s, o, out).has_value());
+  ASSERT_TRUE(render_to_file(s, o, out).has_value());
   const auto layout = picture_layout(s, o);
   ASSERT_TRUE(layout.has_value());
   const Image img(out);

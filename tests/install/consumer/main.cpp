@@ -28,8 +28,8 @@ int main(int argc, char** argv) {
   landsite::RenderOptions options;
   options.target = scenario.target;
   options.poses.push_back({*result.pose, "consumer", true, 0x1f5fd6});
-  if (const auto error = landsite::render_to_file(scenario, options, argv[2])) {
-    std::fprintf(stderr, "%s: %s\n", argv[2], error->message().c_str());
+  if (const auto error = landsite::render_to_file(scenario, options, argv[2]); !error) {
+    std::fprintf(stderr, "%s: %s\n", argv[2], error.error().message().c_str());
     return 2;
   }
   return 0;
