@@ -157,10 +157,13 @@ std::string run_unprivileged(const std::function<std::string()>& check) {
   return answer;
 }
 
-std::string outcome_line(const std::optional<Error>& err) {
-  if (!err) return "done";
+std::string outcome_line(const Error& err) {
   const char* names[] = {"io", "parse", "invalid", "usage"};
-  return std::string(names[static_cast<int>(err->code)]) + ": " + err->detail;
+  return std::string(names[static_cast<int>(err.code)]) + ": " + err.detail;
+}
+
+std::string outcome_line(const Expected<void>& outcome) {
+  return outcome ? "done" : outcome_line(outcome.error());
 }
 
 }  // namespace landsite::testing

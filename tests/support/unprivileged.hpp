@@ -32,8 +32,9 @@ ProcessResult run_landsite_unprivileged(const std::vector<std::string>& args,
 /// be lost with the child): it says what it saw in its return value.
 std::string run_unprivileged(const std::function<std::string()>& check);
 
-/// An error as one line a forked child can hand back: "done" when there is none, else
+/// An outcome as one line a forked child can hand back: "done" on success, else
 /// "<code>: <detail>" with the code's name ("io", "parse", "invalid", "usage").
-std::string outcome_line(const std::optional<Error>& err);
+std::string outcome_line(const Expected<void>& outcome);
+std::string outcome_line(const Error& err);
 
 }  // namespace landsite::testing
