@@ -17,7 +17,9 @@ namespace landsite {
 /// LayerShape per polygon, coordinates as stored. Errors (kInvalid, item naming the feature
 /// "feature 12"): another geometry type, an empty geometry, a file GDAL cannot open as vector
 /// data, a missing layer, a layer whose stated CRS is geographic (degrees), with how to
-/// reproject. A GeoJSON file without a `crs` member is taken in the scenario's units.
+/// reproject, a vertex that is not finite (NaN, infinite). A layer without a CRS (a GeoJSON
+/// file without `crs` or with `"crs": null`, a GeoPackage's undefined SRS) is taken in the
+/// scenario's units.
 Expected<std::vector<LayerShape>> read_gis_layer(const std::filesystem::path& path,
                                                  const std::string& layer);
 
