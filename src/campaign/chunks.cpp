@@ -29,16 +29,20 @@ std::vector<Chunk> chunks_of(const Plan& plan, const std::vector<Cell>& cells) {
   return chunks;
 }
 
-void append_trial_row(std::string& out, const Plan& plan, const Cell& cell, std::size_t map,
-                      std::size_t target, const SolveResult& r) {
+void append_trial_key(std::string& out, const Plan& plan, const Cell& cell, std::size_t map,
+                      std::size_t target, Vec2 at) {
   const std::size_t cell_index =
       (cell.map_source * plan.landers.size() + cell.lander) * plan.option_sets.size() +
       cell.option_set;
   const MapSource& source = plan.maps[cell.map_source];
   out += fmt::format("{},{},{},{},{},{},{},{},{},", cell_index, map, target, source.name,
                      map_seed(source, map), plan.landers[cell.lander].name,
-                     plan.option_sets[cell.option_set].name, csv_number(r.target.x),
-                     csv_number(r.target.y));
+                     plan.option_sets[cell.option_set].name, csv_number(at.x), csv_number(at.y));
+}
+
+void append_trial_row(std::string& out, const Plan& plan, const Cell& cell, std::size_t map,
+                      std::size_t target, const SolveResult& r) {
+  append_trial_key(out, plan, cell, map, target, r.target);
   experiments::append_result_fields(out, r);
   out += ',';
   experiments::append_robust_fields(out, r);

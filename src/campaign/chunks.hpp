@@ -30,6 +30,11 @@ std::vector<Chunk> chunks_of(const Plan& plan, const std::vector<Cell>& cells);
 /// The columns of the trials table (trials.csv), in order, comma-separated.
 extern const std::string_view kTrialColumns;
 
+/// The first fields of a trial's rows, each followed by a comma: cell, map, target, map_name,
+/// map_seed, lander, option_set, target_x, target_y (the trial's identity and its target `at`).
+void append_trial_key(std::string& out, const Plan& plan, const Cell& cell, std::size_t map,
+                      std::size_t target, Vec2 at);
+
 /// The rows of one trial and method of the trials table: the trial's identity and cell, its
 /// target, the result record's fields (experiments::append_result_fields), the alternatives as
 /// x:y:theta:offset:clearance separated by ';', and the counters as name=value separated by ';'.

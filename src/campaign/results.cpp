@@ -144,6 +144,33 @@ Expected<SolveResult> parse_trial_row(std::string_view row) {
   return r;
 }
 
+std::optional<std::string> check_chunk_rows(const Plan& plan, const Cell& cell, const Chunk& chunk,
+                                            std::string_view text) {
+  const std::size_t methods = plan.methods.size();
+  const std::size_t want = chunk.targets * methods;
+  if (text.empty() || text.back() != '\n') return std::string("its last row is cut short");
+  const std::vector<std::string_view> rows = split(text.substr(0, text.size() - 1), '\n');
+  if (rows.size() != want) return fmt::format("{} rows, not {}", rows.size(), want);
+  std::string key;
+  for (std::size_t i = 0; i < want; ++i) {
+    const std::size_t target = chunk.first_target + i / methods;
+    const Method method = plan.methods[i % methods];
+    key.clear();
+    append_trial_key(key, plan, cell, chunk.map, target,
+                     trial_target(plan, cell, chunk.map, target));
+    key += to_string(method);
+    key += ',';
+    if (rows[i].substr(0, key.size()) != key) {
+      return fmt::format("row {} is not trial {} of map {} by {}", i + 1, target, chunk.map,
+                         to_string(method));
+    }
+    if (auto r = parse_trial_row(rows[i]); !r) {
+      return fmt::format("row {}: {}", i + 1, r.error().message());
+    }
+  }
+  return std::nullopt;
+}
+
 Expected<CampaignResults> collect_results(const Plan& plan, const CampaignStore& store,
                                           const std::vector<Chunk>& chunks) {
   const std::vector<Cell> cells = cells_of(plan);

@@ -53,6 +53,13 @@ Expected<CampaignResults> collect_results(const Plan& plan, const CampaignStore&
 /// One parsed row of the trials table; fails (kInvalid) on a row that is not one.
 Expected<SolveResult> parse_trial_row(std::string_view row);
 
+/// Why `text`, a committed chunk file, is not the rows `chunk` of `cell` makes: a row count
+/// other than targets x methods, a row whose key (cell, map, target, names, seed, the trial's
+/// target, method) is not the one of its place, a row whose fields do not parse
+/// (parse_trial_row); std::nullopt when it is (docs/campaigns.md "Resuming").
+std::optional<std::string> check_chunk_rows(const Plan& plan, const Cell& cell, const Chunk& chunk,
+                                            std::string_view text);
+
 /// summary.json: the plan, then per cell its statistics (experiments/summary_json) and the 95%
 /// intervals of each method's no-pose rate (Wilson), mean offset and mean time.
 std::string campaign_summary_json(const Plan& plan, const CampaignResults& results,

@@ -149,6 +149,22 @@ class WorkQueue {
   std::optional<Error> failed_;
 };
 
+// A committed chunk counts as done only if its rows are the chunk's; a damaged one (a row
+// changed, missing or not a row at all) is run again, with a warning (docs/campaigns.md
+// "Resuming").
+bool chunk_is_done(const Plan& plan, const std::vector<Cell>& cells, const CampaignStore& store,
+                   std::size_t id, const Chunk& chunk) {
+  if (!store.has_chunk(id)) return false;
+  const Expected<std::string> text = store.read_chunk(id);
+  const std::optional<std::string> why =
+      text ? check_chunk_rows(plan, cells[chunk.cell], chunk, *text)
+           : std::optional<std::string>(text.error().message());
+  if (!why) return true;
+  fmt::print(stderr, "landsite: warning: {}: {}; the chunk is run again\n",
+             store.chunk_path(id).string(), *why);
+  return false;
+}
+
 Expected<RunOutcome> run_other_rank(const Plan& plan, const std::vector<Chunk>& chunks,
                                     const RunOptions& options, const Cluster& cluster) {
   if (!agree(cluster, false)) return RunOutcome{};  // rank 0 could not open the folder
@@ -177,9 +193,10 @@ Expected<RunOutcome> run_campaign(const Plan& plan, const RunOptions& options,
   std::size_t done_chunks = 0;
   std::size_t done_trials = 0;
   WorkQueue queue;
+  const std::vector<Cell> cells = cells_of(plan);
   for (std::size_t id = 0; id < chunks.size(); ++id) {
     trials_total += chunks[id].targets;
-    if (store->has_chunk(id, chunks[id].targets * plan.methods.size())) {
+    if (chunk_is_done(plan, cells, *store, id, chunks[id])) {
       ++done_chunks;
       done_trials += chunks[id].targets;
     } else {

@@ -18,6 +18,21 @@ Unexpected usage(const fs::path& dir, const std::string& detail) {
   return make_error(ErrorCode::kUsage, dir.string(), detail);
 }
 
+// The temporary files of the atomic writes (io's TempFile: ".NAME.tmp-PID-..."), which a run
+// killed between writing and renaming leaves behind; only this campaign's writes make them.
+void remove_temporary_files(const fs::path& folder) {
+  std::error_code ec;
+  std::vector<fs::path> leftovers;
+  for (const fs::directory_entry& e : fs::directory_iterator(folder, ec)) {
+    const std::string name = e.path().filename().string();
+    if (name.size() > 1 && name[0] == '.' && name.find(".tmp-") != std::string::npos &&
+        e.is_regular_file(ec)) {
+      leftovers.push_back(e.path());
+    }
+  }
+  for (const fs::path& p : leftovers) fs::remove(p, ec);
+}
+
 }  // namespace
 
 Expected<CampaignStore> CampaignStore::open(const fs::path& dir, const Plan& plan,
@@ -41,6 +56,8 @@ Expected<CampaignStore> CampaignStore::open(const fs::path& dir, const Plan& pla
                                     "{}, this plan {})",
                                     j["plan_hash"].get<std::string>(), plan.hash));
     }
+    remove_temporary_files(dir);
+    remove_temporary_files(dir / "chunks");
   } else {
     if (exists) {
       if (fs::is_regular_file(dir / kCampaignFile, ec)) {
@@ -76,9 +93,9 @@ fs::path CampaignStore::chunk_path(std::size_t id) const {
   return dir_ / "chunks" / fmt::format("{:07d}.csv", id);
 }
 
-bool CampaignStore::has_chunk(std::size_t id, std::size_t rows) const {
-  const auto text = read_file(chunk_path(id));
-  return text && static_cast<std::size_t>(std::count(text->begin(), text->end(), '\n')) == rows;
+bool CampaignStore::has_chunk(std::size_t id) const {
+  std::error_code ec;
+  return fs::exists(chunk_path(id), ec);
 }
 
 std::optional<Error> CampaignStore::commit(std::size_t id, const std::string& text) const {

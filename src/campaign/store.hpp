@@ -19,15 +19,18 @@ namespace landsite::campaign {
 class CampaignStore {
  public:
   /// Creates the folder (`resume` false: it must not exist or be empty; its parent must exist)
-  /// or reopens it (`resume` true: it must hold a campaign of the same plan hash). Fails
+  /// or reopens it (`resume` true: it must hold a campaign of the same plan hash; temporary
+  /// files that a killed run left in it and in chunks/ are removed). Fails
   /// (kUsage, item = the folder) on a folder of another plan or one that is not a campaign.
   static Expected<CampaignStore> open(const std::filesystem::path& dir, const Plan& plan,
                                       const std::string& plan_text, std::size_t chunk_count,
                                       bool resume);
 
   [[nodiscard]] const std::filesystem::path& dir() const noexcept { return dir_; }
-  /// Whether chunk `id` was committed with `rows` rows (a file with another count is redone).
-  [[nodiscard]] bool has_chunk(std::size_t id, std::size_t rows) const;
+  /// Whether chunk `id` has a file (whether its rows are the chunk's is check_chunk_rows').
+  [[nodiscard]] bool has_chunk(std::size_t id) const;
+  /// The file of chunk `id`.
+  [[nodiscard]] std::filesystem::path chunk_path(std::size_t id) const;
   /// Commits a chunk atomically.
   [[nodiscard]] std::optional<Error> commit(std::size_t id, const std::string& text) const;
   /// The text of a committed chunk.
@@ -37,7 +40,6 @@ class CampaignStore {
 
  private:
   explicit CampaignStore(std::filesystem::path dir) : dir_(std::move(dir)) {}
-  [[nodiscard]] std::filesystem::path chunk_path(std::size_t id) const;
   std::filesystem::path dir_;
 };
 
