@@ -1,7 +1,8 @@
 # Campaigns: plan reading and expansion, the confidence intervals, terrain maps and the files a
 # plan's hash covers, and the command through the real executable: bad plans, resume after SIGKILL and SIGTERM, another plan's folder, and (when
 # OpenMPI is found) mpirun -np 3 against a single process.
-landsite_add_test(campaign_tests plan_test.cpp cli_test.cpp terrain_test.cpp resume_test.cpp)
+landsite_add_test(campaign_tests plan_test.cpp cli_test.cpp terrain_test.cpp resume_test.cpp
+                  landers_test.cpp)
 target_link_libraries(campaign_tests PRIVATE landsite_campaign landsite_experiments
                                              nlohmann_json::nlohmann_json fmt::fmt)
 # Shapefiles for the fingerprint tests are made by GDAL's own ogr2ogr.
