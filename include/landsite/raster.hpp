@@ -20,11 +20,16 @@ namespace landsite {
 /// Largest raster read, in cells: 2^27 (11585 x 11585), 1 GB of heights as doubles.
 inline constexpr long long kMaxRasterCells = 1LL << 27;
 
+/// A check of a raster's grid (size, cell size, extent), made from its header before any cell
+/// is read: its error is read_raster's.
+using RasterGridCheck = std::function<Expected<void>(const GridGeometry&)>;
+
 /// Reads band 1 of a raster as heights (or hazard values) in map units. Nodata and non-finite
 /// values become NaN. Refused (item names what is wrong): a file GDAL cannot read, fewer than
 /// 2 x 2 cells, more than kMaxRasterCells cells, no geotransform, a rotated or mirrored
-/// geotransform, a geographic CRS (degrees).
-Expected<ElevationGrid> read_raster(const std::filesystem::path& path);
+/// geotransform, a geographic CRS (degrees), a grid `accept` refuses (from the header alone).
+Expected<ElevationGrid> read_raster(const std::filesystem::path& path,
+                                    const RasterGridCheck& accept = {});
 
 /// Every file GDAL reads for the raster at `path`: the file itself first, then the sidecars its
 /// driver opens (a GeoTIFF's .aux.xml or world file, an ASCII grid's .prj, an ENVI header).

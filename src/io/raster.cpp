@@ -110,8 +110,9 @@ std::optional<Error> write_geotiff(const std::filesystem::path& path, const Grid
   return file->commit();
 }
 
-// Band 1 of the dataset GDAL opens under `name` (a file or a /vsimem/ buffer).
-Expected<ElevationGrid> read_dataset(const char* name) {
+// Band 1 of the dataset GDAL opens under `name` (a file or a /vsimem/ buffer); `accept` judges
+// the grid from the header, before a cell is read.
+Expected<ElevationGrid> read_dataset(const char* name, const RasterGridCheck& accept = {}) {
   QuietGdal quiet;
   Dataset ds{GDALOpen(name, GA_ReadOnly)};
   if (!ds.h)
@@ -150,6 +151,10 @@ Expected<ElevationGrid> read_dataset(const char* name) {
   if (auto err = check_crs(ds.h)) return Unexpected{*err};
 
   ElevationGrid out{GridGeometry{w, h, gt[0], gt[3], gt[1], gt[5]}, {}};
+  if (accept) {
+    if (Expected<void> accepted = accept(out.geometry); !accepted)
+      return Unexpected{accepted.error()};
+  }
   out.heights.resize(out.geometry.cells());
   GDALRasterBandH band = GDALGetRasterBand(ds.h, 1);
   if (GDALRasterIO(band, GF_Read, 0, 0, w, h, out.heights.data(), w, h, GDT_Float64, 0, 0) !=
@@ -166,13 +171,14 @@ Expected<ElevationGrid> read_dataset(const char* name) {
 
 }  // namespace
 
-Expected<ElevationGrid> read_raster(const std::filesystem::path& path) {
+Expected<ElevationGrid> read_raster(const std::filesystem::path& path,
+                                    const RasterGridCheck& accept) {
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) return make_error(ErrorCode::kIo, "", "no such file");
   if (std::filesystem::is_directory(path, ec)) {
     return make_error(ErrorCode::kIo, "", "is a directory, not a file");
   }
-  return read_dataset(path.c_str());
+  return read_dataset(path.c_str(), accept);
 }
 
 std::vector<std::filesystem::path> raster_files(const std::filesystem::path& path) {

@@ -49,6 +49,22 @@ std::optional<Unexpected> check_job(const TerrainJob& job) {
   return std::nullopt;
 }
 
+// The lander's origin stays at least its radius inside the map, so that no part of it ever
+// stands on terrain the raster does not cover; the region is empty when the map is smaller
+// than the lander. Judged from the raster's header: a map of 2 x 60,000,000 cells is refused
+// before its 1 GB of heights is read (docs/terrain.md "Input").
+Box2 lander_region(const GridGeometry& g, double radius) { return g.extent().inflated(-radius); }
+
+Expected<void> check_fits_lander(const GridGeometry& g, double radius) {
+  const Box2 region = lander_region(g, radius);
+  if (region.min.x < region.max.x && region.min.y < region.max.y) return {};
+  const Vec2 size = g.extent().size();
+  return make_error(ErrorCode::kInvalid, "",
+                    fmt::format("the map ({:.7g} x {:.7g}) is smaller than the lander (diameter "
+                                "{:.7g})",
+                                size.x, size.y, 2.0 * radius));
+}
+
 bool all_unknown(const ElevationGrid& g) {
   return std::all_of(g.heights.begin(), g.heights.end(), [](double z) { return std::isnan(z); });
 }
@@ -65,7 +81,9 @@ Expected<TerrainOutput> run_terrain(const TerrainJob& job, const StageProgress& 
   TerrainReport& rep = out.report;
 
   auto t0 = std::chrono::steady_clock::now();
-  auto raster = read_raster(job.input);
+  const double radius = lander_radius(job.lander);
+  auto raster = read_raster(
+      job.input, [radius](const GridGeometry& grid) { return check_fits_lander(grid, radius); });
   if (!raster) return Unexpected{raster.error()};
   out.input = std::move(*raster);
   const GridGeometry& g = out.input.geometry;
@@ -75,16 +93,7 @@ Expected<TerrainOutput> run_terrain(const TerrainJob& job, const StageProgress& 
   }
   rep.times.read = seconds_since(t0);
 
-  // The lander's origin stays at least its radius inside the map, so that no part of it ever
-  // stands on terrain the raster does not cover.
-  const double radius = lander_radius(job.lander);
-  const Box2 extent = g.extent();
-  const Box2 region = extent.inflated(-radius);
-  if (!(region.min.x < region.max.x) || !(region.min.y < region.max.y)) {
-    return make_error(ErrorCode::kInvalid, "",
-                      fmt::format("the map ({} x {}) is smaller than the lander (diameter {})",
-                                  extent.size().x, extent.size().y, 2.0 * radius));
-  }
+  const Box2 region = lander_region(g, radius);  // not empty: read_raster checked the header
 
   t0 = std::chrono::steady_clock::now();
   if (job.mask) {

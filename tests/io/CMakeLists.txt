@@ -5,3 +5,6 @@ find_program(LANDSITE_OGR2OGR ogr2ogr REQUIRED)
 landsite_add_test(gis_tests gis_test.cpp gis_crs_test.cpp)
 target_link_libraries(gis_tests PRIVATE landsite_gis)
 target_compile_definitions(gis_tests PRIVATE LANDSITE_OGR2OGR="${LANDSITE_OGR2OGR}")
+# Rasters refused from their header; the test files are written through GDAL's own API.
+landsite_add_test(raster_header_tests raster_header_test.cpp)
+target_link_libraries(raster_header_tests PRIVATE landsite_raster GDAL::GDAL)
