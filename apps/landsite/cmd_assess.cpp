@@ -104,7 +104,7 @@ int run_assess(AssessOptions& o) {
     j["safe"] = a.safe;
     j["seed"] = o.seed;
     j["sigma"] = {model->sx, model->sy, model->rho};
-    j["sigma_heading"] = model->sigma_heading_rad * 180.0 / kPi;
+    j["sigma_heading"] = degrees_of(model->sigma_heading_rad);
     j["time_ms"] = time_ms;
     fmt::print("{}\n", j.dump());
   } else {

@@ -82,8 +82,8 @@ int run_verify(const VerifyOptions& o) {
     j["robust"] = nlohmann::json::parse(verify_to_json(*pose, robust, *scenario));
     j["robust"].erase("pose");
     j["dispersion"] = {bounds->dispersion.a, bounds->dispersion.b,
-                       bounds->dispersion.angle_rad * 180.0 / kPi};
-    j["heading_error"] = bounds->heading_error_rad * 180.0 / kPi;
+                       degrees_of(bounds->dispersion.angle_rad)};
+    j["heading_error"] = degrees_of(bounds->heading_error_rad);
     j["safe"] = safe;
     fmt::print("{}\n", j.dump());
   } else {

@@ -48,4 +48,12 @@ std::optional<std::string> check_bounds(const ErrorBounds& bounds);
 /// Sigmas finite and >= 0, |rho| < 1, heading sigma below 180 deg.
 std::optional<std::string> check_model(const ErrorModel& model);
 
+/// Degrees to radians as the options read an angle (docs/FORMATS.md "Solve options").
+inline constexpr double kRadPerDeg = kPi / 180.0;
+
+/// An angle held in radians, in degrees as it was given: the shortest decimal d with
+/// d * kRadPerDeg == rad (30 degrees comes back as 30, not 29.999999999999996), else
+/// rad * 180 / pi. For records and tables.
+double degrees_of(double rad);
+
 }  // namespace landsite

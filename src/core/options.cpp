@@ -176,8 +176,6 @@ Expected<void> read_list(std::string_view name, std::string_view text, std::size
   return usage(name, "'" + std::string(text) + "' is not " + std::string(shape));
 }
 
-constexpr double kRadPerDeg = kPi / 180.0;
-
 // The landing-error setters fill one part of the bounds or the model and check the whole
 // (landsite/touchdown_errors.hpp) as it stands.
 Expected<void> store_bounds(std::string_view name, const ErrorBounds& b, SolveSettings& s) {

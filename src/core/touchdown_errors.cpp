@@ -4,6 +4,8 @@
 #include "landsite/touchdown_errors.hpp"
 
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 
 namespace landsite {
 namespace {
@@ -35,6 +37,20 @@ std::optional<std::string> check_model(const ErrorModel& model) {
     return "the heading sigma must be >= 0 and below 180 degrees";
   }
   return std::nullopt;
+}
+
+double degrees_of(double rad) {
+  const double deg = rad * (180.0 / kPi);
+  if (!std::isfinite(deg)) return deg;
+  // The product of the options' parser, tried on 1 to 17 significant digits: 17 always
+  // reads back to deg, so the loop ends at the latest there.
+  for (int digits = 1; digits <= 17; ++digits) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.*g", digits, deg);
+    const double given = std::strtod(text, nullptr);
+    if (given * kRadPerDeg == rad) return given;
+  }
+  return deg;
 }
 
 }  // namespace landsite

@@ -20,8 +20,6 @@ namespace {
 
 using Json = OrderedJson;
 
-constexpr double kDegPerRad = 180.0 / kPi;
-
 std::string method_name(Method m) { return std::string(to_string(m)); }
 
 // The mean of the finite values, NaN when there is none.
@@ -235,7 +233,7 @@ std::string dispersion_json(const Scenario& scenario, const DispersionConfig& co
            {"probabilities", config.probabilities},
            {"methods", methods},
            {"sigma", {e.sx, e.sy, e.rho}},
-           {"sigma_heading", e.sigma_heading_rad * kDegPerRad},
+           {"sigma_heading", degrees_of(e.sigma_heading_rad)},
            {"samples", config.samples},
            {"settings", settings_json(config.settings)},
            {"common_targets", run.common.size()},
@@ -328,7 +326,7 @@ std::string dispersion_markdown(const Scenario& scenario, const DispersionConfig
         }
         return list;
       }(),
-      e.sx, e.sy, e.rho, e.sigma_heading_rad * kDegPerRad, config.samples, config.seed);
+      e.sx, e.sy, e.rho, degrees_of(e.sigma_heading_rad), config.samples, config.seed);
   md += fmt::format("- machine: {}\n", describe_machine());
   md += fmt::format(
       "- run: {} threads, {:.1f} s wall time ({:.1f} s of processor time) for {} "

@@ -102,7 +102,7 @@ Json touchdowns_json(const TouchdownRun& run, const std::vector<TouchdownSummary
                                              {"safe_of_trials", t.safe_of_trials}};
   }
   return Json{{"sigma", {run.model.sx, run.model.sy, run.model.rho}},
-              {"sigma_heading", run.model.sigma_heading_rad * 180.0 / kPi},
+              {"sigma_heading", degrees_of(run.model.sigma_heading_rad)},
               {"seed", run.seed},
               {"errors", "trial i: sample_error(model, seed, i), the sampler of landsite assess"},
               {"per_method", per_method}};

@@ -61,8 +61,7 @@ std::string touchdown_table_markdown(const TouchdownRun& run,
       "its 95 % Wilson interval.\n\n"
       "| method | touchdowns | safe | P(safe) | 95 % interval | safe of all trials |\n"
       "| --- | ---: | ---: | ---: | --- | ---: |\n",
-      run.model.sx, run.model.sy, run.model.rho, run.model.sigma_heading_rad * 180.0 / kPi,
-      run.seed);
+      run.model.sx, run.model.sy, run.model.rho, degrees_of(run.model.sigma_heading_rad), run.seed);
   for (const TouchdownSummary& s : summary) {
     md += fmt::format("| {} | {} | {} | {} | [{}, {}] | {} |\n", to_string(s.method),
                       s.given_pose.samples, s.given_pose.safe, format_fixed(s.given_pose.p_safe, 4),

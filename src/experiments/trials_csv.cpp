@@ -6,9 +6,7 @@
 #include <cmath>
 
 namespace landsite::experiments {
-namespace {
-constexpr double kDegPerRad = 180.0 / kPi;
-}  // namespace
+namespace {}  // namespace
 
 std::string csv_number(double v) {
   if (std::isnan(v)) return "";
@@ -32,8 +30,8 @@ void append_robust_fields(std::string& out, const SolveResult& r) {
   if (r.error_bounds) {
     const Dispersion& d = r.error_bounds->dispersion;
     out += fmt::format("{},{},{},{}", csv_number(d.a), csv_number(d.b),
-                       csv_number(d.angle_rad * kDegPerRad),
-                       csv_number(r.error_bounds->heading_error_rad * kDegPerRad));
+                       csv_number(degrees_of(d.angle_rad)),
+                       csv_number(degrees_of(r.error_bounds->heading_error_rad)));
   } else {
     out += ",,,";
   }

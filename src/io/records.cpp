@@ -56,8 +56,8 @@ std::string result_to_json(const SolveResult& result, const Scenario& /*scenario
       // Landing errors (FORMATS.md): the ellipse [a, b, angle in degrees], the heading bound.
       const ErrorBounds& e = *result.error_bounds;
       j["dispersion"] = Json::array({number(e.dispersion.a), number(e.dispersion.b),
-                                     number(e.dispersion.angle_rad * 180.0 / kPi)});
-      j["heading_error"] = number(e.heading_error_rad * 180.0 / kPi);
+                                     number(degrees_of(e.dispersion.angle_rad))});
+      j["heading_error"] = number(degrees_of(e.heading_error_rad));
     }
     if (std::isfinite(result.safe_probability_bound)) {
       j["safe_probability_bound"] = number(result.safe_probability_bound);
@@ -107,8 +107,8 @@ std::string result_to_text(const SolveResult& r, const Scenario& s) {
   if (r.error_bounds) {
     const ErrorBounds& e = *r.error_bounds;
     text += fmt::format("\n  robust    ellipse {:g} x {:g} at {:g} deg, heading +/- {:g} deg",
-                        e.dispersion.a, e.dispersion.b, e.dispersion.angle_rad * 180.0 / kPi,
-                        e.heading_error_rad * 180.0 / kPi);
+                        e.dispersion.a, e.dispersion.b, degrees_of(e.dispersion.angle_rad),
+                        degrees_of(e.heading_error_rad));
   }
   if (std::isfinite(r.safe_probability_bound)) {
     text += fmt::format("\n  P(safe) >= {:.6f} (proven)", r.safe_probability_bound);
