@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <system_error>
 #include <vector>
@@ -83,6 +84,19 @@ CLI::Validator non_empty(std::string what) {
   return CLI::Validator(
       [what](std::string& v) { return v.empty() ? "is empty, not " + what : std::string(); }, "",
       "non-empty");
+}
+
+CLI::Validator positive_number() {
+  return CLI::Validator(
+      [](std::string& v) {
+        char* end = nullptr;
+        const double x = std::strtod(v.c_str(), &end);
+        if (v.empty() || end != v.c_str() + v.size() || !std::isfinite(x) || !(x > 0.0)) {
+          return "must be a positive finite number, not '" + v.substr(0, 40) + "'";
+        }
+        return std::string();
+      },
+      "POSITIVE", "positive");
 }
 
 namespace {

@@ -41,6 +41,10 @@ std::string bundled_example(std::string_view name);
 /// An option value that must not be empty: `--svg ""` is a usage error, not "not given".
 CLI::Validator non_empty(std::string what);
 
+/// A number > 0 and finite, refused with a short message ("must be a positive finite number,
+/// not '0'") where CLI::PositiveNumber prints its range, a 300-digit DBL_MAX.
+CLI::Validator positive_number();
+
 /// Adds every solve option of the option table (landsite/options.hpp) to `cmd`, storing into
 /// `settings` (which must outlive the app). A bad value is a usage error naming the option.
 void add_solver_options(CLI::App* cmd, SolveSettings& settings);

@@ -105,7 +105,7 @@ void register_export_miqp(CLI::App& root, int& exit_code) {
                   "N: attitude bounds +/- 180/N degrees")
       ->check(CLI::Range(1, 3600))
       ->capture_default_str();
-  cmd->add_option("--big-m", o->miqp.big_m, "big-M D_i (default D_sr)")->check(CLI::PositiveNumber);
+  cmd->add_option("--big-m", o->miqp.big_m, "big-M D_i (default D_sr)")->check(positive_number());
   cmd->add_option("--axes", o->axes, "paper, or complete (adds lander normals)")
       ->capture_default_str();
   cmd->add_option("--constraint-form", o->constraint_form, "paper or vertex")

@@ -80,7 +80,7 @@ void register_serve(CLI::App& root, int& exit_code) {
       ->check(non_empty("an address"))
       ->capture_default_str();
   cmd->add_option("--time-limit", o->time_limit_s, "seconds per solve, at most (every request)")
-      ->check(CLI::PositiveNumber)
+      ->check(positive_number())
       ->capture_default_str();
   cmd->callback([o, &exit_code] { exit_code = run_serve(*o); });
 }

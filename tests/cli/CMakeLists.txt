@@ -16,3 +16,7 @@ target_compile_definitions(
                     LANDSITE_SANITIZER_EXIT_CODE=${LANDSITE_SANITIZER_EXIT_CODE}
                     LANDSITE_SANITIZE_ADDRESS=$<IF:$<EQUAL:${landsite_asan_at},-1>,0,1>
                     LANDSITE_SANITIZE_UNDEFINED=$<IF:$<EQUAL:${landsite_ubsan_at},-1>,0,1>)
+
+# A missing or unknown subcommand, a bad positive number, degrees as given.
+landsite_add_test(usage_tests usage_test.cpp)
+target_link_libraries(usage_tests PRIVATE landsite_core nlohmann_json::nlohmann_json)
