@@ -28,6 +28,7 @@ std::string subcommand_names(CLI::App& app) {
 // answers both with "A subcommand is required". Options (--help, --version) go to CLI11.
 bool subcommand_missing(CLI::App& app, int argc, char** argv) {
   if (argc < 2) {
+    landsite::cli::report_usage("no subcommand given");
     fmt::print(stderr, "{}", app.help());
     return true;
   }
