@@ -1,7 +1,8 @@
 // The certificate in map coordinates far from the origin (docs/certificate.md section 6): the
-// paper map moved by +-1e8 and +-1e9, as a projected planetary map would place it, must give
+// paper map moved by +-1e6 to +-1e9, as a projected planetary map would place it, must give
 // the optimum of the unmoved map moved back, a bound that does not exceed it, and poses that
-// verify accepts on the moved map's own coordinates.
+// verify accepts on the moved map's own coordinates; and the same with ranked alternatives, a
+// safety margin and touchdown error bounds, whose every pose comes back in map coordinates.
 
 #include <gtest/gtest.h>
 
@@ -92,7 +93,72 @@ TEST_P(FarFromOrigin, MovedMapHasTheMovedOptimum) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Shifts, FarFromOrigin, ::testing::Values(1e8, -1e8, 1e9, -1e9));
+// Alternatives, a margin and error bounds far away: the solve's main pose and every
+// alternative are the unmoved map's, moved (within the tolerance of the certificate), each is
+// safe on the moved map's own coordinates at every touchdown within the bounds (checked by
+// verify at the ellipse's boundary and at the ends of the heading error) with the margin's
+// clearance, and the alternatives are separated as asked.
+TEST_P(FarFromOrigin, AlternativesMarginAndErrorBoundsComeBackInMapCoordinates) {
+  const double shift = GetParam();
+  const Scenario base = load_example("paper_map");
+  const Scenario far = moved(base, shift);
+  Planner near_planner(base);
+  Planner far_planner(far);
+  SolveSettings s;
+  s.alternatives = 3;
+  s.margin = 0.15;
+  s.separation = 2.0;
+  s.error_bounds = ErrorBounds{Dispersion{0.25, 0.1, 0.6}, 0.02};
+  const double rounding = 4.0 * std::abs(shift) * 0x1p-52;
+  const double gap = s.tolerance_or_default() * base.d_sr();
+  const Vec2 d{shift, shift};
+  int alternatives_checked = 0;
+  for (const Vec2 t : std::vector<Vec2>{*base.target, {18.2144183, 13.5938095}, {6.0, 22.0}}) {
+    SCOPED_TRACE("target " + std::to_string(t.x) + ", " + std::to_string(t.y));
+    const SolveResult ref = near_planner.solve(t, s);
+    const SolveResult got = far_planner.solve(t + d, s);
+    ASSERT_TRUE(ref.pose && got.pose);
+    EXPECT_EQ(got.status, ref.status);
+    EXPECT_NEAR(got.offset, ref.offset, gap + 2.0 * rounding);
+    ASSERT_EQ(got.alternatives.size(), ref.alternatives.size());
+    std::vector<Pose2> poses{*got.pose};
+    for (std::size_t k = 0; k < got.alternatives.size(); ++k) {
+      const Alternative& a = got.alternatives[k];
+      const Alternative& r = ref.alternatives[k];
+      // The unmoved map's alternative, moved: the same ranked pose (the searches differ only
+      // by the rounding of the move, far below the separation).
+      EXPECT_NEAR(a.pose.t.x, r.pose.t.x + shift, 1e-3 * base.d_sr()) << "alternative " << k;
+      EXPECT_NEAR(a.pose.t.y, r.pose.t.y + shift, 1e-3 * base.d_sr()) << "alternative " << k;
+      EXPECT_NEAR(a.offset, weighted_offset(far.weights, a.pose.t, t + d), 1e-9);
+      EXPECT_NEAR(a.offset, r.offset, 1e-3 * base.d_sr());
+      poses.push_back(a.pose);
+      ++alternatives_checked;
+    }
+    for (std::size_t i = 0; i < poses.size(); ++i) {
+      for (std::size_t j = 0; j < i; ++j) {
+        EXPECT_GE(norm(poses[i].t - poses[j].t), *s.separation - 1e-9);
+      }
+    }
+    const ErrorBounds& b = *s.error_bounds;
+    for (const Pose2& p : poses) {
+      EXPECT_TRUE(far.region.contains(p.t, far.tolerance() + rounding));
+      for (int k = 0; k < 16; ++k) {
+        const double phi = 2.0 * kPi * k / 16;
+        const Vec2 e = rotate(Vec2{b.dispersion.a * std::cos(phi), b.dispersion.b * std::sin(phi)},
+                              b.dispersion.angle_rad);
+        for (const double dh : {-b.heading_error_rad, 0.0, b.heading_error_rad}) {
+          const VerifyReport touchdown =
+              verify(far, Pose2{p.t + e, p.theta + dh}, far.tolerance() + 2.0 * rounding);
+          EXPECT_TRUE(touchdown.safe) << "touchdown " << k << " heading " << dh;
+          EXPECT_GE(touchdown.clearance, s.margin - far.tolerance() - 2.0 * rounding);
+        }
+      }
+    }
+  }
+  EXPECT_GE(alternatives_checked, 6);
+}
+
+INSTANTIATE_TEST_SUITE_P(Shifts, FarFromOrigin, ::testing::Values(1e6, -1e6, 1e8, -1e8, 1e9, -1e9));
 
 // verify alone (the CLI's `verify` command): the same pose gives the same answer at the origin
 // and at 1e9, to far better than its tolerance.
@@ -101,7 +167,7 @@ TEST(FarFromOrigin, VerifyMeasuresTheSameClearanceFarAway) {
   Planner planner(base);
   const SolveResult ref = planner.solve(*base.target, SolveSettings{});
   ASSERT_TRUE(ref.pose.has_value());
-  for (const double shift : {1e9, -1e9}) {
+  for (const double shift : {1e6, -1e6, 1e8, -1e8, 1e9, -1e9}) {
     const Scenario far = moved(base, shift);
     // The map's and the pose's coordinates round by up to half an ulp there (6e-8 at 1e9):
     // a touching pose may overlap by that much.

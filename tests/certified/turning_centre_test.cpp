@@ -40,6 +40,17 @@ double separation(const std::vector<Vec2>& a, const std::vector<Vec2>& b) {
   return best;
 }
 
+// How far p lies outside the CCW polygon a: the largest of its distances beyond the edge lines
+// (negative inside), from the vertices alone.
+double outside_by(const std::vector<Vec2>& a, Vec2 p) {
+  double worst = -kInf;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    const Vec2 e = a[(i + 1) % a.size()] - a[i];
+    worst = std::max(worst, dot(Vec2{e.y, -e.x} / std::hypot(e.x, e.y), p - a[i]));
+  }
+  return worst;
+}
+
 std::vector<Vec2> placed(const ConvexPolygon& piece, Vec2 f, double theta) {
   std::vector<Vec2> out;
   for (const Vec2 v : piece.vertices()) out.push_back(f + rotate(v, theta));
@@ -54,6 +65,7 @@ void expect_every_vertex_blocked(const Scenario& s, const ObstacleSet& r, double
   const std::uint32_t hazards = static_cast<std::uint32_t>(s.hazards.size());
   const Vec2 u = rotate(c, delta) - c;
   for (std::size_t i = 0; i < r.size(); ++i) {
+    if (r.tag(i) >= ObstacleCache::kKeepOutTag) continue;  // expect_keep_outs_hold checks those
     const ConvexPolygon& piece = s.lander[r.tag(i) / hazards];
     const ConvexPolygon& hazard = s.hazards[r.tag(i) % hazards];
     const std::vector<Vec2> hv(hazard.vertices().begin(), hazard.vertices().end());
@@ -90,6 +102,96 @@ TEST(TurningCentre, RelaxedObstaclesHoldAtEveryHeadingAboutAnyCentre) {
       }
     }
   }
+}
+
+// Every vertex G of the relaxed keep-outs about c, moved back to F = G - (R(delta) c - c), lies
+// in its keep-out (closed, by the keep-out's own edge lines): the keep-outs do not turn, so a
+// turn about F + c moves them by up to |c| 2 sin(w / 2). Returns the vertices checked.
+std::size_t expect_keep_outs_hold(const std::vector<ConvexPolygon>& keep_outs, const ObstacleSet& r,
+                                  double delta, Vec2 c, const std::string& where) {
+  const Vec2 u = rotate(c, delta) - c;
+  std::size_t checked = 0;
+  for (std::size_t i = 0; i < r.size(); ++i) {
+    if (r.tag(i) < ObstacleCache::kKeepOutTag) continue;
+    const ConvexPolygon& ko = keep_outs[r.tag(i) - ObstacleCache::kKeepOutTag];
+    const std::vector<Vec2> kv(ko.vertices().begin(), ko.vertices().end());
+    for (const Vec2 g : r.vertices(i)) {
+      EXPECT_LE(outside_by(kv, g - u), 1e-12) << where << " delta " << delta;
+      ++checked;
+    }
+  }
+  return checked;
+}
+
+// Keep-outs about a turning point other than F (kind 3): eroded by the turn's largest move,
+// checked at both ends of the interval and at random headings inside it.
+TEST(TurningCentre, KeepOutsAboutAnotherCentreHoldAtEveryHeading) {
+  std::size_t checked = 0;
+  for (unsigned seed = 71; seed < 75; ++seed) {
+    const Scenario s = random_map(seed, 12, 10.0, 0.2, 1.5, paper_lander());
+    const HazardIndex index(s.hazards);
+    HeadingSolver solver(s, index);
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    std::vector<ConvexPolygon> keep_outs;
+    for (int k = 0; k < 3; ++k) {
+      const Vec2 at = *s.target + Vec2{4.0 * unit(rng) - 2.0, 4.0 * unit(rng) - 2.0};
+      keep_outs.push_back(testing::random_hazard(rng, at, 0.6 + unit(rng)));
+    }
+    solver.set_keep_outs(keep_outs);
+    for (const double w : {0.3, 0.05, 1e-3}) {
+      const double theta_m = -kPi + 2.0 * kPi * unit(rng);
+      const Vec2 c{6.0 * unit(rng) - 3.0, 6.0 * unit(rng) - 3.0};
+      PreparedHeading prepared = solver.prepare(theta_m, *s.target, 3.0);
+      prepared.bound_about(c, w, 3.0);
+      prepared.relax_all(w, c);
+      const ObstacleSet& r = prepared.bound_obstacles();
+      for (int j = 0; j < 10; ++j) {
+        const double delta = j == 0 ? w : (j == 1 ? -w : w * (2.0 * unit(rng) - 1.0));
+        const std::string where = "seed " + std::to_string(seed) + " w " + std::to_string(w);
+        checked += expect_keep_outs_hold(keep_outs, r, delta, c, where);
+        expect_every_vertex_blocked(s, r, theta_m, delta, c, where);
+      }
+    }
+  }
+  EXPECT_GT(checked, 200u);
+}
+
+// Kind 2b's reach test on a piece whose neighbouring edges turn by less than the interval's
+// half-width (a 24-gon about a point off its centre): a foot point whose arc swings within w of
+// a neighbour's normal reaches |z| along it, and a neighbour nearer the turning point must
+// reject it. Checked about F and about random centres, at the interval's ends and inside it.
+TEST(TurningCentre, FootPointsOfNearlyParallelEdgesHoldAtEveryHeading) {
+  std::vector<Vec2> arc;
+  for (int i = 0; i < 24; ++i) {
+    const double a = 2.0 * kPi * i / 24;
+    arc.push_back({0.5 + 0.9 * std::cos(a), 0.2 + 0.9 * std::sin(a)});
+  }
+  std::size_t vertices = 0;
+  for (unsigned seed = 81; seed < 85; ++seed) {
+    const Scenario s = random_map(seed, 12, 10.0, 0.2, 1.5, {*ConvexPolygon::from_points(arc)});
+    const HazardIndex index(s.hazards);
+    HeadingSolver solver(s, index);
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    for (const double w : {0.5, 0.3}) {
+      const double theta_m = -kPi + 2.0 * kPi * unit(rng);
+      const Vec2 random_centre{2.0 * unit(rng) - 1.0, 2.0 * unit(rng) - 1.0};
+      for (const Vec2 c : {Vec2{0.0, 0.0}, random_centre}) {
+        PreparedHeading prepared = solver.prepare(theta_m, *s.target, 3.0);
+        prepared.bound_about(c, w, 3.0);
+        prepared.relax_all(w, c);
+        const ObstacleSet& r = prepared.bound_obstacles();
+        for (std::size_t i = 0; i < r.size(); ++i) vertices += r.vertices(i).size();
+        for (int j = 0; j < 16; ++j) {
+          const double delta = j == 0 ? w : (j == 1 ? -w : w * (2.0 * unit(rng) - 1.0));
+          expect_every_vertex_blocked(s, r, theta_m, delta, c,
+                                      "seed " + std::to_string(seed) + " w " + std::to_string(w));
+        }
+      }
+    }
+  }
+  EXPECT_GT(vertices, 100u);
 }
 
 // Round pieces (a many-sided regular polygon, an ellipse): kind 1 erodes by the support

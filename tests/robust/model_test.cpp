@@ -41,6 +41,43 @@ TEST(EllipsePolygon, ContainsTheEllipseAndStaysWithinTheSlack) {
   }
 }
 
+// The true slack of the ellipse polygon: the largest distance from one of its vertices to the
+// ellipse (the distance to a convex set is convex, so over the polygon it is largest at a
+// vertex), by brute force over 20,000 points of the ellipse's boundary.
+double sampled_slack(const Dispersion& d) {
+  const double c = std::cos(d.angle_rad);
+  const double s = std::sin(d.angle_rad);
+  double worst = 0.0;
+  for (const Vec2 v : ellipse_polygon(d)) {
+    double nearest = kInf;
+    for (int k = 0; k < 20000; ++k) {
+      const double phi = 2.0 * kPi * k / 20000;
+      nearest =
+          std::min(nearest, norm(v - rotate(Vec2{d.a * std::cos(phi), d.b * std::sin(phi)}, c, s)));
+    }
+    worst = std::max(worst, nearest);
+  }
+  return worst;
+}
+
+// The stated hazard slack is an upper bound and a tight one: within 1.1 of the true slack for
+// axis ratios up to 2 (within rounding for a circle), within 2 up to a ratio of 10 (the bound
+// uses the longer axis where the polygon's vertices near the shorter one stick out less).
+TEST(EllipsePolygon, HazardSlackIsTightWithinAStatedFactor) {
+  struct Case {
+    Dispersion d;
+    double factor;
+  };
+  for (const Case& k : {Case{{1.0, 1.0, 0.0}, 1.0 + 1e-6}, Case{{0.4, 0.4, 1.3}, 1.0 + 1e-6},
+                        Case{{1.0, 0.8, 0.3}, 1.1}, Case{{2.0, 1.0, -0.9}, 1.1},
+                        Case{{3.0, 0.5, 0.7}, 2.0}, Case{{0.2, 2.0, -2.0}, 2.0}}) {
+    const double slack = model_slack(Scenario{}, ErrorBounds{k.d, 0.0}).hazard_slack;
+    const double truth = sampled_slack(k.d);
+    EXPECT_GE(slack, truth * (1.0 - 1e-6)) << k.d.a << " x " << k.d.b;
+    EXPECT_LE(slack, k.factor * truth) << k.d.a << " x " << k.d.b;
+  }
+}
+
 TEST(EllipsePolygon, DegenerateAxisGivesASegment) {
   const auto pts = ellipse_polygon({2.0, 0.0, 0.0});
   for (const Vec2 p : pts) EXPECT_EQ(p.y, 0.0);

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -233,6 +234,90 @@ TEST(Detect, AgreesWithADirectLeastSquaresFitOnRoughTerrain) {
     EXPECT_GT(compared, 1000);
     EXPECT_GT(d.counts.slope, 0u);
     EXPECT_GT(d.counts.roughness, 0u);
+  }
+}
+
+// The least-squares plane z = a + b x + c y through points (x, y, z) given relative to the
+// fitted cell's centre, solved from its 3 x 3 normal equations by Cramer's rule; the fit
+// written out here so that the detector is compared with a computation of its own.
+struct Plane {
+  double a = 0.0, b = 0.0, c = 0.0;
+};
+
+Plane fit_plane(const std::vector<std::array<double, 3>>& pts) {
+  double n = 0, sx = 0, sy = 0, sxx = 0, sxy = 0, syy = 0, sz = 0, sxz = 0, syz = 0;
+  for (const auto& [x, y, z] : pts) {
+    n += 1, sx += x, sy += y, sxx += x * x, sxy += x * y, syy += y * y;
+    sz += z, sxz += x * z, syz += y * z;
+  }
+  const auto det3 = [](double a11, double a12, double a13, double a21, double a22, double a23,
+                       double a31, double a32, double a33) {
+    return a11 * (a22 * a33 - a23 * a32) - a12 * (a21 * a33 - a23 * a31) +
+           a13 * (a21 * a32 - a22 * a31);
+  };
+  const double det = det3(n, sx, sy, sx, sxx, sxy, sy, sxy, syy);
+  return {det3(sz, sx, sy, sxz, sxx, sxy, syz, sxy, syy) / det,
+          det3(n, sz, sy, sx, sxz, sxy, sy, syz, syy) / det,
+          det3(n, sx, sz, sx, sxx, sxz, sy, sxy, syz) / det};
+}
+
+// The window's half-size in cells from its definition (docs/terrain.md "Hazard detection"):
+// the cells whose centres are at most half the window from the fitted cell's, counted step by
+// step.
+int half_window(double window, double step) {
+  int k = 0;
+  while ((k + 1) * step <= 0.5 * window * (1.0 + 1e-12)) ++k;
+  return k;
+}
+
+// Cells twice as tall as wide with a window of 2.2: two cells either way across the columns,
+// one across the rows, so a detector that took one half-size for the other fits its planes
+// over the wrong cells. Each decision against the fit above.
+TEST(Detect, NonSquareCellsWithDifferentHalfWindowsAgreeWithADirectFit) {
+  for (const double dy : {-1.0, 1.0}) {
+    const GridGeometry g{30, 24, -7.5, dy < 0.0 ? 12.0 : -12.0, 0.5, dy};  // about (0, 0)
+    DetectionSettings s;
+    s.window = 2.2;
+    s.max_slope_deg = 20.0;
+    s.max_roughness = 0.15;
+    const int hx = half_window(s.window, g.dx);
+    const int hy = half_window(s.window, std::abs(g.dy));
+    ASSERT_EQ(hx, 2);
+    ASSERT_EQ(hy, 1);
+    std::mt19937 rng(29);
+    std::normal_distribution<double> noise(0.0, 0.08);
+    const ElevationGrid dem = sample(g, [&](Vec2 p) {
+      return 20.0 + 0.2 * p.x + 0.2 * std::sin(1.7 * p.y) + 0.02 * p.x * p.y + noise(rng);
+    });
+    const Detection d = detect(dem, s);
+    int compared = 0, flagged = 0;
+    for (int r = 0; r < g.height; ++r) {
+      for (int c = 0; c < g.width; ++c) {
+        std::vector<std::array<double, 3>> pts;
+        for (int rr = std::max(0, r - hy); rr <= std::min(g.height - 1, r + hy); ++rr) {
+          for (int cc = std::max(0, c - hx); cc <= std::min(g.width - 1, c + hx); ++cc) {
+            const Vec2 p = g.cell_centre(cc, rr) - g.cell_centre(c, r);
+            pts.push_back({p.x, p.y, dem.heights[g.index(cc, rr)]});
+          }
+        }
+        const Plane plane = fit_plane(pts);
+        const double slope = std::atan(std::hypot(plane.b, plane.c)) / kDeg;
+        const double residual = std::abs(dem.heights[g.index(c, r)] - plane.a);
+        if (std::abs(slope - s.max_slope_deg) < 1e-6 ||
+            std::abs(residual - s.max_roughness) < 1e-9) {
+          continue;  // within rounding of a threshold: either answer is right
+        }
+        const bool expected = slope > s.max_slope_deg || residual > s.max_roughness;
+        EXPECT_EQ(d.mask.hazard[g.index(c, r)], expected ? 1 : 0)
+            << c << "," << r << " slope " << slope << " residual " << residual;
+        ++compared;
+        flagged += expected ? 1 : 0;
+      }
+    }
+    EXPECT_GT(compared, 700);
+    // Both answers are common, so a wrong window shows.
+    EXPECT_GT(flagged, 100);
+    EXPECT_LT(flagged, compared - 100);
   }
 }
 

@@ -10,6 +10,7 @@
 #include <boost/geometry/geometries/point_xy.hpp>
 #include <boost/geometry/geometries/polygon.hpp>
 #include <nlohmann/json.hpp>
+#include <random>
 
 #include "landsite/io.hpp"
 #include "terrain/terrain_test_support.hpp"
@@ -206,6 +207,86 @@ TEST(Grow, MatchesABruteForceDistanceCheck) {
   }
   const HazardMask m = random_mask(grid(5, 5, 1.0), 0.3, 1);
   EXPECT_EQ(grow_hazards(m, 0.0).hazard, m.hazard);
+}
+
+// Grown cells against their definition (landsite/terrain.hpp grow_hazards): a cell is a hazard
+// when its square comes closer than the margin to a hazard square, by brute force over every
+// pair of cells.
+HazardMask grown_by_brute_force(const HazardMask& m, double margin) {
+  const GridGeometry& g = m.geometry;
+  HazardMask out{g, std::vector<std::uint8_t>(g.cells(), 0)};
+  for (int r = 0; r < g.height; ++r) {
+    for (int c = 0; c < g.width; ++c) {
+      const Box2 a = g.cell_box(c, r);
+      for (int rr = 0; rr < g.height && !out.hazard[g.index(c, r)]; ++rr) {
+        for (int cc = 0; cc < g.width; ++cc) {
+          if (!m.hazard[g.index(cc, rr)]) continue;
+          const Box2 b = g.cell_box(cc, rr);
+          const double gx = std::max({0.0, b.min.x - a.max.x, a.min.x - b.max.x});
+          const double gy = std::max({0.0, b.min.y - a.max.y, a.min.y - b.max.y});
+          if (std::hypot(gx, gy) < margin - 1e-12) {
+            out.hazard[g.index(c, r)] = 1;
+            break;
+          }
+        }
+      }
+    }
+  }
+  return out;
+}
+
+// Scattered cells and solid blocks tall and wide enough that their inner edge cells (with a
+// single safe neighbour, on one side) must carry the growth themselves: a boundary test that
+// overlooks a neighbour leaves a strip of the margin uncovered.
+TEST(Grow, SolidBlocksAndScatteredCellsMatchABruteForceDistanceCheck) {
+  std::size_t differing_from_the_mask = 0;
+  for (std::uint32_t seed = 1; seed <= 3; ++seed) {
+    GridGeometry g{34, 30, 0.0, 0.0, 0.8, seed % 2 ? -0.5 : 0.5};
+    HazardMask m = random_mask(g, 0.03, seed);
+    std::mt19937 rng(seed);
+    std::uniform_int_distribution<int> col(1, 20), row(1, 16), size(6, 12);
+    for (int block = 0; block < 3; ++block) {
+      const int c0 = col(rng), r0 = row(rng), w = size(rng), h = size(rng);
+      for (int r = r0; r < std::min(g.height, r0 + h); ++r) {
+        for (int c = c0; c < std::min(g.width, c0 + w); ++c) m.hazard[g.index(c, r)] = 1;
+      }
+    }
+    for (const double margin : {0.3, 1.3}) {
+      const HazardMask grown = grow_hazards(m, margin);
+      const HazardMask expected = grown_by_brute_force(m, margin);
+      for (int r = 0; r < g.height; ++r) {
+        for (int c = 0; c < g.width; ++c) {
+          EXPECT_EQ(grown.hazard[g.index(c, r)], expected.hazard[g.index(c, r)])
+              << "seed " << seed << " margin " << margin << " cell " << c << "," << r;
+        }
+      }
+      differing_from_the_mask += expected.count() - m.count();
+    }
+  }
+  EXPECT_GT(differing_from_the_mask, 300u);
+}
+
+// A staircase of cells: every step is a concave corner that the outward hull may fill, so the
+// simplified polygon has fewer vertices than the traced one and still covers every cell.
+TEST(Simplify, AStaircaseLosesVerticesAndStaysCovered) {
+  const GridGeometry g = grid(16, 16, 0.5, 3.0, -2.0);
+  HazardMask m{g, std::vector<std::uint8_t>(g.cells(), 0)};
+  for (int r = 0; r < g.height; ++r) {
+    for (int c = 0; c <= r; ++c) m.hazard[g.index(c, r)] = 1;  // row 0 at the top: a staircase
+  }
+  const auto exact = trace_hazard_cells(m);
+  ASSERT_EQ(exact.size(), 1u);
+  ASSERT_EQ(exact[0].outer.size(), 34u);  // 31 on the steps, 3 at the straight corners
+  for (const double ratio : {0.05, 0.2, 1.0}) {
+    const auto simple = simplify_outward(exact, ratio);
+    ASSERT_TRUE(simple) << simple.error().message();
+    ASSERT_EQ(simple->size(), 1u);
+    EXPECT_LT((*simple)[0].outer.size(), exact[0].outer.size()) << "ratio " << ratio;
+    EXPECT_GT(total_area(*simple), total_area(exact)) << "ratio " << ratio;
+    EXPECT_LE(total_area(*simple), (1.0 + ratio) * total_area(exact) + 1e-9);
+    EXPECT_NEAR(uncovered_area(m, *simple), 0.0, 1e-9) << "ratio " << ratio;
+    EXPECT_TRUE(bg::is_valid(to_bg((*simple)[0])));
+  }
 }
 
 TEST(TerrainJson, WritesVertexListsAndPolygonsWithHolesThatReadBack) {
