@@ -120,6 +120,7 @@ TEST_F(ServiceTest, BadSolveRequestsAre400WithAMessageNamingTheField) {
       {"[1, 2]", "expected a JSON object, got array"},
       {R"({"target": [1, 2], "colour": "red"})", "colour: unknown option"},
       {R"({"target": "4,12"})", "target: expected an array of 2 numbers"},
+      {R"({"target": [4, 12, 1]})", "target: expected an array of 2 numbers"},
       {R"({"target": [4, "12"]})", "target[1]: expected a number, got string"},
       {R"({"target": [4, 1e999]})", "not a finite number: number overflow parsing '1e999'"},
       {R"({"target": [4, 12], "margin": -1e999})", "not a finite number"},
